@@ -1,0 +1,1 @@
+# protocol library: see protocol/README or docs/protocol.md

@@ -1,0 +1,22 @@
+# marops_core: time, variables, components, CVODE integrator, system, execution, observers, pacer, scenarios.
+add_library(marops_core
+  src/error.cpp
+  src/variable.cpp
+  src/native_component.cpp
+  src/cvode_integrator.cpp
+  src/continuous_component.cpp
+  src/system.cpp
+  src/command.cpp
+  src/observer.cpp
+  src/pacer.cpp
+  src/execution.cpp
+  src/registry.cpp
+  src/scenario.cpp
+)
+target_include_directories(marops_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(marops_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
+  PRIVATE SUNDIALS::cvode)
+
+add_subdirectory(models)

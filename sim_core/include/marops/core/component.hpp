@@ -1,0 +1,79 @@
+#pragma once
+// The component interface: the FMI 2.0 co-simulation lifecycle.
+//
+//   construct -> setup(context) -> set parameters / start values -> initialize() -> do_step(t, dt)... -> terminate()
+//
+// Values are exchanged in batches by value reference. A native C++ model derives from NativeComponent (which binds
+// variables to members and enforces the order); an FMU wrapper would implement this interface directly.
+// Errors: every method may throw marops::Error (category model or solver); after a throw from do_step the component
+// is in the Failed state and only terminate(), restore_state() or destruction are allowed.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "marops/core/time.hpp"
+#include "marops/core/variable.hpp"
+
+namespace marops {
+
+struct IntegratorOptions {
+  enum class Method { adams, bdf };
+  Method method = Method::bdf;
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  double max_step_s = 0.0;          // 0: no limit
+  long max_steps_per_macro = 50000;  // CVodeSetMaxNumSteps
+};
+
+struct SetupContext {
+  std::string instance_name;
+  time_ns start_time = 0;
+  time_ns stop_time = 0;           // 0: open-ended (server)
+  double tolerance = 1e-6;         // scenario-wide default relative tolerance
+  std::uint64_t seed = 0;          // scenario seed mixed with the instance name
+  std::string data_directory;      // directory of the scenario file, for data files a model loads
+  bool integrator_overridden = false;
+  IntegratorOptions integrator;    // used when integrator_overridden
+};
+
+// Opaque saved state of a component (for reset, snapshots, replay checks).
+struct ComponentState {
+  std::vector<double> reals;
+  std::vector<std::int64_t> integers;
+  std::vector<std::string> strings;
+};
+
+enum class LifecycleState { instantiated, setup_done, initialized, terminated, failed };
+
+class Component {
+ public:
+  virtual ~Component() = default;
+
+  virtual const ModelDescription& description() const = 0;
+
+  virtual void setup(const SetupContext& context) = 0;
+  virtual void initialize() = 0;
+  // Advance from t to t + dt. Outputs after the call hold values at t + dt.
+  virtual void do_step(time_ns t, time_ns dt) = 0;
+  virtual void terminate() = 0;
+  virtual LifecycleState lifecycle_state() const = 0;
+
+  // Batched access by value reference. n is the length of both arrays. Throws Error(usage) for an unknown reference.
+  virtual void get_real(const value_ref* refs, std::size_t n, double* values) const = 0;
+  virtual void get_integer(const value_ref* refs, std::size_t n, std::int64_t* values) const = 0;
+  virtual void get_boolean(const value_ref* refs, std::size_t n, bool* values) const = 0;
+  virtual void get_string(const value_ref* refs, std::size_t n, std::string* values) const = 0;
+  virtual void set_real(const value_ref* refs, std::size_t n, const double* values) = 0;
+  virtual void set_integer(const value_ref* refs, std::size_t n, const std::int64_t* values) = 0;
+  virtual void set_boolean(const value_ref* refs, std::size_t n, const bool* values) = 0;
+  virtual void set_string(const value_ref* refs, std::size_t n, const std::string* values) = 0;
+
+  virtual ComponentState save_state() const = 0;
+  virtual void restore_state(const ComponentState& state) = 0;
+
+  // Solver statistics as (name, value) pairs for summaries; empty for components without an integrator.
+  virtual std::vector<std::pair<std::string, double>> statistics() const { return {}; }
+};
+
+}  // namespace marops

@@ -1,0 +1,99 @@
+#pragma once
+// Observers read a running execution after each step: a CSV recorder and a last-value snapshot. They are the only doors
+// out of a running simulation (commands are the only door in).
+#include <cstdint>
+#include <fstream>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "marops/core/system.hpp"
+#include "marops/core/time.hpp"
+
+namespace marops {
+
+class Execution;
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_start(const Execution& execution) = 0;  // after initialize, at the start time
+  virtual void on_step(const Execution& execution) = 0;   // after each base step (time() is the new time)
+  virtual void on_stop(const Execution& /*execution*/) {}
+};
+
+// Reads a fixed list of variables efficiently (batched per instance). Used by the recorder and the telemetry.
+class VariableReader {
+ public:
+  VariableReader() = default;
+  VariableReader(const System& system, const std::vector<std::string>& full_names);
+  // Reads every variable as double (integers and booleans converted; strings read as NaN). Does not allocate.
+  void read(const System& system, double* values) const;
+  const std::vector<std::string>& names() const { return names_; }
+  std::size_t size() const { return names_.size(); }
+
+ private:
+  struct Group {
+    std::size_t instance;
+    VariableType type;
+    std::vector<value_ref> refs;
+    std::vector<std::size_t> slots;  // position in the output
+  };
+  std::vector<std::string> names_;
+  std::vector<Group> groups_;
+  mutable std::vector<double> real_buffer_;
+  mutable std::vector<std::int64_t> integer_buffer_;
+  mutable std::vector<char> boolean_buffer_;
+};
+
+// Expands names and glob patterns (* and ?) against the system; throws Error(config) for a pattern that matches
+// nothing, listing close names.
+std::vector<std::string> expand_patterns(const System& system, const std::vector<std::string>& patterns);
+
+// Writes `time` then one column per variable (full names in the header), every `decimation` steps, with round-trip
+// exact numbers. Rows are flushed every flush_every rows and at on_stop, so an error keeps what was written.
+class CsvRecorder : public Observer {
+ public:
+  CsvRecorder(std::string path, std::vector<std::string> patterns, int decimation = 1);
+  void on_start(const Execution& execution) override;
+  void on_step(const Execution& execution) override;
+  void on_stop(const Execution& execution) override;
+  const std::vector<std::string>& columns() const { return reader_.names(); }
+  std::int64_t rows_written() const { return rows_; }
+
+ private:
+  void write_row(const Execution& execution);
+  std::string path_;
+  std::vector<std::string> patterns_;
+  int decimation_;
+  VariableReader reader_;
+  std::vector<double> values_;
+  std::vector<char> line_;
+  std::ofstream out_;
+  std::int64_t rows_ = 0;
+};
+
+// Keeps the latest values of selected variables; snapshot() may be called from any thread.
+class LastValueObserver : public Observer {
+ public:
+  explicit LastValueObserver(std::vector<std::string> patterns);
+  void on_start(const Execution& execution) override;
+  void on_step(const Execution& execution) override;
+  struct Snapshot {
+    time_ns time = 0;
+    std::int64_t step = 0;
+    std::vector<std::string> names;
+    std::vector<double> values;
+  };
+  Snapshot snapshot() const;
+  double value(const std::string& full_name) const;  // throws Error(usage) if not observed
+
+ private:
+  std::vector<std::string> patterns_;
+  VariableReader reader_;
+  std::vector<double> scratch_;
+  mutable std::mutex mutex_;
+  Snapshot latest_;
+};
+
+}  // namespace marops

@@ -1,0 +1,48 @@
+#pragma once
+// Model description in the terms of FMI 2.0: every variable has a name, a value reference unique within its component
+// and type, a type, a causality, a variability, a unit, a start value, optional min/max and a description.
+// Arrays are named `name[1]`..`name[n]`.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marops {
+
+using value_ref = std::uint32_t;
+
+enum class VariableType { real, integer, boolean, string };
+enum class Causality { parameter, input, output, local };
+enum class Variability { constant, fixed, tunable, discrete, continuous };
+
+const char* to_string(VariableType t);
+const char* to_string(Causality c);
+const char* to_string(Variability v);
+
+struct VariableDescription {
+  std::string name;
+  value_ref reference = 0;  // unique per (component, type)
+  VariableType type = VariableType::real;
+  Causality causality = Causality::local;
+  Variability variability = Variability::continuous;
+  std::string unit;          // SI: m, s, rad, N, kg, ... ; "" for dimensionless
+  double start_real = 0.0;   // start value for real/integer/boolean (integer and boolean stored exactly)
+  std::string start_string;  // start value for string variables
+  std::optional<double> min;
+  std::optional<double> max;
+  std::string description;
+  // For outputs: the inputs (by name) this output depends on without delay (FMI ModelStructure). Used only for the
+  // algebraic-loop check; an empty list means the output is computed from state alone.
+  std::vector<std::string> direct_dependencies;
+};
+
+struct ModelDescription {
+  std::string type_name;  // e.g. "MassSpringDamper"
+  std::string description;
+  std::vector<VariableDescription> variables;
+
+  // nullptr when not found
+  const VariableDescription* find(const std::string& name) const;
+};
+
+}  // namespace marops

@@ -1,0 +1,16 @@
+#include <memory>
+
+#include "marops/models/reference/mass_spring_damper.hpp"
+#include "marops/models/reference/signal_generator.hpp"
+#include "marops/models/register.hpp"
+
+namespace marops::models {
+
+void register_reference_models(ComponentRegistry& registry) {
+  registry.add("MassSpringDamper", [] { return std::make_unique<MassSpringDamper>(); },
+               "m x'' + c x' + k x = force (reference problem)");
+  registry.add("SignalGenerator", [] { return std::make_unique<SignalGenerator>(); },
+               "constant, step, ramp or sine source");
+}
+
+}  // namespace marops::models

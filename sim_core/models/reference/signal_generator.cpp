@@ -1,0 +1,34 @@
+#include "marops/models/reference/signal_generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace marops::models {
+
+SignalGenerator::SignalGenerator() : NativeComponent("SignalGenerator", "constant, step, ramp or sine source") {
+  integer("kind", &kind_, Causality::parameter, "0 constant, 1 step, 2 ramp, 3 sine").range(0, 3);
+  real("offset", &offset_, Causality::parameter, "", "value before the start time / mean").variability(Variability::tunable);
+  real("amplitude", &amplitude_, Causality::parameter, "", "step height, ramp rise or sine amplitude").variability(Variability::tunable);
+  real("start_time", &start_time_s_, Causality::parameter, "s", "time the step, ramp or sine starts");
+  real("duration", &duration_s_, Causality::parameter, "s", "ramp duration").min(1e-9);
+  real("frequency", &frequency_hz_, Causality::parameter, "Hz", "sine frequency").min(0.0);
+  real("phase", &phase_rad_, Causality::parameter, "rad", "sine phase");
+  real("y", &y_, Causality::output, "", "signal");
+}
+
+double SignalGenerator::value_at(double t) const {
+  constexpr double two_pi = 6.283185307179586;
+  switch (kind_) {
+    case step: return offset_ + (t >= start_time_s_ ? amplitude_ : 0.0);
+    case ramp: return offset_ + amplitude_ * std::clamp((t - start_time_s_) / duration_s_, 0.0, 1.0);
+    case sine:
+      return offset_ + (t >= start_time_s_ ? amplitude_ * std::sin(two_pi * frequency_hz_ * (t - start_time_s_) + phase_rad_) : 0.0);
+    default: return offset_;
+  }
+}
+
+void SignalGenerator::on_initialize() { y_ = value_at(to_seconds(context().start_time)); }
+
+void SignalGenerator::on_step(time_ns t, time_ns dt) { y_ = value_at(to_seconds(t + dt)); }
+
+}  // namespace marops::models

@@ -1,0 +1,250 @@
+#include "marops/core/native_component.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "marops/core/error.hpp"
+
+namespace marops {
+
+namespace {
+const char* state_name(LifecycleState s) {
+  switch (s) {
+    case LifecycleState::instantiated: return "instantiated";
+    case LifecycleState::setup_done: return "set up";
+    case LifecycleState::initialized: return "initialized";
+    case LifecycleState::terminated: return "terminated";
+    case LifecycleState::failed: return "failed";
+  }
+  return "?";
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+NativeComponent::NativeComponent(std::string type_name, std::string description) {
+  description_.type_name = std::move(type_name);
+  description_.description = std::move(description);
+}
+
+// ---- variable declaration ----
+
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::min(double v) {
+  description_.variables[index_].min = v;
+  return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::max(double v) {
+  description_.variables[index_].max = v;
+  return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::variability(Variability v) {
+  description_.variables[index_].variability = v;
+  return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::depends_on(
+    std::initializer_list<const char*> input_names) {
+  for (const char* n : input_names) description_.variables[index_].direct_dependencies.emplace_back(n);
+  return *this;
+}
+
+namespace {
+Variability default_variability(Causality c, VariableType t) {
+  if (c == Causality::parameter) return Variability::fixed;
+  if (t == VariableType::real) return Variability::continuous;
+  return Variability::discrete;
+}
+}  // namespace
+
+#define MAROPS_DECLARE(TYPE_ENUM, LIST, START_EXPR)                                          \
+  if (description_.find(name) != nullptr) {                                                  \
+    throw_usage(description_.type_name + ": variable '" + name + "' declared twice");        \
+  }                                                                                          \
+  VariableDescription v;                                                                     \
+  v.name = name;                                                                             \
+  v.type = TYPE_ENUM;                                                                        \
+  v.reference = static_cast<value_ref>(LIST.size());                                         \
+  v.causality = causality;                                                                   \
+  v.variability = default_variability(causality, TYPE_ENUM);                                 \
+  v.description = description;                                                               \
+  START_EXPR;                                                                                \
+  description_.variables.push_back(std::move(v));                                            \
+  LIST.push_back(Binding{member, description_.variables.size() - 1});                        \
+  return VariableBuilder(description_, description_.variables.size() - 1)
+
+NativeComponent::VariableBuilder NativeComponent::real(const std::string& name, double* member, Causality causality,
+                                                       const std::string& unit, const std::string& description) {
+  MAROPS_DECLARE(VariableType::real, reals_, (v.unit = unit, v.start_real = *member));
+}
+NativeComponent::VariableBuilder NativeComponent::integer(const std::string& name, std::int64_t* member,
+                                                          Causality causality, const std::string& description) {
+  MAROPS_DECLARE(VariableType::integer, integers_, v.start_real = static_cast<double>(*member));
+}
+NativeComponent::VariableBuilder NativeComponent::boolean(const std::string& name, bool* member, Causality causality,
+                                                          const std::string& description) {
+  MAROPS_DECLARE(VariableType::boolean, booleans_, v.start_real = *member ? 1.0 : 0.0);
+}
+NativeComponent::VariableBuilder NativeComponent::string(const std::string& name, std::string* member,
+                                                         Causality causality, const std::string& description) {
+  MAROPS_DECLARE(VariableType::string, strings_, v.start_string = *member);
+}
+#undef MAROPS_DECLARE
+
+void NativeComponent::real_array(const std::string& name, double* first, int count, Causality causality,
+                                 const std::string& unit, const std::string& description, std::optional<double> min,
+                                 std::optional<double> max) {
+  for (int i = 0; i < count; ++i) {
+    auto b = real(name + "[" + std::to_string(i + 1) + "]", first + i, causality, unit, description);
+    if (min) b.min(*min);
+    if (max) b.max(*max);
+  }
+}
+
+// ---- lifecycle ----
+
+void NativeComponent::require(LifecycleState expected, const char* operation) const {
+  if (state_ != expected) {
+    throw_usage(context_.instance_name + " (" + description_.type_name + "): " + operation + " called in state " +
+                state_name(state_) + ", expected " + state_name(expected));
+  }
+}
+
+void NativeComponent::setup(const SetupContext& context) {
+  require(LifecycleState::instantiated, "setup");
+  context_ = context;
+  on_setup(context_);
+  state_ = LifecycleState::setup_done;
+}
+
+void NativeComponent::fail_parameter(const std::string& name, const std::string& what) const {
+  throw_config(context_.instance_name + " (" + description_.type_name + "): parameter '" + name + "' " + what);
+}
+
+void NativeComponent::initialize() {
+  require(LifecycleState::setup_done, "initialize");
+  // Every real parameter must be finite and within its declared range.
+  for (const auto& b : reals_) {
+    const auto& v = description_.variables[b.description_index];
+    if (v.causality != Causality::parameter) continue;
+    const double value = *static_cast<double*>(b.member);
+    if (!std::isfinite(value)) fail_parameter(v.name, "must be finite, got " + format_number(value));
+    if (v.min && value < *v.min) {
+      fail_parameter(v.name, "must be >= " + format_number(*v.min) + (v.unit.empty() ? "" : " " + v.unit) + ", got " +
+                                 format_number(value));
+    }
+    if (v.max && value > *v.max) {
+      fail_parameter(v.name, "must be <= " + format_number(*v.max) + (v.unit.empty() ? "" : " " + v.unit) + ", got " +
+                                 format_number(value));
+    }
+  }
+  for (const auto& b : integers_) {
+    const auto& v = description_.variables[b.description_index];
+    if (v.causality != Causality::parameter) continue;
+    const double value = static_cast<double>(*static_cast<std::int64_t*>(b.member));
+    if ((v.min && value < *v.min) || (v.max && value > *v.max)) {
+      fail_parameter(v.name, "is out of range [" + (v.min ? format_number(*v.min) : std::string("-inf")) + ", " +
+                                 (v.max ? format_number(*v.max) : std::string("inf")) + "], got " +
+                                 format_number(value));
+    }
+  }
+  on_initialize();
+  state_ = LifecycleState::initialized;
+}
+
+void NativeComponent::do_step(time_ns t, time_ns dt) {
+  require(LifecycleState::initialized, "do_step");
+  try {
+    on_step(t, dt);
+  } catch (...) {
+    state_ = LifecycleState::failed;
+    throw;
+  }
+}
+
+void NativeComponent::terminate() {
+  if (state_ == LifecycleState::terminated) return;
+  if (state_ == LifecycleState::initialized) on_terminate();
+  state_ = LifecycleState::terminated;
+}
+
+// ---- values ----
+
+const NativeComponent::Binding& NativeComponent::binding(VariableType type, value_ref ref) const {
+  const std::vector<Binding>* list = nullptr;
+  switch (type) {
+    case VariableType::real: list = &reals_; break;
+    case VariableType::integer: list = &integers_; break;
+    case VariableType::boolean: list = &booleans_; break;
+    case VariableType::string: list = &strings_; break;
+  }
+  if (ref >= list->size()) {
+    throw_usage(context_.instance_name + ": no " + to_string(type) + " variable with value reference " +
+                std::to_string(ref));
+  }
+  return (*list)[ref];
+}
+
+void NativeComponent::get_real(const value_ref* refs, std::size_t n, double* values) const {
+  for (std::size_t i = 0; i < n; ++i) values[i] = *static_cast<const double*>(binding(VariableType::real, refs[i]).member);
+}
+void NativeComponent::get_integer(const value_ref* refs, std::size_t n, std::int64_t* values) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    values[i] = *static_cast<const std::int64_t*>(binding(VariableType::integer, refs[i]).member);
+  }
+}
+void NativeComponent::get_boolean(const value_ref* refs, std::size_t n, bool* values) const {
+  for (std::size_t i = 0; i < n; ++i) values[i] = *static_cast<const bool*>(binding(VariableType::boolean, refs[i]).member);
+}
+void NativeComponent::get_string(const value_ref* refs, std::size_t n, std::string* values) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    values[i] = *static_cast<const std::string*>(binding(VariableType::string, refs[i]).member);
+  }
+}
+void NativeComponent::set_real(const value_ref* refs, std::size_t n, const double* values) {
+  for (std::size_t i = 0; i < n; ++i) *static_cast<double*>(binding(VariableType::real, refs[i]).member) = values[i];
+}
+void NativeComponent::set_integer(const value_ref* refs, std::size_t n, const std::int64_t* values) {
+  for (std::size_t i = 0; i < n; ++i) {
+    *static_cast<std::int64_t*>(binding(VariableType::integer, refs[i]).member) = values[i];
+  }
+}
+void NativeComponent::set_boolean(const value_ref* refs, std::size_t n, const bool* values) {
+  for (std::size_t i = 0; i < n; ++i) *static_cast<bool*>(binding(VariableType::boolean, refs[i]).member) = values[i];
+}
+void NativeComponent::set_string(const value_ref* refs, std::size_t n, const std::string* values) {
+  for (std::size_t i = 0; i < n; ++i) {
+    *static_cast<std::string*>(binding(VariableType::string, refs[i]).member) = values[i];
+  }
+}
+
+ComponentState NativeComponent::save_state() const {
+  ComponentState s;
+  s.reals.reserve(reals_.size());
+  for (const auto& b : reals_) s.reals.push_back(*static_cast<const double*>(b.member));
+  for (const auto& b : integers_) s.integers.push_back(*static_cast<const std::int64_t*>(b.member));
+  for (const auto& b : booleans_) s.integers.push_back(*static_cast<const bool*>(b.member) ? 1 : 0);
+  for (const auto& b : strings_) s.strings.push_back(*static_cast<const std::string*>(b.member));
+  s.integers.push_back(static_cast<std::int64_t>(state_));
+  save_internal(s);
+  return s;
+}
+
+void NativeComponent::restore_state(const ComponentState& s) {
+  const std::size_t n_int = integers_.size() + booleans_.size() + 1;
+  if (s.reals.size() < reals_.size() || s.integers.size() < n_int || s.strings.size() != strings_.size()) {
+    throw_usage(context_.instance_name + ": restore_state with a state of another component");
+  }
+  std::size_t r = 0, k = 0;
+  for (const auto& b : reals_) *static_cast<double*>(b.member) = s.reals[r++];
+  for (const auto& b : integers_) *static_cast<std::int64_t*>(b.member) = s.integers[k++];
+  for (const auto& b : booleans_) *static_cast<bool*>(b.member) = s.integers[k++] != 0;
+  for (std::size_t i = 0; i < strings_.size(); ++i) *static_cast<std::string*>(strings_[i].member) = s.strings[i];
+  state_ = static_cast<LifecycleState>(s.integers[k++]);
+  restore_internal(s, r, k);
+}
+
+}  // namespace marops
