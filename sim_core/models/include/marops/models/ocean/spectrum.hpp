@@ -1,0 +1,55 @@
+#pragma once
+// Wave spectra and directional spreading (docs/models/ocean.md). Frequencies are circular (rad/s), densities in
+// m^2 s / rad, so that the variance of the elevation is the integral of S over omega (= Hs^2 / 16).
+#include <string>
+#include <vector>
+
+namespace marops::models::ocean {
+
+// Pierson-Moskowitz in the DNV-RP-C205 (3.5.5) form from Hs (m) and Tp (s).
+double pierson_moskowitz_density(double omega_rad_s, double hs_m, double tp_s);
+// JONSWAP in the DNV-RP-C205 form: (1 - 0.287 ln gamma) S_PM gamma^exp(-(w - wp)^2 / (2 sigma^2 wp^2)),
+// sigma = 0.07 for w <= wp, 0.09 above. gamma = 1 gives Pierson-Moskowitz.
+double jonswap_density(double omega_rad_s, double hs_m, double tp_s, double gamma);
+
+// Deep-water dispersion: k = omega^2 / g.
+inline double deep_water_wavenumber(double omega_rad_s, double gravity) { return omega_rad_s * omega_rad_s / gravity; }
+
+// Encounter frequency for a craft at speed U (m/s) and relative wave propagation angle beta (rad; 0 following sea,
+// pi head sea): w_e = w - w^2 U cos(beta) / g.
+double encounter_frequency(double omega_rad_s, double speed_m_s, double beta_rad, double gravity);
+
+// A tabulated spectrum (custom CSV): rows "omega_rad_s, density_m2s_per_rad", omega strictly increasing.
+struct SpectrumTable {
+  std::vector<double> omega;
+  std::vector<double> density;
+  // Linear interpolation; 0 outside the table.
+  double density_at(double omega_rad_s) const;
+  // Trapezoidal zeroth moment (m^2).
+  double zeroth_moment() const;
+  bool empty() const { return omega.empty(); }
+};
+
+// Reads a CSV file (lines starting with '#' and a non-numeric header line are skipped; separators ',' ';' or blanks).
+// Throws Error(io) when unreadable, Error(config) naming the file and line for a malformed table.
+SpectrumTable load_spectrum_table(const std::string& path);
+
+// Reads two numeric columns (lines starting with '#' and a non-numeric header skipped). Used for both CSV inputs.
+std::vector<std::pair<double, double>> read_two_column_csv(const std::string& path, const std::string& what);
+
+// Directional spreading, angle offsets from the mean direction in [-pi/2, pi/2] (cos^2) or [-pi, pi] (cos-2s).
+enum class Spreading : int { long_crested = 0, cos_squared = 1, cos_2s = 2 };
+// Density D(theta) of the spreading (integrates to 1 over its support).
+double spreading_density(Spreading kind, double theta_rad, double s);
+// Inverse cumulative distribution: the offset whose CDF is u in [0, 1), tabulated and inverted numerically.
+class SpreadingSampler {
+ public:
+  SpreadingSampler(Spreading kind, double s, int table_size = 2048);
+  double offset(double u) const;
+
+ private:
+  Spreading kind_;
+  std::vector<double> theta_, cdf_;
+};
+
+}  // namespace marops::models::ocean

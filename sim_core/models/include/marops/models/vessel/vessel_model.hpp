@@ -1,0 +1,159 @@
+#pragma once
+// VesselModel: Fossen's unified 6-DOF vessel model (Fossen 2011, Handbook of Marine Craft Hydrodynamics and Motion
+// Control, ch. 6-10) for R/V Gunnerus after the 2019 lengthening by default. Equations: docs/models/vessel.md.
+//
+//   eta_dot = J(eta) nu
+//   (M_RB + M_A) nu_dot = tau_ext + tau_wave1 + tau_drift + tau_wind - C_RB(nu) nu - C_A(nu_r) nu_r - D(nu_r) nu_r
+//                         - g(eta) + M_A nu_c_dot,            nu_r = nu - nu_c (current)
+//
+// Frames and conventions (used by the other components):
+//  - Body frame (Fossen): x forward, y starboard, z down; body origin at the centre of gravity (CG).
+//  - NED earth frame: north, east, down. Euler angles roll, pitch, yaw (zyx), yaw = heading clockwise from north.
+//  - Points of attack are given relative to the aft perpendicular (AP) and the baseline (BL):
+//      xpos forward from AP, ypos to starboard from the centreline, zpos UP from the baseline (m).
+//    The lever from the CG is r = (xpos - lcg_rel_ap, ypos - tcg_rel_cl, -(zpos - vcg_rel_bl)) in body axes.
+//  - Waves, wind and current directions are all "coming from", clockwise from north, in radians
+//    (0: from the north, pi/2: from the east).
+//
+// Variables (names mirror the public Gunnerus VesselFmu, see shared/design/gunnerus-interfaces.md):
+//  inputs
+//   additionalBodyForce[i].force.{surge,sway,heave}                   N, body axes, i = 0..3 (thrusters use 0, 1, 2)
+//   additionalBodyForce[i].pointOfAttackRel2APAndBL.{xpos,ypos,zpos}  m
+//   additionalNedForce[j].force.{north,east,down}                     N, NED axes, j = 0..1 (crane structure, payload)
+//   additionalNedForce[j].pointOfAttackRel2APAndBL.{xpos,ypos,zpos}   m (a point fixed in the ship, rel. AP/BL)
+//   wave_height (m: Hs, or crest-to-trough height of a regular wave), peak_period (s: Tp, or the regular period),
+//   wave_direction (rad, coming from), wave_spectrum (integer: 0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular,
+//   4 custom table from spectrum_file, 5 measured series from wave_series_file), global_cur_vel (m/s),
+//   global_cur_dir (rad, coming from), input_global_wind_vel (m/s, mean at 10 m), input_global_wind_dir (rad, from).
+//   The environment inputs may change during a run; the model ramps to the new values over environment_ramp_time.
+//  parameters (defaults: Gunnerus after 2019; scenarios/parameters/gunnerus_vessel.json)
+//   initial_{north,east,down}_position (m), initial_heading, initial_roll, initial_pitch (rad),
+//   initial_surge_velocity (m/s),
+//   mass (kg), radius_of_gyration_{roll,pitch,yaw} (m), added_mass_{surge,sway,heave,roll,pitch,yaw} (kg, kg m^2),
+//   linear_damping_{surge,sway,heave,roll,pitch,yaw} (N s/m, N m s/rad), damping_ratio_{heave,roll,pitch} (-, extra
+//   linear damping as a fraction of critical), quadratic_damping_{surge,sway,roll,yaw} (kg/m, kg m^2/rad^2),
+//   water_density, air_density (kg/m^3), gravity (m/s^2), displaced_volume (m^3), waterplane_area (m^2),
+//   metacentric_height_transverse, metacentric_height_longitudinal (m), restoring_heave_pitch (N/rad),
+//   length_between_perpendiculars, length_overall, beam, draught (m), lcg_rel_ap, tcg_rel_cl, vcg_rel_bl (m),
+//   wind: frontal_projected_area, lateral_projected_area (m^2), wind_lateral_centre_x (m, fwd of midship),
+//   wind_lateral_centre_height (m above waterline), wind_cd_transverse, wind_cd_longitudinal_head,
+//   wind_cd_longitudinal_stern, wind_delta, wind_kappa (Blendermann), wind_gust_spectrum (0 none, 1 Harris,
+//   2 NORSOK), wind_gust_components,
+//   waves: wave_components, wave_min_frequency, wave_max_frequency (rad/s), jonswap_gamma, wave_spreading (0 long-
+//   crested, 1 cos^2, 2 cos-2s), wave_spreading_s, spectrum_file, wave_series_file, rao_file (CSV, relative to the
+//   scenario file; "" = the built-in box-hull table), wave_force_scale, wave_drift_scale, environment_ramp_time (s).
+//  outputs
+//   cg_x_rel_ap, cg_y_rel_cl, cg_z_rel_bl (m)
+//   cgShipMotion.ned.{north,east,down} (m), cgShipMotion.angularDisplacement.{roll,pitch,yaw} (rad)
+//   cgShipMotion.linearVelocity.{surge,sway,heave} (m/s), cgShipMotion.angularVelocity.{roll,pitch,yaw} (rad/s)
+//   cgShipMotion.linearAcceleration.{surge,sway,heave} (m/s^2), cgShipMotion.angularAcceleration.{roll,pitch,yaw}
+//   cgShipMotion.nedVelocity.{north,east,down} (m/s), wave_elevation (m, at the CG's horizontal position)
+//   waveForce.{surge,sway,heave,roll,pitch,yaw}, windForce.{...}, externalForce.{...} (N, N m; body axes at the CG;
+//   waveForce includes the mean drift)
+//  Accelerations are computed from the inputs held during the last step (no direct feedthrough declared).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "marops/core/continuous_component.hpp"
+#include "marops/models/ocean/environment.hpp"
+#include "marops/models/vessel/force_rao.hpp"
+
+namespace marops::models {
+
+class VesselModel : public ContinuousComponent {
+ public:
+  VesselModel();
+
+  // For tests and benchmarks: the right-hand side at (t, x), x = [N, E, D, roll, pitch, yaw, u, v, w, p, q, r].
+  void evaluate_derivatives(double t, const double* x, double* xdot) { derivatives(t, x, xdot); }
+  // The total (rigid-body + added) mass matrix diagonal and the restoring coefficients used (valid after initialize).
+  const std::array<double, 6>& total_mass_diagonal() const { return mass_total_; }
+  double restoring(int dof) const { return restoring_[dof]; }
+  double linear_damping_total(int dof) const { return damping_linear_total_[dof]; }
+  const ForceRaoTable& force_rao() const { return rao_; }
+  const ocean::Environment& environment() const { return environment_; }
+
+  static constexpr int body_force_count = 4;
+  static constexpr int ned_force_count = 2;
+
+ protected:
+  std::size_t state_size() const override { return 12; }
+  void initial_state(double* x) override;
+  void derivatives(double t, const double* x, double* xdot) override;
+  void update_outputs(double t, const double* x) override;
+  void before_step(time_ns t, time_ns dt) override;
+  void initialize_model() override;
+
+ private:
+  struct PointForce {
+    double force[3] = {0, 0, 0};
+    double point[3] = {0, 0, 0};  // xpos, ypos, zpos rel. AP / BL
+  };
+  // Sum of the forces that do not depend on the state (external point forces); computed once per macro step.
+  void compute_external(const double* eta);
+  void compute_wind(double t, const double* x, double* tau) const;
+  void compute_waves(double t, const double* x, double* tau) const;
+  void refresh_wave_coefficients(double heading_rad);
+  ocean::EnvironmentTarget environment_target() const;
+
+  // ---- parameters ----
+  double initial_north_ = 0, initial_east_ = 0, initial_down_ = 0;
+  double initial_heading_ = 0, initial_roll_ = 0, initial_pitch_ = 0, initial_surge_velocity_ = 0;
+  double mass_kg_ = 574128.0;
+  double radius_gyration_[3] = {3.0, 8.475, 8.475};
+  double added_mass_[6] = {4.07e4, 2.03e5, 1.18e6, 1.82e6, 7.99e7, 1.85e7};
+  double linear_damping_[6] = {2.24e4, 1.11e5, 0.0, 9.40e5, 0.0, 9.75e6};
+  double damping_ratio_[3] = {0.2, 0.0, 0.2};  // heave, roll, pitch
+  double quadratic_damping_[4] = {6.8e3, 4.84e4, 0.0, 5.9e7};  // surge, sway, roll, yaw
+  double water_density_ = 1025.0, air_density_ = 1.224, gravity_ = 9.81;
+  double displaced_volume_ = 560.12, waterplane_area_ = 282.05;
+  double gm_transverse_ = 2.304, gm_longitudinal_ = 39.015, restoring_heave_pitch_ = 4.217e6;
+  double lpp_ = 33.90, loa_ = 36.25, beam_ = 9.60, draught_ = 2.786;
+  double lcg_rel_ap_ = 15.56, tcg_rel_cl_ = 0.0, vcg_rel_bl_ = 2.79;
+  double frontal_area_ = 115.2, lateral_area_ = 375.0, wind_centre_x_ = 0.0, wind_centre_height_ = 3.0;
+  double wind_cd_transverse_ = 0.85, wind_cd_head_ = 0.55, wind_cd_stern_ = 0.65, wind_delta_ = 0.60,
+         wind_kappa_ = 1.4;
+  std::int64_t wind_gust_spectrum_ = 0, wind_gust_components_ = 50;
+  std::int64_t wave_components_ = 100, wave_spreading_ = 0;
+  double wave_min_frequency_ = 0.2, wave_max_frequency_ = 3.0, jonswap_gamma_ = 3.3, wave_spreading_s_ = 10.0;
+  std::string spectrum_file_, wave_series_file_, rao_file_;
+  double wave_force_scale_ = 1.0, wave_drift_scale_ = 1.0, environment_ramp_time_ = 10.0;
+
+  // ---- inputs ----
+  PointForce body_force_[body_force_count];
+  PointForce ned_force_[ned_force_count];
+  double wave_height_ = 0.0, peak_period_ = 10.0, wave_direction_ = 0.0;
+  std::int64_t wave_spectrum_ = 0;
+  double current_speed_ = 0.0, current_direction_ = 0.0, wind_speed_ = 0.0, wind_direction_ = 0.0;
+
+  // ---- outputs ----
+  double cg_x_rel_ap_ = 0, cg_y_rel_cl_ = 0, cg_z_rel_bl_ = 0;
+  double ned_[3] = {0, 0, 0}, angles_[3] = {0, 0, 0};
+  double linear_velocity_[3] = {0, 0, 0}, angular_velocity_[3] = {0, 0, 0};
+  double linear_acceleration_[3] = {0, 0, 0}, angular_acceleration_[3] = {0, 0, 0};
+  double ned_velocity_[3] = {0, 0, 0};
+  double wave_elevation_ = 0;
+  double wave_force_out_[6] = {0}, wind_force_out_[6] = {0}, external_force_out_[6] = {0};
+
+  // ---- derived (initialize) and per-step scratch ----
+  std::array<double, 6> mass_total_{};
+  double inertia_[3] = {0, 0, 0};
+  double restoring_[6] = {0};
+  double damping_linear_total_[6] = {0};
+  double external_body_[6] = {0};  // external forces of this macro step, body axes at the CG
+  ForceRaoTable rao_;
+  ocean::Environment environment_;
+  // Per wave component and set (0: ramp target, 1: ramp origin): force coefficients (re, im) for 6 DOF at the
+  // heading of the current macro step, per unit amplitude, and the mean drift force per unit amplitude^2 (surge, sway).
+  struct WaveCoefficients {
+    std::vector<double> force;  // [component][dof][re, im] = 12 per component
+    std::vector<double> drift;  // [component][surge, sway]
+  };
+  WaveCoefficients coefficients_[2];
+  double coefficient_heading_ = 0.0;
+  bool coefficients_valid_ = false;
+};
+
+}  // namespace marops::models
