@@ -1,0 +1,207 @@
+#include "marops/core/execution.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "marops/core/error.hpp"
+#include "marops/models/reference/signal_generator.hpp"
+#include "test_components.hpp"
+
+namespace marops {
+
+using testing::Clock;
+using testing::Gain;
+
+namespace {
+template <class T>
+T& add(System& s, const std::string& name, std::unique_ptr<T> c, int multiple = 1) {
+  T& ref = *c;
+  ref.setup(testing::context_for(name));
+  s.add_component(name, std::move(c), multiple);
+  return ref;
+}
+}  // namespace
+
+TEST(Execution, JacobiTransferDelaysByOneStep) {
+  // clock.t -> gain.u: gain samples its input at the start of its step, and that input was transferred at the end of
+  // the previous step, so after step k (time k*h) gain.y = clock.t of step k-1 = (k-1)*h.
+  auto s = std::make_unique<System>();
+  auto& clock = add(*s, "clock", std::make_unique<Clock>());
+  auto& gain = add(*s, "gain", std::make_unique<Gain>());
+  s->connect({"clock.t", "gain.u", 1, 0, ""});
+  Execution e(std::move(s), from_seconds(0.1));
+  e.initialize();
+  for (int k = 1; k <= 5; ++k) {
+    e.step();
+    EXPECT_DOUBLE_EQ(clock.t, 0.1 * k);
+    EXPECT_DOUBLE_EQ(gain.y, 0.1 * (k - 1));
+  }
+}
+
+TEST(Execution, ResultsIndependentOfComponentOrder) {
+  auto run = [](bool clock_first) {
+    auto s = std::make_unique<System>();
+    Gain* g;
+    if (clock_first) {
+      add(*s, "clock", std::make_unique<Clock>());
+      g = &add(*s, "gain", std::make_unique<Gain>());
+    } else {
+      g = &add(*s, "gain", std::make_unique<Gain>());
+      add(*s, "clock", std::make_unique<Clock>());
+    }
+    s->connect({"clock.t", "gain.u", 2.0, 1.0, ""});
+    Execution e(std::move(s), from_seconds(0.1));
+    e.initialize();
+    for (int k = 0; k < 7; ++k) e.step();
+    return g->y;
+  };
+  EXPECT_EQ(run(true), run(false));
+  EXPECT_DOUBLE_EQ(run(true), 2.0 * 0.6 + 1.0);  // factor and offset applied
+}
+
+TEST(Execution, PerComponentStepMultiples) {
+  auto s = std::make_unique<System>();
+  auto& fast = add(*s, "fast", std::make_unique<Gain>());
+  auto& slow = add(*s, "slow", std::make_unique<Gain>(), 3);
+  Execution e(std::move(s), from_seconds(0.01));
+  e.initialize();
+  for (int k = 0; k < 10; ++k) e.step();
+  EXPECT_EQ(fast.steps, 10);
+  EXPECT_EQ(slow.steps, 4);  // at steps 0, 3, 6, 9
+  EXPECT_EQ(slow.last_dt, from_seconds(0.03));
+  EXPECT_EQ(fast.last_dt, from_seconds(0.01));
+  EXPECT_EQ(e.time(), from_seconds(0.1));
+}
+
+TEST(Execution, EventsFireOnExactStepsOverAMillionSteps) {
+  auto s = std::make_unique<System>();
+  auto& gain = add(*s, "gain", std::make_unique<Gain>());
+  Execution e(std::move(s), from_seconds(0.001));
+  // Due at step 999'999 exactly (t = 999.999 s): with double time this would be off by rounding.
+  TimedEvent set;
+  set.variable = "gain.u";
+  set.time = 999'999 * from_seconds(0.001);
+  set.value = 7.0;
+  e.add_event(set);
+  e.initialize();
+  for (int k = 0; k < 999'999; ++k) e.step();
+  EXPECT_EQ(gain.y, 0.0);  // not yet applied
+  e.step();                // the step that starts at the event time sees it
+  EXPECT_EQ(gain.y, 7.0);
+  EXPECT_EQ(e.step_count(), 1'000'000);
+  EXPECT_EQ(e.time(), 1000 * ns_per_second);
+}
+
+TEST(Execution, RampInterpolatesLinearlyAtStepBoundaries) {
+  auto s = std::make_unique<System>();
+  auto& gain = add(*s, "gain", std::make_unique<Gain>());
+  Execution e(std::move(s), from_seconds(0.1));
+  TimedEvent ramp;
+  ramp.kind = TimedEvent::Kind::ramp;
+  ramp.variable = "gain.u";
+  ramp.time = from_seconds(0.2);
+  ramp.duration = from_seconds(0.4);
+  ramp.value = 4.0;
+  e.add_event(ramp);
+  e.initialize();
+  std::vector<double> seen;
+  for (int k = 0; k < 9; ++k) {
+    e.step();
+    seen.push_back(gain.y);  // u at the start of step k
+  }
+  const std::vector<double> expected = {0, 0, 0, 1, 2, 3, 4, 4, 4};
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_DOUBLE_EQ(seen[i], expected[i]) << i;
+}
+
+TEST(Execution, EventValidation) {
+  auto s = std::make_unique<System>();
+  add(*s, "gain", std::make_unique<Gain>());
+  Execution e(std::move(s), from_seconds(0.1));
+  TimedEvent bad;
+  bad.variable = "gain.y";
+  bad.origin = "x.json: /events/0";
+  try {
+    e.add_event(bad);
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_STREQ(err.what(), "x.json: /events/0: event target 'gain.y' is output, expected an input or a parameter");
+  }
+  bad.variable = "gain.gain";
+  EXPECT_THROW(e.add_event(bad), Error);  // fixed parameter
+  bad.variable = "gain.u";
+  bad.time = from_seconds(0.15);
+  EXPECT_THROW(e.add_event(bad), Error);  // not on a step boundary
+}
+
+TEST(Execution, CommandsFromAnotherThreadApplyInOrderAtStepBoundaries) {
+  auto s = std::make_unique<System>();
+  auto& gain = add(*s, "gain", std::make_unique<Gain>());
+  Execution e(std::move(s), from_seconds(0.001));
+  const VariableHandle u = e.system().resolve("gain.u");
+  std::vector<std::pair<std::int64_t, double>> applied;
+  e.set_command_listener([&](std::int64_t step, const Command& c) { applied.emplace_back(step, c.real_value); });
+  e.initialize();
+  constexpr int n = 2000;
+  std::atomic<bool> done{false};
+  std::thread producer([&] {
+    for (int i = 1; i <= n; ++i) {
+      Command c;
+      c.variable = "gain.u";
+      c.target = u;
+      c.real_value = i;
+      e.commands().push(c);
+      if (i % 100 == 0) std::this_thread::yield();
+    }
+    done = true;
+  });
+  while (!done || e.commands().pending() > 0) e.step();
+  producer.join();
+  e.step();
+  ASSERT_EQ(applied.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) EXPECT_EQ(applied[i].second, i + 1.0);
+  for (int i = 1; i < n; ++i) EXPECT_LE(applied[i - 1].first, applied[i].first);  // step numbers never go back
+  EXPECT_EQ(gain.u, double(n));
+}
+
+TEST(Execution, ConnectedInputCannotBeSetDirectly) {
+  auto s = std::make_unique<System>();
+  add(*s, "clock", std::make_unique<Clock>());
+  add(*s, "gain", std::make_unique<Gain>());
+  s->connect({"clock.t", "gain.u", 1, 0, ""});
+  Execution e(std::move(s), from_seconds(0.1));
+  e.initialize();
+  const VariableHandle u = e.system().resolve("gain.u");
+  EXPECT_TRUE(e.is_connected_input(u));
+  EXPECT_THROW(e.set_value(u, 1.0), Error);
+}
+
+TEST(Execution, ComponentFailureStopsTheRunWithAClearMessage) {
+  auto s = std::make_unique<System>();
+  add(*s, "faulty", std::make_unique<testing::Faulty>(true));
+  Execution e(std::move(s), from_seconds(0.1));
+  e.initialize();
+  try {
+    e.run_until(from_seconds(2.0));
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.category(), ErrorCategory::model);
+    EXPECT_EQ(std::string(err.what()).rfind("'faulty' failed at t = 0.5", 0), 0u) << err.what();
+  }
+  EXPECT_TRUE(e.failed());
+  EXPECT_THROW(e.step(), Error);
+}
+
+TEST(Execution, IntegerAndBooleanConnections) {
+  auto s = std::make_unique<System>();
+  add(*s, "a", std::make_unique<Gain>());
+  auto& b = add(*s, "b", std::make_unique<Gain>());
+  s->connect({"a.steps", "b.count_in", 1, 0, ""});
+  Execution e(std::move(s), from_seconds(0.1));
+  e.initialize();
+  for (int k = 0; k < 4; ++k) e.step();
+  EXPECT_EQ(b.count_in, 4);
+}
+
+}  // namespace marops

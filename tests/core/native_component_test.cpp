@@ -1,0 +1,96 @@
+#include "marops/core/native_component.hpp"
+
+#include <gtest/gtest.h>
+
+#include "marops/core/error.hpp"
+#include "marops/models/reference/mass_spring_damper.hpp"
+#include "test_components.hpp"
+
+namespace marops {
+
+using testing::Gain;
+
+TEST(NativeComponent, DescribesBoundVariables) {
+  Gain g;
+  const auto& d = g.description();
+  EXPECT_EQ(d.type_name, "Gain");
+  const auto* u = d.find("u");
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->causality, Causality::input);
+  EXPECT_EQ(u->type, VariableType::real);
+  EXPECT_EQ(d.find("steps")->type, VariableType::integer);
+  EXPECT_EQ(d.find("flag")->type, VariableType::boolean);
+  EXPECT_EQ(d.find("label")->type, VariableType::string);
+  EXPECT_EQ(d.find("gain")->variability, Variability::fixed);
+}
+
+TEST(NativeComponent, BatchedGetSetByValueReference) {
+  Gain g;
+  const value_ref refs[] = {g.description().find("gain")->reference, g.description().find("u")->reference};
+  const double in[] = {3.0, 2.0};
+  g.set_real(refs, 2, in);
+  double out[2] = {0, 0};
+  g.get_real(refs, 2, out);
+  EXPECT_EQ(out[0], 3.0);
+  EXPECT_EQ(out[1], 2.0);
+  const value_ref bad = 999;
+  EXPECT_THROW(g.get_real(&bad, 1, out), Error);
+}
+
+TEST(NativeComponent, EnforcesLifecycleOrder) {
+  Gain g;
+  EXPECT_THROW(g.initialize(), Error);  // before setup
+  EXPECT_THROW(g.do_step(0, 1), Error);
+  g.setup(testing::context_for("g"));
+  EXPECT_THROW(g.setup(testing::context_for("g")), Error);
+  g.initialize();
+  g.do_step(0, 1000);
+  EXPECT_EQ(g.steps, 1);
+  g.terminate();
+  EXPECT_THROW(g.do_step(1000, 1000), Error);
+  EXPECT_EQ(g.lifecycle_state(), LifecycleState::terminated);
+}
+
+TEST(NativeComponent, RejectsBadParametersNamingThem) {
+  models::MassSpringDamper m;
+  m.setup(testing::context_for("spring"));
+  const value_ref mass = m.description().find("m")->reference;
+  const double negative = -1.0;
+  m.set_real(&mass, 1, &negative);
+  try {
+    m.initialize();
+    FAIL() << "negative mass accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::config);
+    EXPECT_STREQ(e.what(), "spring (MassSpringDamper): parameter 'm' must be >= 1e-12 kg, got -1");
+  }
+  models::MassSpringDamper n;
+  n.setup(testing::context_for("spring"));
+  const double nan = std::nan("");
+  const value_ref k = n.description().find("k")->reference;
+  n.set_real(&k, 1, &nan);
+  try {
+    n.initialize();
+    FAIL() << "NaN stiffness accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "spring (MassSpringDamper): parameter 'k' must be finite, got nan");
+  }
+}
+
+TEST(NativeComponent, SaveAndRestoreState) {
+  Gain g;
+  g.setup(testing::context_for("g"));
+  g.initialize();
+  g.u = 2.0;
+  g.do_step(0, 10);
+  const ComponentState saved = g.save_state();
+  g.u = 5.0;
+  g.do_step(10, 10);
+  EXPECT_EQ(g.y, 5.0);
+  g.restore_state(saved);
+  EXPECT_EQ(g.y, 2.0);
+  EXPECT_EQ(g.u, 2.0);
+  EXPECT_EQ(g.steps, 1);
+}
+
+}  // namespace marops

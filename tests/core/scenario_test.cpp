@@ -1,0 +1,184 @@
+#include "marops/core/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "marops/core/error.hpp"
+#include "marops/models/register.hpp"
+
+namespace marops {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string msd_path = std::string(MAROPS_SOURCE_DIR) + "/scenarios/examples/mass_spring_damper.json";
+
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("marops_scenario_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "params");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string error_of(const std::string& path, const ScenarioOverrides& o = {}) {
+    try {
+      load_scenario(path, models::builtin_registry(), o);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+};
+
+const char* minimal = R"({
+  "name": "t", "base_step_s": 0.01, "duration_s": 1,
+  "components": [ { "name": "msd", "type": "MassSpringDamper", "parameters": { "m": 2.0 } } ]
+})";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST_F(ScenarioFiles, LoadsAndAppliesParameters) {
+  Scenario s = load_scenario(write("ok.json", minimal), models::builtin_registry());
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.base_step, 10'000'000);
+  EXPECT_EQ(s.duration, ns_per_second);
+  const VariableHandle m = s.execution->system().resolve("msd.m");
+  EXPECT_EQ(s.execution->get_real(m), 2.0);
+  EXPECT_EQ(s.resolved["components"][0]["parameters"]["m"], 2.0);
+}
+
+TEST_F(ScenarioFiles, WrongTypeNamesFileAndPath) {
+  const std::string p = write("bad.json", replace(minimal, "\"m\": 2.0", "\"m\": \"heavy\""));
+  EXPECT_EQ(error_of(p), p + ": /components/0/parameters/m: expected a number, got string \"heavy\"");
+}
+
+TEST_F(ScenarioFiles, MissingKeyNamesPath) {
+  const std::string p = write("bad.json", replace(minimal, "\"base_step_s\": 0.01,", ""));
+  EXPECT_EQ(error_of(p), p + ": /: missing required key \"base_step_s\"");
+}
+
+TEST_F(ScenarioFiles, UnknownKeySuggestsTheRightOne) {
+  const std::string p = write("bad.json", replace(minimal, "\"duration_s\"", "\"duraton_s\""));
+  EXPECT_EQ(error_of(p), p + ": /duraton_s: unknown key \"duraton_s\" (did you mean: duration_s?)");
+}
+
+TEST_F(ScenarioFiles, UnknownTypeAndVariableSuggest) {
+  const std::string p = write("bad.json", replace(minimal, "MassSpringDamper", "MassSpringDampr"));
+  EXPECT_EQ(error_of(p), p + ": /components/0/type: unknown component type 'MassSpringDampr' (did you mean: MassSpringDamper?)");
+  const std::string q = write("bad2.json", replace(minimal, "\"m\": 2.0", "\"mass\": 2.0"));
+  EXPECT_EQ(error_of(q), q + ": /components/0/parameters/mass: 'msd' (MassSpringDamper) has no variable 'mass' (did you mean: m?)");
+}
+
+TEST_F(ScenarioFiles, OutputsCannotBeSet) {
+  const std::string p = write("bad.json", replace(minimal, "\"m\": 2.0", "\"x\": 2.0"));
+  EXPECT_EQ(error_of(p), p + ": /components/0/parameters/x: 'msd.x' is output; only parameters and inputs can be set");
+}
+
+TEST_F(ScenarioFiles, InvalidJsonGivesLineAndColumn) {
+  const std::string p = write("bad.json", "{\n  \"name\": \"t\",\n  oops\n}");
+  const std::string m = error_of(p);
+  EXPECT_EQ(m.rfind(p + ":3:3: invalid JSON", 0), 0u) << m;
+}
+
+TEST_F(ScenarioFiles, MissingFileIsAnIoError) {
+  try {
+    load_scenario((dir_ / "nope.json").string(), models::builtin_registry());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::io);
+  }
+}
+
+TEST_F(ScenarioFiles, ParameterSetIsMergedAndOverridden) {
+  write("params/spring.json", R"({ "description": "a spring", "parameters": { "m": 3.0, "k": 9.0 } })");
+  const std::string p = write("set.json", replace(minimal, "\"parameters\": { \"m\": 2.0 }",
+                                                  "\"parameter_set\": \"params/spring.json\", \"parameters\": { \"m\": 5.0 }"));
+  Scenario s = load_scenario(p, models::builtin_registry());
+  EXPECT_EQ(s.execution->get_real(s.execution->system().resolve("msd.m")), 5.0);
+  EXPECT_EQ(s.execution->get_real(s.execution->system().resolve("msd.k")), 9.0);
+  EXPECT_EQ(s.resolved["components"][0]["parameters"]["k"], 9.0);
+  EXPECT_EQ(s.resolved["components"][0]["parameter_set_resolved_from"], "params/spring.json");
+}
+
+TEST_F(ScenarioFiles, ErrorInsideParameterSetNamesThatFile) {
+  const std::string set = write("params/spring.json", R"({ "parameters": { "k": true } })");
+  const std::string p = write("set.json", replace(minimal, "\"parameters\": { \"m\": 2.0 }", "\"parameter_set\": \"params/spring.json\""));
+  EXPECT_EQ(error_of(p), (dir_ / "params/spring.json").string() + ": /parameters/k: expected a number, got boolean true");
+}
+
+TEST_F(ScenarioFiles, StepMustBeAMultipleOfTheBaseStep) {
+  const std::string p = write("bad.json", replace(minimal, "\"type\": \"MassSpringDamper\"", "\"type\": \"MassSpringDamper\", \"step_s\": 0.015"));
+  EXPECT_EQ(error_of(p), p + ": /components/0/step_s: step 0.015000 s is not an integer multiple of the base step 0.010000 s");
+}
+
+TEST_F(ScenarioFiles, OverridesApplyBeforeInitialization) {
+  ScenarioOverrides o;
+  o.duration_s = 3.0;
+  o.seed = 99;
+  o.sets = {{"msd.k", "16"}, {"msd.x0", "0.5"}};
+  Scenario s = load_scenario(write("ok.json", minimal), models::builtin_registry(), o);
+  EXPECT_EQ(s.duration, 3 * ns_per_second);
+  EXPECT_EQ(s.seed, 99u);
+  EXPECT_EQ(s.resolved["components"][0]["parameters"]["k"], 16.0);
+  EXPECT_EQ(s.execution->get_real(s.execution->system().resolve("msd.x0")), 0.5);
+  ScenarioOverrides bad;
+  bad.sets = {{"msd.k", "stiff"}};
+  EXPECT_EQ(error_of(write("ok2.json", minimal), bad), "--set msd.k: expected a finite number, got 'stiff'");
+  bad.sets = {{"msd.v", "1"}};
+  EXPECT_EQ(error_of(write("ok3.json", minimal), bad), "--set msd.v: the variable is output; only parameters and inputs can be set");
+}
+
+TEST(Scenario, ExampleMatchesClosedForm) {
+  // scenarios/examples/mass_spring_damper.json: m = 1, k = 4, c = 0.4, x0 = 1, tolerance 1e-10.
+  Scenario s = load_scenario(msd_path, models::builtin_registry());
+  auto last = std::make_shared<LastValueObserver>(std::vector<std::string>{"msd.x"});
+  s.execution->add_observer(last);
+  s.execution->initialize();
+  double max_error = 0;
+  const double wn = 2.0, zeta = 0.1, wd = wn * std::sqrt(1 - zeta * zeta);
+  while (s.execution->time() < s.duration) {
+    s.execution->step();
+    const double t = to_seconds(s.execution->time());
+    const double exact = std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
+    max_error = std::max(max_error, std::fabs(last->value("msd.x") - exact));
+  }
+  EXPECT_LT(max_error, 1e-6);
+}
+
+TEST(Scenario, DeterministicCsvBytes) {
+  auto run = [](const std::string& csv) {
+    Scenario s = load_scenario(msd_path, models::builtin_registry());
+    s.execution->add_observer(std::make_shared<CsvRecorder>(csv, std::vector<std::string>{"*"}, 1));
+    s.execution->initialize();
+    s.execution->run_until(s.duration);
+    s.execution->terminate();
+    std::ifstream in(csv, std::ios::binary);
+    std::stringstream b;
+    b << in.rdbuf();
+    return b.str();
+  };
+  const auto dir = fs::temp_directory_path();
+  const std::string a = run((dir / "marops_det_a.csv").string());
+  const std::string b = run((dir / "marops_det_b.csv").string());
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace marops
