@@ -1,0 +1,6 @@
+# End-to-end tests of the `marops` command line (runs the real binary).
+if(TARGET marops)
+  marops_add_test(test_cli SOURCES cli_test.cpp LIBS marops_core LABELS cli)
+  target_compile_definitions(test_cli PRIVATE MAROPS_BIN="$<TARGET_FILE:marops>")
+  add_dependencies(test_cli marops)
+endif()

@@ -1,0 +1,130 @@
+// Runs the `marops` binary as a user would and checks its files, messages and exit codes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(MAROPS_BIN) + " " + args + " 2>&1";
+  Result r{-1, {}};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string source(const std::string& relative) { return std::string(MAROPS_SOURCE_DIR) + "/" + relative; }
+
+fs::path temp_dir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("marops_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+}  // namespace
+
+TEST(Cli, RunWritesResultsMatchingTheClosedForm) {
+  const fs::path out = temp_dir("msd");
+  const Result r = run("run " + source("scenarios/examples/mass_spring_damper.json") + " --record msd.x --out " +
+                       out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("real-time factor"), std::string::npos);
+  EXPECT_NE(r.output.find("solver statistics"), std::string::npos);
+  ASSERT_TRUE(fs::exists(out / "scenario.json"));
+  std::ifstream csv(out / "results.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "time,msd.x");
+  // m = 1, k = 4, c = 0.4, x0 = 1: x(t) = e^(-zeta wn t) (cos wd t + zeta wn / wd sin wd t).
+  const double wn = 2.0, zeta = 0.1, wd = wn * std::sqrt(1 - zeta * zeta);
+  int rows = 0;
+  double max_error = 0;
+  while (std::getline(csv, line)) {
+    const auto comma = line.find(',');
+    const double t = std::stod(line.substr(0, comma));
+    const double x = std::stod(line.substr(comma + 1));
+    max_error = std::max(max_error, std::fabs(x - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t))));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 1001);  // 10 s at 1 ms, decimation 10, plus the initial row
+  EXPECT_LT(max_error, 1e-6);
+  fs::remove_all(out);
+}
+
+TEST(Cli, OverridesAndPatterns) {
+  const fs::path out = temp_dir("overrides");
+  const Result r = run("run " + source("scenarios/examples/mass_spring_damper.json") +
+                       " --duration 1 --step 0.01 --seed 7 --set msd.k=9 --set msd.x0=2 --record 'msd.*' --out " + out.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream resolved(out / "scenario.json");
+  std::stringstream text;
+  text << resolved.rdbuf();
+  EXPECT_NE(text.str().find("\"k\": 9.0"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"seed\": 7"), std::string::npos);
+  std::ifstream csv(out / "results.csv");
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  EXPECT_EQ(header, "time,msd.m,msd.k,msd.c,msd.x0,msd.v0,msd.force,msd.x,msd.v,msd.a");
+  EXPECT_EQ(first.substr(0, 14), "0,1,9,0.4,2,0,");
+  fs::remove_all(out);
+}
+
+TEST(Cli, BrokenScenarioNamesFileAndPath) {
+  const fs::path dir = temp_dir("broken");
+  fs::create_directories(dir);
+  const fs::path bad = dir / "broken.json";
+  std::ofstream(bad) << R"({"name": "b", "base_step_s": 0.01, "duration_s": 1,
+    "components": [{"name": "msd", "type": "MassSpringDamper", "parameters": {"k": "stiff"}}]})";
+  const Result r = run("run " + bad.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(bad.string() + ": /components/0/parameters/k: expected a number, got string \"stiff\""),
+            std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, UnknownRecordNameSuggests) {
+  const fs::path out = temp_dir("record");
+  const Result r = run("run " + source("scenarios/examples/mass_spring_damper.json") + " --record msd.xx --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown variable 'xx' in instance 'msd' (MassSpringDamper) (did you mean: x"), std::string::npos)
+      << r.output;
+  fs::remove_all(out);
+}
+
+TEST(Cli, InspectListsVariables) {
+  const Result r = run("inspect " + source("scenarios/examples/mass_spring_damper.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("msd : MassSpringDamper"), std::string::npos);
+  EXPECT_NE(r.output.find("force"), std::string::npos);
+  EXPECT_NE(r.output.find("coming from"), std::string::npos);
+}
+
+TEST(Cli, HelpAndVersion) {
+  EXPECT_EQ(run("--version").exit_code, 0);
+  const Result help = run("run --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("--realtime"), std::string::npos);
+  EXPECT_NE(run("inspect --help").output.find("SCENARIO"), std::string::npos);
+  EXPECT_EQ(run("no-such-command").exit_code, 2);
+}
