@@ -1,0 +1,180 @@
+#include "marops/protocol/catalogue.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace marops::protocol {
+
+using nlohmann::json;
+
+namespace {
+std::string number_text(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+}  // namespace
+
+Catalogue::Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns) {
+  for (std::size_t i = 0; i < system.size(); ++i) {
+    const auto& description = system.component(i).description();
+    for (const auto& v : description.variables) {
+      if (v.type == VariableType::string) continue;
+      VariableInfo info;
+      info.name = system.name(i) + "." + v.name;
+      info.type = v.type;
+      info.causality = v.causality;
+      info.variability = v.variability;
+      info.unit = v.unit;
+      info.min = v.min;
+      info.max = v.max;
+      info.start = v.start_real;
+      info.description = v.description;
+      info.handle = VariableHandle{i, v.type, v.reference, v.causality};
+      for (const auto& p : operator_input_patterns) info.operator_input = info.operator_input || glob_match(p, info.name);
+      variables_.push_back(std::move(info));
+    }
+  }
+  build_index();
+}
+
+Catalogue::Catalogue(std::vector<VariableInfo> variables) : variables_(std::move(variables)) { build_index(); }
+
+void Catalogue::build_index() {
+  index_.clear();
+  operator_inputs_.clear();
+  for (std::size_t i = 0; i < variables_.size(); ++i) {
+    index_.emplace(variables_[i].name, i);
+    if (variables_[i].operator_input) operator_inputs_.push_back(variables_[i].name);
+  }
+}
+
+long Catalogue::find(const std::string& name) const {
+  const auto it = index_.find(name);
+  return it == index_.end() ? -1 : static_cast<long>(it->second);
+}
+
+std::vector<std::size_t> Catalogue::resolve_selection(const std::vector<std::string>& patterns) const {
+  std::vector<std::size_t> out;
+  std::vector<char> taken(variables_.size(), 0);
+  for (std::size_t p = 0; p < patterns.size(); ++p) {
+    const std::string& pattern = patterns[p];
+    bool matched = false;
+    const bool is_pattern = pattern.find_first_of("*?") != std::string::npos;
+    if (!is_pattern) {
+      const long i = find(pattern);
+      if (i >= 0) {
+        matched = true;
+        if (!taken[static_cast<std::size_t>(i)]) {
+          taken[static_cast<std::size_t>(i)] = 1;
+          out.push_back(static_cast<std::size_t>(i));
+        }
+      }
+    } else {
+      for (std::size_t i = 0; i < variables_.size(); ++i) {
+        if (!glob_match(pattern, variables_[i].name)) continue;
+        matched = true;
+        if (!taken[i]) {
+          taken[i] = 1;
+          out.push_back(i);
+        }
+      }
+    }
+    if (!matched) {
+      std::vector<std::string> names;
+      names.reserve(variables_.size());
+      for (const auto& v : variables_) names.push_back(v.name);
+      const auto close = closest_names(pattern, names);
+      std::string hint;
+      for (std::size_t i = 0; i < close.size(); ++i) hint += (i ? ", " : "") + close[i];
+      throw ProtocolError(ErrorCode::unknown_variable,
+                          "'" + pattern + "' matches no variable" + (hint.empty() ? "" : " (did you mean: " + hint + "?)"),
+                          "variables/" + std::to_string(p));
+    }
+  }
+  return out;
+}
+
+std::size_t Catalogue::check_setpoint(const SetpointValue& value) const {
+  const std::string field = "values/" + value.variable;
+  const long i = find(value.variable);
+  if (i < 0) {
+    const auto close = closest_names(value.variable, operator_inputs_);
+    std::string hint;
+    for (std::size_t k = 0; k < close.size(); ++k) hint += (k ? ", " : "") + close[k];
+    throw ProtocolError(ErrorCode::unknown_variable,
+                        "'" + value.variable + "' is not a variable of this scenario" +
+                            (hint.empty() ? "" : " (operator inputs close to it: " + hint + ")"),
+                        field);
+  }
+  const VariableInfo& v = variables_[static_cast<std::size_t>(i)];
+  if (!v.operator_input) {
+    throw ProtocolError(ErrorCode::not_operator_input,
+                        "'" + v.name + "' is not an operator input of this scenario (see welcome.operator_inputs)", field);
+  }
+  if (!std::isfinite(value.value)) throw ProtocolError(ErrorCode::not_finite, v.name + ": the value must be finite", field);
+  if (value.was_boolean && v.type != VariableType::boolean) {
+    throw ProtocolError(ErrorCode::wrong_type, v.name + " is " + to_string(v.type) + ", got a boolean", field);
+  }
+  if (v.type == VariableType::integer && value.value != std::floor(value.value)) {
+    throw ProtocolError(ErrorCode::wrong_type, v.name + " is an integer, got " + number_text(value.value), field);
+  }
+  if (v.type == VariableType::boolean && value.value != 0.0 && value.value != 1.0) {
+    throw ProtocolError(ErrorCode::wrong_type, v.name + " is a boolean: give true/false or 0/1, got " + number_text(value.value), field);
+  }
+  if (v.min && value.value < *v.min) {
+    throw ProtocolError(ErrorCode::out_of_range,
+                        v.name + " = " + number_text(value.value) + " is below its minimum " + number_text(*v.min), field);
+  }
+  if (v.max && value.value > *v.max) {
+    throw ProtocolError(ErrorCode::out_of_range,
+                        v.name + " = " + number_text(value.value) + " is above its maximum " + number_text(*v.max), field);
+  }
+  return static_cast<std::size_t>(i);
+}
+
+std::vector<std::pair<std::size_t, double>> Catalogue::environment_assignments(const Environment& e) const {
+  std::vector<std::pair<std::size_t, double>> out;
+  const auto add = [&](const std::optional<double>& value, const char* field, const char* variable) {
+    if (!value) return;
+    const std::string name = std::string(environment_instance) + "." + variable;
+    const long i = find(name);
+    if (i < 0) throw ProtocolError(ErrorCode::unsupported, std::string("'") + field + "': this scenario has no " + name, field);
+    const VariableInfo& v = variables_[static_cast<std::size_t>(i)];
+    if ((v.min && *value < *v.min) || (v.max && *value > *v.max)) {
+      throw ProtocolError(ErrorCode::out_of_range,
+                          std::string("'") + field + "' = " + number_text(*value) + " is outside the range of " + name, field);
+    }
+    out.emplace_back(static_cast<std::size_t>(i), *value);
+  };
+  add(e.wave_height_m, "wave_height_m", "wave_height");
+  add(e.peak_period_s, "peak_period_s", "peak_period");
+  add(e.wave_direction_rad, "wave_direction", "wave_direction");
+  add(e.current_speed_m_per_s, "current_speed_m_per_s", "global_cur_vel");
+  add(e.current_direction_rad, "current_direction", "global_cur_dir");
+  add(e.wind_speed_m_per_s, "wind_speed_m_per_s", "input_global_wind_vel");
+  add(e.wind_direction_rad, "wind_direction", "input_global_wind_dir");
+  return out;
+}
+
+json Catalogue::variables_json() const {
+  json out = json::array();
+  for (const auto& v : variables_) {
+    json j;
+    j["name"] = v.name;
+    j["type"] = to_string(v.type);
+    j["causality"] = to_string(v.causality);
+    j["variability"] = to_string(v.variability);
+    j["unit"] = v.unit;
+    if (v.min) j["min"] = *v.min;
+    if (v.max) j["max"] = *v.max;
+    if (std::isfinite(v.start)) j["start"] = v.start;
+    if (!v.description.empty()) j["description"] = v.description;
+    j["operator_input"] = v.operator_input;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+}  // namespace marops::protocol
