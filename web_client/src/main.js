@@ -1,0 +1,325 @@
+// The operator panel: wires the connection (protocol.js) to the 3-D view, the plots, the controls and the status bar.
+import './style.css';
+import { MaropsConnection, ENVIRONMENT_VARIABLES } from './protocol.js';
+import { Scene3D, webgl_available } from './scene.js';
+import { Plots, plot_definitions } from './plots.js';
+import { Controls } from './controls.js';
+
+const DEG = Math.PI / 180;
+// Sea-state presets of the seed paper's Table 2 (Tp 10 s throughout; directions keep the panel's current values).
+export const PRESETS = {
+  slight: { wave_height: 0.5, peak_period: 10, current_speed: 0.1, wind_speed: 1 },
+  moderate: { wave_height: 1.25, peak_period: 10, current_speed: 0.2, wind_speed: 3 },
+  tough: { wave_height: 2.5, peak_period: 10, current_speed: 0.3, wind_speed: 5 },
+};
+
+const $ = (id) => document.getElementById(id);
+const VM = 'vesselModel.cgShipMotion';
+const VESSEL_VARS = [`${VM}.ned.north`, `${VM}.ned.east`, `${VM}.ned.down`,
+  `${VM}.angularDisplacement.roll`, `${VM}.angularDisplacement.pitch`, `${VM}.angularDisplacement.yaw`];
+const CRANE_STATE = [1, 2, 3, 4].map((i) => `crane.state[${i}]`);
+const TIP = [1, 2, 3].map((i) => `crane.tipPosition[${i}]`);
+const LOAD = [1, 2, 3].map((i) => `crane.loadPosition[${i}]`);
+
+const app = {
+  catalogue: null,
+  frame: null,
+  frame_wall_ms: 0,
+  sim_state: 'running',
+  rtf_target: 1,
+  alarms: new Map(),
+  dp: null,
+  reserved_inputs: [],
+};
+window.marops = app; // for the browser tests and the console
+
+function fmt(x, digits = 2, unit = '') { return Number.isFinite(x) ? `${x.toFixed(digits)}${unit}` : 'n/a'; }
+function value(name) { return name && app.frame ? app.frame.value(name) : undefined; }
+app.value = value;
+
+function show_message(text, kind = 'warn') {
+  const m = $('message');
+  m.textContent = text;
+  m.title = text;
+  m.dataset.kind = kind;
+  clearTimeout(show_message.timer);
+  show_message.timer = setTimeout(() => { m.textContent = ''; }, 6000);
+}
+app.messages = [];
+function report(promise, what) {
+  return promise.then((r) => r, (e) => { const text = `${what}: ${e.message}`; app.messages.push(text); show_message(text); return null; });
+}
+
+// ---- connection ----
+const conn = new MaropsConnection({ client_name: 'web panel', rate_hz: 20, choose_subscription: subscription });
+app.conn = conn;
+
+// Panel variables first (so a 1024-variable cap never drops them), then every other non-parameter variable.
+function subscription(catalogue) {
+  const first = [...VESSEL_VARS, ...CRANE_STATE, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
+    ...plot_definitions(catalogue).flatMap((d) => d.series.flatMap((s) => s.names))].filter((n) => catalogue.has(n));
+  const rest = catalogue.names().filter((n) => catalogue.get(n).causality !== 'parameter');
+  return [...new Set([...first, ...rest])];
+}
+
+// ---- 3-D view ----
+let scene = null;
+if (webgl_available()) {
+  try { scene = new Scene3D($('scene')); } catch (e) { scene = null; }
+}
+if (!scene) $('scene-fallback').hidden = false;
+app.scene_ok = !!scene;
+$('camera-mode').addEventListener('change', (e) => scene && scene.set_camera_mode(e.target.value));
+
+const plots = new Plots($('plots'));
+app.plots = plots;
+const controls = new Controls(conn, {
+  set_gamepad_state: (text) => { if ($('gamepad-state').textContent !== text) $('gamepad-state').textContent = text; },
+  get reserved_inputs() { return app.reserved_inputs; },
+});
+app.controls = controls;
+
+$('plots-pause').addEventListener('click', () => {
+  plots.set_paused(!plots.paused);
+  $('plots-pause').textContent = plots.paused ? 'Resume plots' : 'Pause plots';
+  $('plots-pause').classList.toggle('active', plots.paused);
+});
+$('plots-window').addEventListener('change', (e) => { plots.window_s = Math.max(5, Number(e.target.value) || 60); plots.draw(true); });
+
+function configure(catalogue) {
+  app.catalogue = catalogue;
+  app.frame = null;
+  // DP variables: the controller's enable and the set-point inputs, if the scenario lets the operator set them.
+  const input = (...c) => { const n = catalogue.first(...c); return n && catalogue.is_operator_input(n) ? n : undefined; };
+  const any = (axis) => catalogue.first(`waypointProvider.targetWP.${axis}`, ...catalogue.matching(new RegExp(`^(waypointProvider|dpController)\\..*\\.${axis}$`)));
+  app.dp = {
+    enable: input('dpController.enable'),
+    inputs: { north: input(...catalogue.matching(/^(waypointProvider|dpController)\..*north$/)),
+      east: input(...catalogue.matching(/^(waypointProvider|dpController)\..*east$/)),
+      yaw: input(...catalogue.matching(/^(waypointProvider|dpController)\..*(yaw|heading|psi)$/)) },
+    shown: { north: any('north'), east: any('east'), yaw: any('yaw') },
+  };
+  app.reserved_inputs = [app.dp.enable, ...Object.values(app.dp.inputs), ...Object.values(ENVIRONMENT_VARIABLES)].filter(Boolean);
+  $('dp-enable').disabled = !app.dp.enable;
+  $('dp-readout').textContent = app.dp.enable ? '' : 'DP n/a in this scenario';
+  const support = conn.environment_support();
+  for (const [key, id] of Object.entries(ENV_INPUTS)) $(id).disabled = !support[key];
+  $('env-readout').textContent = Object.values(support).some(Boolean) ? '' : 'environment n/a in this scenario';
+  if (scene) {
+    const geometry = {};
+    for (const k of ['a', 'b', 'c', 'l0', 'l1', 'l2', 'l3']) { const s = catalogue.start(`crane.${k}`); if (s !== undefined) geometry[k] = s; }
+    scene.set_crane_geometry(geometry);
+  }
+  controls.configure(catalogue);
+  update_lease_ui();
+}
+
+conn.addEventListener('state', (e) => {
+  const s = e.detail.state;
+  $('conn-state').textContent = s === 'reconnecting' ? `reconnecting (${e.detail.attempt})` : s;
+  $('conn-state').dataset.state = s;
+});
+conn.addEventListener('welcome', (e) => {
+  const d = e.detail;
+  $('scenario-name').textContent = d.scenario?.name || 'n/a';
+  app.sim_state = d.state || 'running';
+  $('run-state').textContent = app.sim_state;
+  app.alarms.clear();
+  render_alarms();
+  configure(d.catalogue);
+});
+conn.addEventListener('scenario', (e) => {
+  $('scenario-name').textContent = e.detail.scenario?.name || 'n/a';
+  configure(e.detail.catalogue);
+});
+conn.addEventListener('subscribed', (e) => { plots.configure(conn.catalogue, e.detail.names); });
+conn.addEventListener('telemetry', (e) => {
+  app.frame = e.detail;
+  app.frame_wall_ms = performance.now();
+  app.frames = (app.frames || 0) + 1;
+  plots.push(e.detail);
+});
+conn.addEventListener('control', () => update_lease_ui());
+conn.addEventListener('status', (e) => {
+  const s = e.detail;
+  app.sim_state = s.state || app.sim_state;
+  $('run-state').textContent = s.failure ? `failed: ${s.failure}` : app.sim_state;
+  if (s.rtf) {
+    app.rtf_target = s.rtf.target ?? app.rtf_target;
+    $('rtf-measured').textContent = `${fmt(s.rtf.rolling ?? s.rtf.total, 2)} / ${fmt(app.rtf_target, 2)}`;
+  }
+  if (s.lateness_s) $('lateness').textContent = `p99 ${fmt(s.lateness_s.p99 * 1e3, 1, ' ms')}, max ${fmt(s.lateness_s.max * 1e3, 1, ' ms')}`;
+});
+conn.addEventListener('alarm', (e) => {
+  const a = e.detail;
+  if (a.active) app.alarms.set(a.name, a); else app.alarms.delete(a.name);
+  render_alarms();
+});
+conn.addEventListener('error', (e) => {
+  const text = `${e.detail.code}: ${e.detail.message}`;
+  app.messages.push(text);
+  show_message(text);
+});
+
+const ALARM_LABEL = { overload: 'OVERLOAD', roll_limit: 'ROLL LIMIT', dp_drift: 'DP DRIFT', power_limit: 'POWER LIMIT', deadman: 'DEAD-MAN' };
+function render_alarms() {
+  const box = $('alarms');
+  box.innerHTML = '';
+  for (const [name, a] of app.alarms) {
+    const chip = document.createElement('span');
+    chip.className = `alarm${name === 'deadman' ? ' warn' : ''}`;
+    chip.dataset.alarm = name;
+    chip.textContent = ALARM_LABEL[name] || name.toUpperCase();
+    chip.title = a.message || '';
+    box.append(chip);
+  }
+}
+
+// ---- lease ----
+function update_lease_ui() {
+  const c = conn.control;
+  const mine = conn.holds_control();
+  $('lease-state').textContent = mine ? 'you' : c.holder ? `held by ${c.holder_name || c.holder}` : 'free';
+  $('lease-state').classList.toggle('holder', mine);
+  $('take-control').disabled = mine || conn.state !== 'open';
+  $('release-control').disabled = !mine;
+  $('lease-holder').textContent = mine ? 'set-points are refreshed at 15 Hz' : c.holder ? `${c.holder_name || c.holder} is driving` : '';
+  controls.set_enabled(mine);
+  for (const id of ['env-apply', 'dp-apply', 'dp-here', 'sim-pause', 'sim-resume', 'sim-step', 'sim-reset', 'sim-rtf-apply']) $(id).disabled = !mine;
+  for (const b of document.querySelectorAll('[data-preset]')) b.disabled = !mine;
+  $('dp-enable').disabled = !mine || !app.dp?.enable;
+  if (!mine) $('dp-enable').checked = !!value(app.dp?.enable);
+}
+$('take-control').addEventListener('click', () => report(conn.acquire_control(), 'take control'));
+$('release-control').addEventListener('click', () => report(conn.release_control(), 'release control'));
+
+// ---- environment ----
+const ENV_INPUTS = {
+  wave_height: 'env-hs', peak_period: 'env-tp', wave_direction: 'env-wave-dir', current_speed: 'env-cur-vel',
+  current_direction: 'env-cur-dir', wind_speed: 'env-wind-vel', wind_direction: 'env-wind-dir',
+};
+const DIRECTION_KEYS = new Set(['wave_direction', 'current_direction', 'wind_direction']);
+function apply_environment() {
+  const support = conn.environment_support();
+  const env = {};
+  for (const [key, id] of Object.entries(ENV_INPUTS)) {
+    if (!support[key]) continue;
+    const x = Number($(id).value);
+    if (!Number.isFinite($(id).valueAsNumber)) continue;
+    env[key] = DIRECTION_KEYS.has(key) ? (((x % 360) + 360) % 360) * DEG : x; // degrees at the UI, radians on the wire
+  }
+  return report(conn.environment(env), 'environment');
+}
+$('env-apply').addEventListener('click', apply_environment);
+for (const b of document.querySelectorAll('[data-preset]')) {
+  b.addEventListener('click', () => {
+    const p = PRESETS[b.dataset.preset];
+    for (const [key, v] of Object.entries(p)) $(ENV_INPUTS[key]).value = String(v);
+    for (const x of document.querySelectorAll('[data-preset]')) x.classList.toggle('active', x === b);
+    apply_environment();
+  });
+}
+
+// ---- DP ----
+$('dp-enable').addEventListener('change', (e) => {
+  if (app.dp?.enable) report(controls.hold({ [app.dp.enable]: e.target.checked }), 'DP');
+});
+function send_dp_setpoint() {
+  const values = {};
+  const fields = { north: Number($('dp-north').value), east: Number($('dp-east').value), yaw: Number($('dp-yaw').value) * DEG };
+  for (const [axis, name] of Object.entries(app.dp?.inputs || {})) if (name && Number.isFinite(fields[axis])) values[name] = fields[axis];
+  if (Object.keys(values).length === 0) { show_message('the DP set-point is not an operator input in this scenario'); return; }
+  report(controls.hold(values), 'DP set-point');
+}
+$('dp-apply').addEventListener('click', send_dp_setpoint);
+$('dp-here').addEventListener('click', () => {
+  $('dp-north').value = fmt(value(`${VM}.ned.north`), 1);
+  $('dp-east').value = fmt(value(`${VM}.ned.east`), 1);
+  $('dp-yaw').value = fmt((value(`${VM}.angularDisplacement.yaw`) || 0) / DEG, 1);
+  send_dp_setpoint();
+});
+
+// ---- simulation ----
+$('sim-pause').addEventListener('click', () => report(conn.pause(), 'pause'));
+$('sim-resume').addEventListener('click', () => report(conn.resume(), 'resume'));
+$('sim-step').addEventListener('click', () => report(conn.step(1), 'step'));
+$('sim-reset').addEventListener('click', () => report(conn.reset(), 'reset'));
+$('sim-rtf-apply').addEventListener('click', () => report(conn.set_rtf(Math.max(0, Number($('sim-rtf').value) || 0)), 'RTF'));
+
+// ---- per-frame update ----
+function vessel_pose() {
+  const v = VESSEL_VARS.map(value);
+  if (v.some((x) => x === undefined)) return null;
+  return { north: v[0], east: v[1], down: v[2], roll: v[3], pitch: v[4], yaw: v[5] };
+}
+function crane_pose() {
+  const s = CRANE_STATE.map(value);
+  if (s.some((x) => x === undefined)) return null;
+  return { theta1: s[0], cl1: s[1], cl2: s[2], cl3: s[3] };
+}
+function wire_vector() {
+  const tip = TIP.map(value), load = LOAD.map(value);
+  if ([...tip, ...load].some((x) => x === undefined)) return null;
+  return { dn: load[0] - tip[0], de: load[1] - tip[1], dd: load[2] - tip[2] };
+}
+function display_time() {
+  if (!app.frame) return 0;
+  if (app.sim_state !== 'running') return app.frame.t;
+  const ahead = ((performance.now() - app.frame_wall_ms) / 1000) * (app.rtf_target || 1);
+  return app.frame.t + Math.min(0.25, Math.max(0, ahead));
+}
+
+const READOUT = [
+  ['slew', () => fmt(value('crane.state[1]') / DEG, 1, '°')],
+  ['cl1 / cl2 / cl3', () => ['crane.state[2]', 'crane.state[3]', 'crane.state[4]'].map((n) => fmt(value(n), 2)).join(' / ')],
+  ['tip N/E/D', () => TIP.map((n) => fmt(value(n), 1)).join(' / ')],
+  ['tip ship x/y/z', () => [1, 2, 3].map((i) => fmt(value(`crane.tipPositionShipFrame[${i}]`), 1)).join(' / ')],
+  ['overload', () => { const o = value('crane.overload'); return o === undefined ? 'n/a' : o >= 0.5 ? 'YES' : 'no'; }],
+];
+function update_readouts() {
+  const f = app.frame;
+  $('sim-time').textContent = f ? `${f.t.toFixed(2)} s` : 'n/a';
+  const grid = $('crane-readout');
+  if (grid.childElementCount !== READOUT.length * 2) {
+    grid.innerHTML = '';
+    for (const [label] of READOUT) { const a = document.createElement('span'); a.textContent = label; grid.append(a, document.createElement('span')); }
+  }
+  READOUT.forEach(([, get], i) => { grid.children[2 * i + 1].textContent = get(); });
+  const v = vessel_pose();
+  $('readout').textContent = v
+    ? `heading ${fmt(v.yaw / DEG, 1)}°  roll ${fmt(v.roll / DEG, 2)}°  pitch ${fmt(v.pitch / DEG, 2)}°  heave ${fmt(-v.down, 2)} m  Hs ${fmt(value(ENVIRONMENT_VARIABLES.wave_height), 2)} m`
+    : (app.catalogue ? 'no vessel in this scenario' : '');
+  const hs = value(ENVIRONMENT_VARIABLES.wave_height);
+  if (hs !== undefined) {
+    $('env-readout').textContent = `now: Hs ${fmt(hs, 2)} m, Tp ${fmt(value(ENVIRONMENT_VARIABLES.peak_period), 1)} s, current ${fmt(value(ENVIRONMENT_VARIABLES.current_speed), 2)} m/s, wind ${fmt(value(ENVIRONMENT_VARIABLES.wind_speed), 1)} m/s`;
+  }
+  if (app.dp?.shown?.north) {
+    $('dp-readout').textContent = `set-point N ${fmt(value(app.dp.shown.north), 1)} E ${fmt(value(app.dp.shown.east), 1)}; DP ${value(app.dp.enable) ? 'on' : 'off'}`;
+  }
+}
+
+let last_readout = 0;
+function animate() {
+  requestAnimationFrame(animate);
+  const now = performance.now();
+  if (now - last_readout > 100) { update_readouts(); last_readout = now; }
+  plots.draw();
+  if (!scene) return;
+  const sp = app.dp?.shown;
+  const setpoint = sp && value(sp.north) !== undefined && value(sp.east) !== undefined
+    ? { north: value(sp.north), east: value(sp.east), yaw: value(sp.yaw) || 0 } : null;
+  try {
+    scene.update({
+      vessel: vessel_pose(), crane: crane_pose(), wire_ned: wire_vector(), setpoint,
+      sea: { hs: value(ENVIRONMENT_VARIABLES.wave_height), tp: value(ENVIRONMENT_VARIABLES.peak_period), from_rad: value(ENVIRONMENT_VARIABLES.wave_direction) },
+      t: display_time(),
+    });
+    app.rendered = (app.rendered || 0) + 1;
+  } catch (e) {
+    app.messages.push(`3-D view: ${e.message}`);
+  }
+}
+
+update_lease_ui();
+conn.connect();
+requestAnimationFrame(animate);
