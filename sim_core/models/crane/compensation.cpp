@@ -1,0 +1,210 @@
+#include "marops/models/crane/compensation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+namespace marops::models::crane {
+
+namespace {
+// Replaces a non-finite value by 0, counting it.
+double checked(double value, std::int64_t& rejected, std::string& message, const char* text) {
+  if (std::isfinite(value)) return value;
+  ++rejected;
+  message.assign(text);
+  return 0.0;
+}
+}  // namespace
+
+// ---------------------------------------------------------------- TipSetPoint
+
+TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that cancels the vessel-induced tip motion") {
+  real("gain", &gain_, Causality::parameter, "", "compensation gain (1: full)").range(0.0, 2.0).variability(Variability::tunable);
+  real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
+  real("shipMotionSurgeSpeed", &ship_speed_body_[0], Causality::input, "m/s", "vessel surge speed");
+  real("shipMotionSwaySpeed", &ship_speed_body_[1], Causality::input, "m/s", "vessel sway speed");
+  real("shipMotionHeaveSpeed", &ship_speed_body_[2], Causality::input, "m/s", "vessel heave speed (down)");
+  real("shipMotionRollSpeed", &ship_rate_body_[0], Causality::input, "rad/s", "vessel roll rate p");
+  real("shipMotionPitchSpeed", &ship_rate_body_[1], Causality::input, "rad/s", "vessel pitch rate q");
+  real("shipMotionYawSpeed", &ship_rate_body_[2], Causality::input, "rad/s", "vessel yaw rate r");
+  real("input_cg_x_rel_ap", &cg_ship_m_[0], Causality::input, "m", "vessel CG forward of AP");
+  real("input_cg_y_rel_cl", &cg_ship_m_[1], Causality::input, "m", "vessel CG to starboard");
+  real("input_cg_z_rel_bl", &cg_ship_m_[2], Causality::input, "m", "vessel CG above BL");
+  boolean("cmd", &cmd_, Causality::input, "enable tip compensation");
+  for (int i = 0; i < 3; ++i) {
+    real("tipSetPoint[" + std::to_string(i + 1) + "]", &tip_set_point_[i], Causality::output, "m/s",
+         "desired tip velocity rel ship (x fwd, y stbd, z up)")
+        .depends_on({"tipPositionShipFrame[1]", "tipPositionShipFrame[2]", "tipPositionShipFrame[3]",
+                     "shipMotionSurgeSpeed", "shipMotionSwaySpeed", "shipMotionHeaveSpeed", "shipMotionRollSpeed",
+                     "shipMotionPitchSpeed", "shipMotionYawSpeed", "input_cg_x_rel_ap", "input_cg_y_rel_cl",
+                     "input_cg_z_rel_bl", "cmd"});
+  }
+  integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+  string("message", &message_, Causality::output, "last input problem");
+}
+
+void TipSetPoint::on_initialize() {
+  message_.reserve(128);
+  on_step(0, 0);
+}
+
+void TipSetPoint::on_step(time_ns, time_ns) {
+  const char* text = "TipSetPoint: non-finite input treated as 0";
+  Eigen::Vector3d r, v, w;
+  for (int i = 0; i < 3; ++i) {
+    const double tip = checked(tip_ship_m_[i], rejected_, message_, text);
+    const double cg = checked(cg_ship_m_[i], rejected_, message_, text);
+    r[i] = tip - cg;
+    v[i] = checked(ship_speed_body_[i], rejected_, message_, text);
+    w[i] = checked(ship_rate_body_[i], rejected_, message_, text);
+  }
+  r.z() = -r.z();  // ship axes (z up) -> body axes (z down)
+  const Eigen::Vector3d induced = v + w.cross(r);
+  const double k = cmd_ ? gain_ : 0.0;
+  tip_set_point_[0] = -k * induced.x();
+  tip_set_point_[1] = -k * induced.y();
+  tip_set_point_[2] = k * induced.z();  // body z down -> ship z up, negated
+}
+
+// ---------------------------------------------------------------- TipController
+
+TipController::TipController() : NativeComponent("TipController", "actuator speeds for a desired tip velocity") {
+  real("a", &geometry_.a_m, Causality::parameter, "m", "crane geometry (as the Crane)");
+  real("b", &geometry_.b_m, Causality::parameter, "m", "crane geometry");
+  real("c", &geometry_.c_m, Causality::parameter, "m", "crane geometry");
+  real("l0", &geometry_.l0_m, Causality::parameter, "m", "crane geometry").min(0.0);
+  real("l1", &geometry_.l1_m, Causality::parameter, "m", "crane geometry").min(0.0);
+  real("l2", &geometry_.l2_m, Causality::parameter, "m", "crane geometry").min(0.1);
+  real("l3", &geometry_.l3_m, Causality::parameter, "m", "crane geometry").min(0.1);
+  real("cl1_min", &stroke_min_m_[0], Causality::parameter, "m", "stroke").range(1.0, 1.95);
+  real("cl1_max", &stroke_max_m_[0], Causality::parameter, "m", "stroke").range(1.0, 1.95);
+  real("cl2_min", &stroke_min_m_[1], Causality::parameter, "m", "stroke").range(1.1, 2.0);
+  real("cl2_max", &stroke_max_m_[1], Causality::parameter, "m", "stroke").range(1.1, 2.0);
+  real("cl3_min", &stroke_min_m_[2], Causality::parameter, "m", "stroke").min(0.0);
+  real("cl3_max", &stroke_max_m_[2], Causality::parameter, "m", "stroke").min(0.0);
+  real("slew_speed_max", &slew_speed_max_, Causality::parameter, "rad/s", "slew speed limit").min(1e-6);
+  real_array("cylinder_speed_max", cylinder_speed_max_.data(), 3, Causality::parameter, "m/s", "cylinder speed limits",
+             1e-6);
+  real("damping", &damping_, Causality::parameter, "", "damped least squares mu (weighted units)").range(0.0, 10.0);
+  real("stroke_margin", &stroke_margin_m_, Causality::parameter, "m", "distance from a stop treated as at the stop")
+      .min(0.0);
+  real_array("tipSetPoint", tip_set_point_.data(), 3, Causality::input, "m/s", "desired tip velocity rel ship");
+  real_array("state", state_.data(), 4, Causality::input, "", "crane state theta1 (rad), cl1, cl2, cl3 (m)");
+  for (int i = 0; i < 4; ++i) {
+    real("craneSetPoint[" + std::to_string(i + 1) + "]", &crane_set_point_[i], Causality::output, "",
+         "slew (rad/s) and cylinder (m/s) speeds")
+        .depends_on({"tipSetPoint[1]", "tipSetPoint[2]", "tipSetPoint[3]", "state[1]", "state[2]", "state[3]", "state[4]"});
+  }
+  integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+  string("message", &message_, Causality::output, "last input problem");
+}
+
+void TipController::on_initialize() {
+  for (int i = 0; i < 3; ++i) {
+    const std::string n = "cl" + std::to_string(i + 1);
+    if (!(stroke_min_m_[i] < stroke_max_m_[i])) fail_parameter(n + "_min", "must be < " + n + "_max");
+  }
+  message_.reserve(128);
+  on_step(0, 0);
+}
+
+std::array<double, 4> TipController::solve(const std::array<double, 3>& tip_velocity,
+                                           const std::array<double, 4>& state) const {
+  const JointPosition q = joints_from_actuators(state[0], state[1], state[2], state[3]);
+  Eigen::Matrix<double, 3, 4> j = tip_jacobian(geometry_, q);
+  j.row(1) *= -1.0;  // crane y (port) -> ship y (starboard)
+  // Joint angles -> actuator coordinates, then weighted by the speed limits.
+  const double limit[4] = {slew_speed_max_, cylinder_speed_max_[0], cylinder_speed_max_[1], cylinder_speed_max_[2]};
+  j.col(1) *= main_boom_angle_rate_per_length(state[1]);
+  j.col(2) *= outer_boom_angle_rate_per_length(state[2]);
+  for (int k = 0; k < 4; ++k) j.col(k) *= limit[k];
+  const Eigen::Vector3d v(tip_velocity[0], tip_velocity[1], tip_velocity[2]);
+  bool locked[4] = {false, false, false, false};
+  Eigen::Vector4d rate = Eigen::Vector4d::Zero();
+  for (int pass = 0; pass < 4; ++pass) {
+    Eigen::Matrix<double, 3, 4> jw = j;
+    for (int k = 0; k < 4; ++k) {
+      if (locked[k]) jw.col(k).setZero();
+    }
+    const Eigen::Matrix3d a = jw * jw.transpose() + damping_ * damping_ * Eigen::Matrix3d::Identity();
+    const Eigen::Vector4d u = jw.transpose() * a.ldlt().solve(v);
+    for (int k = 0; k < 4; ++k) rate[k] = u[k] * limit[k];
+    bool changed = false;
+    for (int k = 1; k < 4; ++k) {
+      const bool at_max = state[k] >= stroke_max_m_[k - 1] - stroke_margin_m_;
+      const bool at_min = state[k] <= stroke_min_m_[k - 1] + stroke_margin_m_;
+      if (!locked[k] && ((at_max && rate[k] > 0.0) || (at_min && rate[k] < 0.0))) {
+        locked[k] = true;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  for (int k = 0; k < 4; ++k) {
+    if (locked[k]) rate[k] = 0.0;
+  }
+  double scale = 1.0;
+  for (int k = 0; k < 4; ++k) scale = std::max(scale, std::fabs(rate[k]) / limit[k]);
+  std::array<double, 4> out{};
+  for (int k = 0; k < 4; ++k) out[k] = std::isfinite(rate[k]) ? rate[k] / scale : 0.0;
+  return out;
+}
+
+void TipController::on_step(time_ns, time_ns) {
+  const char* text = "TipController: non-finite input treated as 0";
+  std::array<double, 3> v{};
+  std::array<double, 4> s{};
+  for (int i = 0; i < 3; ++i) v[i] = checked(tip_set_point_[i], rejected_, message_, text);
+  for (int i = 0; i < 4; ++i) s[i] = checked(state_[i], rejected_, message_, text);
+  for (int i = 1; i < 4; ++i) s[i] = std::clamp(s[i], stroke_min_m_[i - 1], stroke_max_m_[i - 1]);
+  crane_set_point_ = solve(v, s);
+}
+
+// ---------------------------------------------------------------- AHCController
+
+AHCController::AHCController() : NativeComponent("AHCController", "winch speed cancelling the tip's heave") {
+  real("gain", &gain_, Causality::parameter, "", "compensation gain (1: full)").range(0.0, 2.0).variability(Variability::tunable);
+  real("winch_speed_max", &winch_speed_max_, Causality::parameter, "m/s", "output limit").min(1e-6);
+  boolean("use_tip_velocity", &use_tip_velocity_, Causality::parameter,
+          "true: tip heave from the tipVelocity input; false: from the ship speeds");
+  real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
+  real("shipMotionRollSpeed", &roll_rate_, Causality::input, "rad/s", "vessel roll rate p");
+  real("shipMotionPitchSpeed", &pitch_rate_, Causality::input, "rad/s", "vessel pitch rate q");
+  real("shipMotionHeaveSpeed", &heave_speed_, Causality::input, "m/s", "vessel heave speed (down)");
+  real("input_cg_x_rel_ap", &cg_ship_m_[0], Causality::input, "m", "vessel CG forward of AP");
+  real("input_cg_y_rel_cl", &cg_ship_m_[1], Causality::input, "m", "vessel CG to starboard");
+  real("input_cg_z_rel_bl", &cg_ship_m_[2], Causality::input, "m", "vessel CG above BL");
+  real_array("tipVelocity", tip_velocity_ned_.data(), 3, Causality::input, "m/s", "tip NED velocity (from the crane)");
+  boolean("cmd", &cmd_, Causality::input, "enable heave compensation");
+  real("loadSetPoint", &load_set_point_, Causality::output, "m/s", "winch payout speed")
+      .depends_on({"tipPositionShipFrame[1]", "tipPositionShipFrame[2]", "tipPositionShipFrame[3]", "shipMotionRollSpeed",
+                   "shipMotionPitchSpeed", "shipMotionHeaveSpeed", "input_cg_x_rel_ap", "input_cg_y_rel_cl",
+                   "input_cg_z_rel_bl", "tipVelocity[1]", "tipVelocity[2]", "tipVelocity[3]", "cmd"});
+  integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+  string("message", &message_, Causality::output, "last input problem");
+}
+
+void AHCController::on_initialize() {
+  message_.reserve(128);
+  on_step(0, 0);
+}
+
+void AHCController::on_step(time_ns, time_ns) {
+  const char* text = "AHCController: non-finite input treated as 0";
+  double tip_down_velocity = 0.0;
+  if (use_tip_velocity_) {
+    tip_down_velocity = checked(tip_velocity_ned_[2], rejected_, message_, text);
+  } else {
+    // Body vector CG -> tip (x forward, y starboard, z down); down velocity w + (omega x r)_z for small angles.
+    const double rx = checked(tip_ship_m_[0], rejected_, message_, text) - checked(cg_ship_m_[0], rejected_, message_, text);
+    const double ry = checked(tip_ship_m_[1], rejected_, message_, text) - checked(cg_ship_m_[1], rejected_, message_, text);
+    const double p = checked(roll_rate_, rejected_, message_, text);
+    const double q = checked(pitch_rate_, rejected_, message_, text);
+    tip_down_velocity = checked(heave_speed_, rejected_, message_, text) + p * ry - q * rx;
+  }
+  const double k = cmd_ ? gain_ : 0.0;
+  load_set_point_ = std::clamp(-k * tip_down_velocity, -winch_speed_max_, winch_speed_max_);
+}
+
+}  // namespace marops::models::crane

@@ -1,0 +1,92 @@
+#pragma once
+// Motion compensation for the crane (names after the public Gunnerus FMUs; docs/models/crane.md):
+//
+// TipSetPoint   desired tip velocity relative to the ship that cancels the vessel-induced tip velocity:
+//                 v_induced (body) = v_cg + omega x r_tip,  tipSetPoint = -gain * v_induced in ship axes (x forward,
+//                 y starboard, z up), so the tip's NED velocity R (v_induced + v_rel) is zero when tracked. cmd = false
+//                 outputs zero. Added inputs: the vessel CG (input_cg_*) to place r_tip.
+// TipController actuator speeds from a desired tip velocity (ship axes): weighted damped pseudo-inverse
+//                 u = J_w^T (J_w J_w^T + mu^2 I)^-1 v, J_w = J W, W = diag(speed limits), qdot = W u, over the actuators
+//                 (slew, three cylinders) with J the tip Jacobian in cylinder coordinates; an actuator at its stroke that
+//                 would be driven into it is locked and the rest re-solved; the result is scaled down uniformly to the
+//                 speed limits. Output craneSetPoint[1..4] goes to the crane's craneSetPoint2.
+// AHCController winch payout speed cancelling the tip's heave: loadSetPoint = -gain * (tip NED down velocity), from the
+//                 crane's tipVelocity[3] input when use_tip_velocity is set, otherwise from the ship speeds
+//                 (w + p r_y - q r_x, small angles). Clamped to winch_speed_max; zero when cmd is false.
+// Non-finite inputs count in rejectedInputs and are treated as 0 (message output), outputs stay finite.
+#include <array>
+#include <string>
+
+#include "marops/core/native_component.hpp"
+#include "marops/models/crane/crane_kinematics.hpp"
+
+namespace marops::models::crane {
+
+class TipSetPoint : public NativeComponent {
+ public:
+  TipSetPoint();
+
+ protected:
+  void on_initialize() override;
+  void on_step(time_ns t, time_ns dt) override;
+
+ private:
+  double gain_ = 1.0;
+  std::array<double, 3> tip_ship_m_{};
+  std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
+  std::array<double, 3> ship_speed_body_{};  // surge, sway, heave
+  std::array<double, 3> ship_rate_body_{};   // roll, pitch, yaw rates
+  bool cmd_ = false;
+  std::array<double, 3> tip_set_point_{};
+  std::int64_t rejected_ = 0;
+  std::string message_;
+};
+
+class TipController : public NativeComponent {
+ public:
+  TipController();
+  // Actuator speeds for a desired tip velocity (ship axes) at the given actuator state (theta1, cl1, cl2, cl3).
+  std::array<double, 4> solve(const std::array<double, 3>& tip_velocity, const std::array<double, 4>& state) const;
+
+ protected:
+  void on_initialize() override;
+  void on_step(time_ns t, time_ns dt) override;
+
+ private:
+  CraneGeometry geometry_;
+  std::array<double, 3> stroke_min_m_{1.1, 1.2, 1.5};
+  std::array<double, 3> stroke_max_m_{1.8, 1.9, 11.5};
+  double slew_speed_max_ = 0.2;
+  std::array<double, 3> cylinder_speed_max_{0.1, 0.1, 0.5};
+  double damping_ = 0.05;
+  double stroke_margin_m_ = 0.002;
+  std::array<double, 3> tip_set_point_{};
+  std::array<double, 4> state_{-1.57, 1.8, 1.2, 1.5};
+  std::array<double, 4> crane_set_point_{};
+  std::int64_t rejected_ = 0;
+  std::string message_;
+};
+
+class AHCController : public NativeComponent {
+ public:
+  AHCController();
+
+ protected:
+  void on_initialize() override;
+  void on_step(time_ns t, time_ns dt) override;
+
+ private:
+  double gain_ = 1.0;
+  double winch_speed_max_ = 1.0;
+  bool use_tip_velocity_ = false;
+  std::array<double, 3> tip_ship_m_{};
+  std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
+  std::array<double, 3> tip_velocity_ned_{};
+  double roll_rate_ = 0.0, pitch_rate_ = 0.0, heave_speed_ = 0.0;
+  bool cmd_ = false;
+  double load_set_point_ = 0.0;
+  std::int64_t rejected_ = 0;
+  std::string message_;
+};
+
+}  // namespace marops::models::crane

@@ -1,0 +1,147 @@
+#pragma once
+// Crane: the Palfinger PK 65002 M knuckle-boom crane of R/V Gunnerus with winch, wire and payload
+// (original: PalfingerCrane FMU; names after shared/design/gunnerus-interfaces.md; equations in docs/models/crane.md).
+//
+// Actuators: slew speed and three cylinder speeds, each the sum craneSetPoint1[i] + craneSetPoint2[i] (operator + tip
+// controller), clamped to the speed limit, followed through a first-order lag (time constant) with an acceleration
+// limit; lengths stop exactly at the strokes (speed 0 there, the integrated state is clamped). Winch: payout speed
+// winchSetPoint + loadSetPoint, same actuator law, wire length within [wire_length_min, wire_length_max].
+// The actuators are integrated exactly-stepped at the macro step (they do not depend on the load); inside a macro step
+// the crane posture and the wire length follow cubic Hermite curves between the step's end values and rates.
+//
+// Motion transfer: the ship pose at the start of a macro step (shipMotion* inputs: CG NED position, Euler angles, NED
+// velocity, body angular rates, optionally body accelerations) is extrapolated over the step (second order when the
+// acceleration inputs are connected, first order otherwise), so the tip moves with the hull inside the step.
+// Payload: point mass on a rigid wire from the moving tip, angle-free: states payload NED position and velocity (6, CVODE
+// Adams); the wire tension is the Lagrange multiplier of |p - p_tip| = L(t) with Baumgarte stabilization; tension >= 0
+// (a slack wire lets the payload fly). release drops the load: wire force zero from then on; the payload leaves the model
+// (its position output holds).
+//
+// Outputs to the vessel: craneForce (NED weight of the structure, N) at cranePosition (its CG, rel AP/BL in ship axes,
+// x forward, y starboard, z up); loadForce (NED force of the wire on the tip, N) at tipPositionShipFrame (rel AP/BL, ship
+// axes). Bad set-points (non-finite) are replaced by 0 and counted in rejectedSetPoints with a message; set-points beyond
+// the speed limits are clamped and counted in clampedSetPoints. Non-finite ship motion inputs hold their last finite value.
+#include <array>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "marops/core/continuous_component.hpp"
+#include "marops/models/crane/crane_kinematics.hpp"
+
+namespace marops::models::crane {
+
+class Crane : public ContinuousComponent {
+ public:
+  Crane();
+
+  // Kinematic helpers for tests and controllers (valid after initialize).
+  const CraneGeometry& geometry() const { return geometry_; }
+  double structure_mass_kg() const;
+
+ protected:
+  std::size_t state_size() const override { return 6; }
+  void initial_state(double* x) override;
+  void derivatives(double t, const double* x, double* xdot) override;
+  void update_outputs(double t, const double* x) override;
+  void before_step(time_ns t, time_ns dt) override;
+  void initialize_model() override;
+
+ private:
+  struct TipKinematics {
+    Eigen::Vector3d position, velocity, acceleration;  // NED
+  };
+  // Actuator positions (theta1, cl1, cl2, cl3) and wire length at local time tau in the current macro step.
+  void interpolate(double tau, double* q, double* qd, double* qdd) const;
+  // NED of a crane-frame point for posture q at local time tau (ship pose extrapolated).
+  Eigen::Vector3d tip_relative_ned(double tau) const;
+  TipKinematics tip_kinematics(double tau) const;
+  void ship_attitude(double tau, double* euler) const;
+  void advance_actuators(double dt_s);
+  double sanitize_set_point(double value);
+  void snapshot_ship();
+  void reject(const char* message);
+
+  // ---- parameters ----
+  CraneGeometry geometry_;
+  std::array<double, 3> stroke_min_m_{1.1, 1.2, 1.5};
+  std::array<double, 3> stroke_max_m_{1.8, 1.9, 11.5};
+  std::array<double, 4> link_mass_kg_{1524.0, 2236.0, 1264.0, 1000.0};
+  double payload_mass_kg_ = 700.0;
+  double payload_damping_ns_per_m_ = 0.0;
+  double slew_time_constant_s_ = 0.2;
+  double slew_speed_max_rad_per_s_ = 0.2;
+  double slew_acceleration_max_rad_per_s2_ = 0.5;
+  std::array<double, 3> cylinder_time_constant_s_{0.1, 0.1, 0.1};
+  std::array<double, 3> cylinder_speed_max_m_per_s_{0.1, 0.1, 0.5};
+  std::array<double, 3> cylinder_acceleration_max_m_per_s2_{1.0, 1.0, 2.0};
+  double wire_initial_length_m_ = 5.0;
+  double wire_length_min_m_ = 0.5;
+  double wire_length_max_m_ = 100.0;
+  double winch_speed_max_m_per_s_ = 1.0;
+  double winch_time_constant_s_ = 0.05;
+  double winch_acceleration_max_m_per_s2_ = 5.0;
+  double constraint_frequency_rad_per_s_ = 10.0;
+  double gravity_m_per_s2_ = 9.81;
+  double rated_moment_short_reach_nm_ = 600.0e3;
+  double rated_moment_full_reach_nm_ = 415.9e3;
+  double outreach_short_m_ = 4.0;
+  double outreach_full_m_ = 20.3;
+  std::int64_t actuator_substeps_ = 10;
+
+  // ---- inputs ----
+  std::array<double, 4> set_point1_{};
+  std::array<double, 4> set_point2_{};
+  double winch_set_point_m_per_s_ = 0.0;
+  double load_set_point_m_per_s_ = 0.0;
+  bool release_ = false;
+  std::array<double, 3> ship_position_ned_m_{};
+  std::array<double, 3> ship_euler_rad_{};
+  std::array<double, 3> ship_velocity_ned_m_per_s_{};
+  std::array<double, 3> ship_rate_body_rad_per_s_{};
+  std::array<double, 3> ship_acceleration_body_m_per_s2_{};
+  std::array<double, 3> ship_angular_acceleration_body_rad_per_s2_{};
+  std::array<double, 3> mount_ship_m_{5.517, 3.0, 6.624};
+  std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
+  double theta1_init_rad_ = -1.57;
+  double cl1_init_m_ = 1.8;
+  double cl2_init_m_ = 1.2;
+  double cl3_init_m_ = 1.5;
+
+  // ---- outputs ----
+  std::array<double, 3> crane_force_ned_n_{};
+  std::array<double, 3> crane_position_ship_m_{};
+  std::array<double, 3> load_force_ned_n_{};
+  std::array<double, 3> tip_position_ned_m_{};
+  std::array<double, 3> tip_position_ship_m_{};
+  std::array<double, 3> load_position_ned_m_{};
+  std::array<double, 3> tip_velocity_ned_m_per_s_{};
+  std::array<double, 3> load_velocity_ned_m_per_s_{};
+  std::array<double, 4> state_out_{};
+  std::array<double, 4> actuator_speed_out_{};
+  double slew_angle_rad_ = 0.0, main_boom_angle_rad_ = 0.0, outer_boom_angle_rad_ = 0.0, telescope_m_ = 0.0;
+  double outreach_m_ = 0.0, wire_length_out_m_ = 0.0, winch_speed_out_m_per_s_ = 0.0, wire_tension_n_ = 0.0;
+  double load_moment_nm_ = 0.0, rated_load_moment_nm_ = 0.0, rated_capacity_kg_ = 0.0, utilisation_ = 0.0;
+  double structure_mass_out_kg_ = 0.0;
+  bool overload_ = false;
+  std::int64_t rejected_set_points_ = 0;
+  std::int64_t clamped_set_points_ = 0;
+  std::string message_;
+
+  // ---- actuator state (locals: saved and restored with the component) ----
+  std::array<double, 4> actuator_position_{};  // theta1 (rad), cl1, cl2, cl3 (m)
+  std::array<double, 4> actuator_speed_{};
+  double wire_length_m_ = 5.0;
+  double winch_speed_m_per_s_ = 0.0;
+  bool released_ = false;
+
+  // ---- current macro step (scratch, rebuilt in before_step) ----
+  double step_start_s_ = 0.0;
+  double step_length_s_ = 0.0;
+  std::array<double, 5> start_q_{}, start_qd_{}, end_q_{}, end_qd_{};  // 4 actuators + wire length
+  Eigen::Vector3d ship_p0_ = Eigen::Vector3d::Zero(), ship_v0_ = Eigen::Vector3d::Zero(),
+                  ship_a0_ = Eigen::Vector3d::Zero();
+  std::array<double, 3> euler0_{}, euler_rate0_{}, euler_acc0_{};
+};
+
+}  // namespace marops::models::crane
