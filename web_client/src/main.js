@@ -47,7 +47,7 @@ function show_message(text, kind = 'warn') {
 }
 app.messages = [];
 function report(promise, what) {
-  return promise.then((r) => r, (e) => { const text = `${what}: ${e.message}`; app.messages.push(text); show_message(text); return null; });
+  return promise.then((r) => r, (e) => { const text = `${what}: ${e.code ? `${e.code}: ` : ''}${e.message}`; app.messages.push(text); show_message(text); return null; });
 }
 
 // ---- connection ----

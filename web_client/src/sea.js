@@ -17,7 +17,7 @@ export function jonswap(w, hs, tp, gamma = 3.3) {
 }
 
 // Components {amplitude_m, omega_rad_s, k_rad_m, propagation_rad, phase_rad} for Hs, Tp and a direction the waves
-// come from (rad, clockwise from north). Frequencies span 0.7..2.6 wp; directions spread cos^2 over +/-30 deg. The
+// come from (rad, clockwise from north). Frequencies span 0.7..2.6 wp (8 bins); directions spread cos^2 over +/-30 deg. The
 // amplitudes are scaled so that the sum of A^2/2 equals Hs^2/16 (the variance of the sea state).
 export function sea_components(hs, tp, from_rad) {
   const out = [];
@@ -29,10 +29,13 @@ export function sea_components(hs, tp, from_rad) {
   let seed = 12345;
   const random = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
   let variance = 0;
+  const n_dir = DIRECTIONS_DEG.length;
   for (let i = 0; i < N_FREQ; ++i) {
-    const w = w0 + (i + 0.5) * dw;
-    const s = jonswap(w, hs, tp);
-    for (let j = 0; j < DIRECTIONS_DEG.length; ++j) {
+    for (let j = 0; j < n_dir; ++j) {
+      // Each direction takes its own frequency at random inside its third of the bin: no two components share a
+      // frequency, so the pattern does not repeat and a point's time-averaged variance is the spectrum's.
+      const w = w0 + (i + (j + random()) / n_dir) * dw;
+      const s = jonswap(w, hs, tp);
       const a = Math.sqrt((2 * s * dw * weights[j]) / weight_sum);
       variance += (a * a) / 2;
       out.push({
