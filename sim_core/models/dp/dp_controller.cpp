@@ -1,0 +1,143 @@
+#include "marops/models/dp/dp_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "marops/models/dp/angles.hpp"
+
+namespace marops::models {
+
+DPController::DPController()
+    : NativeComponent("DPController", "nonlinear PID DP controller with a third-order reference model") {
+  const char* dof[3] = {"surge", "sway", "heading"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string p = std::string("autopilot.") + dof[i];
+    const char* unit_p = i < 2 ? "N/m" : "N.m/rad";
+    const char* unit_i = i < 2 ? "N/(m.s)" : "N.m/(rad.s)";
+    const char* unit_d = i < 2 ? "N.s/m" : "N.m.s/rad";
+    real(p + ".kp", &kp_[i], Causality::parameter, unit_p, "proportional gain").min(0.0);
+    real(p + ".ki", &ki_[i], Causality::parameter, unit_i, "integral gain").min(0.0);
+    real(p + ".kd", &kd_[i], Causality::parameter, unit_d, "derivative gain").min(0.0);
+  }
+  real("max_force.surge", &max_force_[0], Causality::parameter, "N", "surge force limit").min(0.0);
+  real("max_force.sway", &max_force_[1], Causality::parameter, "N", "sway force limit").min(0.0);
+  real("max_torque.yaw", &max_force_[2], Causality::parameter, "N.m", "yaw moment limit").min(0.0);
+  real("integral_limit_fraction", &integral_limit_fraction_, Causality::parameter, "", "integral term limit / max force").range(0.0, 1.0);
+  real("ref.natural_frequency", &ref_natural_frequency_, Causality::parameter, "rad/s", "reference model w_r").min(1e-4);
+  real("ref.damping", &ref_damping_, Causality::parameter, "", "reference model zeta_r").min(1e-3);
+  real("ref.max_speed", &ref_max_speed_, Causality::parameter, "m/s", "desired-speed limit").min(1e-4);
+  real("ref.max_yaw_rate", &ref_max_yaw_rate_, Causality::parameter, "rad/s", "desired yaw-rate limit").min(1e-5);
+
+  boolean("enable", &enable_, Causality::input, "DP on");
+  real("sensor.northPosition", &eta_[0], Causality::input, "m", "north position (observer estimate)");
+  real("sensor.eastPosition", &eta_[1], Causality::input, "m", "east position (observer estimate)");
+  real("sensor.headingAngle", &eta_[2], Causality::input, "rad", "heading (observer estimate)");
+  real("sensor.surgeVelocity", &nu_[0], Causality::input, "m/s", "surge velocity");
+  real("sensor.swayVelocity", &nu_[1], Causality::input, "m/s", "sway velocity");
+  real("sensor.yawVelocity", &nu_[2], Causality::input, "rad/s", "yaw rate");
+  real("ref.north", &ref_[0], Causality::input, "m", "set-point north");
+  real("ref.east", &ref_[1], Causality::input, "m", "set-point east");
+  real("ref.psi", &ref_[2], Causality::input, "rad", "set-point heading");
+
+  const auto deps = {"enable", "sensor.northPosition", "sensor.eastPosition", "sensor.headingAngle",
+                     "sensor.surgeVelocity", "sensor.swayVelocity", "sensor.yawVelocity"};
+  real("cmd.force.x", &cmd_[0], Causality::output, "N", "commanded surge force").depends_on(deps);
+  real("cmd.force.y", &cmd_[1], Causality::output, "N", "commanded sway force").depends_on(deps);
+  real("cmd.force.psi", &cmd_[2], Causality::output, "N.m", "commanded yaw moment").depends_on(deps);
+  real("desired.north", &desired_pos_[0], Causality::output, "m", "reference-model north");
+  real("desired.east", &desired_pos_[1], Causality::output, "m", "reference-model east");
+  real("desired.psi", &desired_pos_[2], Causality::output, "rad", "reference-model heading");
+  real("desired.north.vel", &desired_vel_[0], Causality::output, "m/s", "reference-model north velocity");
+  real("desired.east.vel", &desired_vel_[1], Causality::output, "m/s", "reference-model east velocity");
+  real("desired.psi.vel", &desired_vel_[2], Causality::output, "rad/s", "reference-model yaw rate");
+}
+
+void DPController::on_initialize() {
+  if (ref_natural_frequency_ > 10.0) fail_parameter("ref.natural_frequency", "must be <= 10 rad/s");
+  cmd_.fill(0.0);
+  integral_.fill(0.0);
+  was_enabled_ = false;
+  reset_to_measurement();
+}
+
+void DPController::reset_to_measurement() {
+  for (std::size_t i = 0; i < 3; ++i) {
+    desired_pos_[i] = eta_[i];
+    prefilter_[i] = eta_[i];
+    desired_vel_[i] = 0.0;
+  }
+}
+
+void DPController::on_step(time_ns, time_ns dt) {
+  if (!enable_) {
+    cmd_.fill(0.0);
+    integral_.fill(0.0);
+    reset_to_measurement();
+    was_enabled_ = false;
+    return;
+  }
+  if (!was_enabled_) {
+    reset_to_measurement();
+    was_enabled_ = true;
+  }
+  const double h = to_seconds(dt);
+
+  // Reference model (semi-implicit Euler, sub-steps of at most 0.1 s: w_r h <= 0.1 keeps it accurate).
+  const double wr = ref_natural_frequency_;
+  const int substeps = std::max(1, static_cast<int>(std::ceil(h * wr / 0.01)));
+  const double hs = h / substeps;
+  double target[3] = {ref_[0], ref_[1], 0.0};
+  target[2] = prefilter_[2] + wrap_to_pi(ref_[2] - prefilter_[2]);
+  for (int k = 0; k < substeps; ++k) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      prefilter_[i] += hs * wr * (target[i] - prefilter_[i]);
+      const double acc = wr * wr * (prefilter_[i] - desired_pos_[i]) - 2.0 * ref_damping_ * wr * desired_vel_[i];
+      desired_vel_[i] += hs * acc;
+    }
+    // Speed limits: planar speed and yaw rate.
+    const double speed = std::hypot(desired_vel_[0], desired_vel_[1]);
+    if (speed > ref_max_speed_) {
+      desired_vel_[0] *= ref_max_speed_ / speed;
+      desired_vel_[1] *= ref_max_speed_ / speed;
+    }
+    desired_vel_[2] = std::clamp(desired_vel_[2], -ref_max_yaw_rate_, ref_max_yaw_rate_);
+    for (std::size_t i = 0; i < 3; ++i) desired_pos_[i] += hs * desired_vel_[i];
+  }
+
+  // Errors in body axes.
+  const double psi = eta_[2];
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double en = eta_[0] - desired_pos_[0];
+  const double ee = eta_[1] - desired_pos_[1];
+  const double e[3] = {c * en + s * ee, -s * en + c * ee, wrap_to_pi(psi - desired_pos_[2])};
+  const double nu_d[3] = {c * desired_vel_[0] + s * desired_vel_[1], -s * desired_vel_[0] + c * desired_vel_[1],
+                          desired_vel_[2]};
+
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double pd = -kp_[i] * e[i] - kd_[i] * (nu_[i] - nu_d[i]);
+    const double unsat = pd - ki_[i] * integral_[i];
+    // Conditional integration: hold z while saturated and the error would push further into saturation.
+    const bool saturated_high = unsat > max_force_[i] && -e[i] > 0.0;
+    const bool saturated_low = unsat < -max_force_[i] && -e[i] < 0.0;
+    if (!saturated_high && !saturated_low) integral_[i] += h * e[i];
+    if (ki_[i] > 0.0) {
+      const double z_max = integral_limit_fraction_ * max_force_[i] / ki_[i];
+      integral_[i] = std::clamp(integral_[i], -z_max, z_max);
+    }
+    cmd_[i] = std::clamp(pd - ki_[i] * integral_[i], -max_force_[i], max_force_[i]);
+  }
+}
+
+void DPController::save_internal(ComponentState& s) const {
+  for (double v : prefilter_) s.reals.push_back(v);
+  for (double v : integral_) s.reals.push_back(v);
+  s.integers.push_back(was_enabled_ ? 1 : 0);
+}
+
+void DPController::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) {
+  for (double& v : prefilter_) v = s.reals[real_cursor++];
+  for (double& v : integral_) v = s.reals[real_cursor++];
+  was_enabled_ = s.integers[int_cursor++] != 0;
+}
+
+}  // namespace marops::models

@@ -1,0 +1,76 @@
+#include "marops/models/dp/waypoint_provider.hpp"
+
+#include <cmath>
+
+#include "marops/models/dp/angles.hpp"
+
+namespace marops::models {
+
+WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP set-point: station keeping or waypoints") {
+  integer("mode", &mode_, Causality::parameter, "0 station keeping at targetWP, 1 waypoint list").range(0, 1);
+  integer("waypoint_count", &waypoint_count_, Causality::parameter, "number of waypoints (mode 1)").range(0, max_waypoints);
+  real_array("waypoint.north", wp_north_.data(), max_waypoints, Causality::parameter, "m", "waypoint north");
+  real_array("waypoint.east", wp_east_.data(), max_waypoints, Causality::parameter, "m", "waypoint east");
+  real_array("waypoint.yaw", wp_yaw_.data(), max_waypoints, Causality::parameter, "rad", "waypoint heading");
+  real("acceptance_radius", &acceptance_radius_m_, Causality::parameter, "m", "waypoint reached within").min(1e-3);
+  real("acceptance_heading", &acceptance_heading_rad_, Causality::parameter, "rad", "heading reached within").min(1e-6);
+  real("hold_time", &hold_time_s_, Causality::parameter, "s", "time inside before the next waypoint").min(0.0);
+
+  real("targetWP.north", &target_north_, Causality::input, "m", "station-keeping target north");
+  real("targetWP.east", &target_east_, Causality::input, "m", "station-keeping target east");
+  real("targetWP.yaw", &target_yaw_, Causality::input, "rad", "station-keeping target heading");
+  real("vessel.north", &vessel_north_, Causality::input, "m", "vessel north (waypoint acceptance)");
+  real("vessel.east", &vessel_east_, Causality::input, "m", "vessel east (waypoint acceptance)");
+  real("vessel.yaw", &vessel_yaw_, Causality::input, "rad", "vessel heading (waypoint acceptance)");
+
+  real("ref.north", &ref_north_, Causality::output, "m", "set-point north").depends_on({"targetWP.north"});
+  real("ref.east", &ref_east_, Causality::output, "m", "set-point east").depends_on({"targetWP.east"});
+  real("ref.psi", &ref_psi_, Causality::output, "rad", "set-point heading").depends_on({"targetWP.yaw"});
+  integer("active_waypoint", &active_, Causality::output, "current waypoint (1-based), 0 in mode 0");
+}
+
+void WaypointProvider::on_initialize() {
+  if (mode_ == 1 && waypoint_count_ < 1) fail_parameter("mode", "is 1 (waypoints) but waypoint_count is 0");
+  active_ = mode_ == 1 ? 1 : 0;
+  time_inside_s_ = 0.0;
+  update_outputs();
+}
+
+void WaypointProvider::update_outputs() {
+  if (mode_ == 0) {
+    ref_north_ = target_north_;
+    ref_east_ = target_east_;
+    ref_psi_ = target_yaw_;
+    return;
+  }
+  const auto k = static_cast<std::size_t>(active_ - 1);
+  ref_north_ = wp_north_[k];
+  ref_east_ = wp_east_[k];
+  ref_psi_ = wp_yaw_[k];
+}
+
+void WaypointProvider::on_step(time_ns, time_ns dt) {
+  if (mode_ == 1) {
+    const auto k = static_cast<std::size_t>(active_ - 1);
+    const double distance = std::hypot(vessel_north_ - wp_north_[k], vessel_east_ - wp_east_[k]);
+    const double heading_error = std::fabs(wrap_to_pi(vessel_yaw_ - wp_yaw_[k]));
+    if (distance <= acceptance_radius_m_ && heading_error <= acceptance_heading_rad_) {
+      time_inside_s_ += to_seconds(dt);
+    } else {
+      time_inside_s_ = 0.0;
+    }
+    if (time_inside_s_ >= hold_time_s_ && active_ < waypoint_count_) {
+      ++active_;
+      time_inside_s_ = 0.0;
+    }
+  }
+  update_outputs();
+}
+
+void WaypointProvider::save_internal(ComponentState& s) const { s.reals.push_back(time_inside_s_); }
+
+void WaypointProvider::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t&) {
+  time_inside_s_ = s.reals[real_cursor++];
+}
+
+}  // namespace marops::models

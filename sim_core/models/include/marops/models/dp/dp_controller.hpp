@@ -1,0 +1,63 @@
+#pragma once
+// DPController: nonlinear PID dynamic-positioning controller with a third-order reference model (Fossen 2011,
+// sec. 12.2.5 and 10.2.1).
+//
+// Reference model per DOF (north, east, heading), driven by ref.north, ref.east, ref.psi (heading unwrapped to the
+// nearest equivalent of the current desired heading):
+//   x_f_dot = w_r (r - x_f)                                    (first-order prefilter)
+//   x_d_ddot = w_r^2 (x_f - x_d) - 2 zeta_r w_r x_d_dot        (mass-spring-damper), |x_d_dot| <= max speed
+// which is the third-order model x_d / r = w_r^3 / ((s + w_r)(s^2 + 2 zeta_r w_r s + w_r^2)) while the speed limit is
+// not active.
+// Control law (body axes, e in body axes, psi error wrapped):
+//   e = R(psi)^T (eta - eta_d),  nu_d = R(psi)^T eta_d_dot
+//   tau = -Kp e - Ki z - Kd (nu - nu_d),  z_dot = e
+// with Kp, Ki, Kd = diag of autopilot.{surge,sway,heading}.{kp,ki,kd}. The defaults follow Kp = M w_n^2,
+// Kd = 2 zeta w_n M, Ki = Kp w_n / 10 for Gunnerus (M with added mass; see docs/models/dp.md).
+// Anti-windup: each |Ki z| is clipped to integral_limit_fraction * max force, and z stops integrating while the output
+// is saturated in the direction of the error. Outputs are clipped to max_force.surge, max_force.sway, max_torque.yaw.
+// enable = false: outputs zero, integrators reset, the reference model follows the measured position (bumpless start).
+#include <array>
+
+#include "marops/core/native_component.hpp"
+
+namespace marops::models {
+
+class DPController : public NativeComponent {
+ public:
+  DPController();
+
+ protected:
+  void on_initialize() override;
+  void on_step(time_ns t, time_ns dt) override;
+  void save_internal(ComponentState& s) const override;
+  void restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) override;
+
+ private:
+  void reset_to_measurement();
+
+  std::array<double, 3> kp_{6.15e3, 7.77e3, 5.97e5};
+  std::array<double, 3> ki_{61.5, 77.7, 5.97e3};
+  std::array<double, 3> kd_{1.11e5, 1.40e5, 1.075e7};
+  std::array<double, 3> max_force_{150e3, 130e3, 1.5e6};
+  double integral_limit_fraction_ = 0.5;
+  double ref_natural_frequency_ = 0.1;
+  double ref_damping_ = 1.0;
+  double ref_max_speed_ = 0.5;
+  double ref_max_yaw_rate_ = 0.05;
+
+  bool enable_ = false;
+  std::array<double, 3> eta_{};  // sensor north, east, heading
+  std::array<double, 3> nu_{};   // sensor surge, sway, yaw rate
+  std::array<double, 3> ref_{};  // ref north, east, psi
+
+  std::array<double, 3> cmd_{};
+  std::array<double, 3> desired_pos_{};
+  std::array<double, 3> desired_vel_{};
+
+  // Internal state.
+  std::array<double, 3> prefilter_{};
+  std::array<double, 3> integral_{};
+  bool was_enabled_ = false;
+};
+
+}  // namespace marops::models

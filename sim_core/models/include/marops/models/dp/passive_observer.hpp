@@ -1,0 +1,65 @@
+#pragma once
+// NonlinearPassiveObserver: the passive nonlinear DP observer with wave filtering of Fossen and Strand (1999), in 3 DOF
+// (north, east, yaw; Fossen 2011, sec. 11.4).
+//
+// Measurement y = eta + eta_w (sensor.northPosition, sensor.eastPosition, sensor.headingAngle); error y~ = y - y^ with
+// y^ = eta^ + C_w xi^ (the yaw error wrapped to [-pi, pi)). Per DOF i the wave model is xi_i = (xi_1, xi_2),
+// A_w,i = [0 1; -w0^2 -2 lambda w0], C_w,i = [0 1] (a second-order resonator at the wave peak frequency w0).
+//   xi^_dot  = A_w xi^ + K1 y~
+//   eta^_dot = R(psi_y) nu^ + K2 y~
+//   b^_dot   = -T^-1 b^ + K3 y~
+//   M nu^_dot = -D nu^ + R(psi_y)^T b^ + tau + R(psi_y)^T K4 y~
+// with the gains of Fossen and Strand (1999, eq. 39-41): K1,i = [-2 (zeta_n - lambda) w_c / w0 ; 2 w0 (zeta_n - lambda)],
+// K2 = diag(w_c), and K4 = M diag(k4), K3 = k3_ratio K4 (so the passivity condition 1/T < K3/K4 < w0 < w_c reads
+// 1/bias_time_constant < k3_ratio < wave_frequency < cutoff_frequency; checked at initialize).
+// tau = (force.surge, force.sway, torque.yaw) in body axes. The filter is discrete in time (as in a DP computer):
+// classical RK4 over each step. The state starts at the first measurement (eta^ = y, everything else zero).
+// Outputs: est.north, est.east, est.yaw (eta^), est.surge.vel, est.sway.vel, est.yaw.vel (nu^), est.*.acc (nu^_dot),
+// est.bias.{north,east,yaw} (b^, N and N m).
+#include <array>
+
+#include "marops/core/native_component.hpp"
+
+namespace marops::models {
+
+class NonlinearPassiveObserver : public NativeComponent {
+ public:
+  static constexpr int state_size = 15;  // xi (6), eta^ (3), b^ (3), nu^ (3)
+  using State = std::array<double, state_size>;
+  NonlinearPassiveObserver();
+
+ protected:
+  void on_initialize() override;
+  void on_step(time_ns t, time_ns dt) override;
+  void save_internal(ComponentState& s) const override;
+  void restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) override;
+
+ private:
+  void derivatives(const State& x, State& dx) const;
+  void update_outputs();
+
+  double mass_kg_ = 574128.0;
+  double yaw_inertia_kgm2_ = 4.1237e7;
+  std::array<double, 3> added_mass_{4.07e4, 2.03e5, 1.85e7};
+  std::array<double, 3> damping_{2.24e4, 1.11e5, 9.75e6};
+  double wave_frequency_ = 0.8976;
+  double wave_damping_ = 0.1;
+  double notch_damping_ = 1.0;
+  double cutoff_frequency_ = 1.1;
+  double bias_time_constant_s_ = 1000.0;
+  std::array<double, 3> k4_{0.03, 0.03, 0.03};
+  double k3_ratio_ = 0.1;
+
+  double y_north_ = 0.0, y_east_ = 0.0, y_heading_ = 0.0;
+  std::array<double, 3> tau_{};
+
+  double est_north_ = 0.0, est_east_ = 0.0, est_yaw_ = 0.0;
+  std::array<double, 3> est_vel_{}, est_acc_{}, est_bias_{};
+
+  // Derived at initialize.
+  std::array<double, 3> inertia_{}, k1a_{}, k1b_{}, k4_full_{};
+  State x_{};
+  bool started_ = false;
+};
+
+}  // namespace marops::models

@@ -1,0 +1,43 @@
+#pragma once
+// WaypointProvider: the DP set-point.
+//   mode 0 (station keeping): ref = targetWP.{north,east,yaw} (inputs an operator may move).
+//   mode 1 (waypoints): ref = waypoint.{north,east,yaw}[k], k = 1..waypoint_count (parameters); k advances when the
+//     vessel (inputs vessel.{north,east,yaw}) has been within acceptance_radius and acceptance_heading of waypoint k
+//     for hold_time seconds; the last waypoint is kept.
+// Outputs ref.north, ref.east, ref.psi (m, m, rad) and active_waypoint (1-based; 0 in mode 0).
+#include <array>
+
+#include "marops/core/native_component.hpp"
+
+namespace marops::models {
+
+class WaypointProvider : public NativeComponent {
+ public:
+  static constexpr int max_waypoints = 16;
+  WaypointProvider();
+
+ protected:
+  void on_initialize() override;
+  void on_step(time_ns t, time_ns dt) override;
+  void save_internal(ComponentState& s) const override;
+  void restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) override;
+
+ private:
+  void update_outputs();
+
+  std::int64_t mode_ = 0;
+  std::int64_t waypoint_count_ = 0;
+  std::array<double, max_waypoints> wp_north_{}, wp_east_{}, wp_yaw_{};
+  double acceptance_radius_m_ = 1.0;
+  double acceptance_heading_rad_ = 0.035;
+  double hold_time_s_ = 10.0;
+
+  double target_north_ = 0.0, target_east_ = 0.0, target_yaw_ = 0.0;
+  double vessel_north_ = 0.0, vessel_east_ = 0.0, vessel_yaw_ = 0.0;
+
+  double ref_north_ = 0.0, ref_east_ = 0.0, ref_psi_ = 0.0;
+  std::int64_t active_ = 0;
+  double time_inside_s_ = 0.0;
+};
+
+}  // namespace marops::models

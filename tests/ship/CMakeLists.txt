@@ -1,0 +1,7 @@
+# The ship chain: DP (observer, controller, waypoints, allocation), propulsion (thrusters, drives) and power plant,
+# unit tests against independent calculations, and the integrated DP tests with the VesselModel.
+marops_add_test(test_ship
+  SOURCES thruster_test.cpp power_plant_test.cpp allocator_test.cpp dp_controller_test.cpp passive_observer_test.cpp
+          waypoint_provider_test.cpp parameters_test.cpp
+  LIBS marops_models
+  LABELS ship)
