@@ -1,4 +1,4 @@
 marops_add_test(test_crane
-  SOURCES crane_kinematics_test.cpp crane_test.cpp compensation_test.cpp coupled_test.cpp
+  SOURCES crane_kinematics_test.cpp crane_test.cpp compensation_test.cpp crane_scenario_test.cpp coupled_test.cpp
   LIBS marops_models
   LABELS crane)
