@@ -17,6 +17,13 @@ std::string number_text(double x) {
 }  // namespace
 
 Catalogue::Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns) {
+  // An input driven by a connection is never an operator input (the execution refuses to set it).
+  const auto connected = [&system](std::size_t instance, const VariableDescription& v) {
+    for (const auto& c : system.resolved_connections()) {
+      if (c.to.instance == instance && c.to.type == v.type && c.to.reference == v.reference) return true;
+    }
+    return false;
+  };
   for (std::size_t i = 0; i < system.size(); ++i) {
     const auto& description = system.component(i).description();
     for (const auto& v : description.variables) {
@@ -33,6 +40,7 @@ Catalogue::Catalogue(const System& system, const std::vector<std::string>& opera
       info.description = v.description;
       info.handle = VariableHandle{i, v.type, v.reference, v.causality};
       for (const auto& p : operator_input_patterns) info.operator_input = info.operator_input || glob_match(p, info.name);
+      if (info.operator_input && v.causality == Causality::input && connected(i, v)) info.operator_input = false;
       variables_.push_back(std::move(info));
     }
   }

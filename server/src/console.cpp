@@ -1,0 +1,300 @@
+#include "console.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <ostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include "marops/core/error.hpp"
+#include "ws_client.hpp"
+
+namespace marops::app {
+
+using nlohmann::json;
+using clock_type = std::chrono::steady_clock;
+
+std::vector<double> ConsoleProfile::values_at(double t_s) const {
+  std::vector<double> out(variables.size(), 0.0);
+  for (std::size_t v = 0; v < variables.size(); ++v) {
+    const std::string& name = variables[v];
+    // The last keyframe at or before t that sets the variable, and the next one after t.
+    const Keyframe* before = nullptr;
+    const Keyframe* after = nullptr;
+    for (const auto& k : keyframes) {
+      if (!k.values.count(name)) continue;
+      if (k.t_s <= t_s) before = &k;
+      else if (!after) after = &k;
+    }
+    double value = before ? before->values.at(name) : 0.0;
+    if (linear && before && after && after->t_s > before->t_s) {
+      const double f = (t_s - before->t_s) / (after->t_s - before->t_s);
+      value = before->values.at(name) + f * (after->values.at(name) - before->values.at(name));
+    }
+    out[v] = value;
+  }
+  return out;
+}
+
+ConsoleProfile load_console_profile(const std::string& path, const std::string& default_instance) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorCategory::io, "cannot open console profile '" + path + "'");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::exception& e) {
+    throw_config(path + ": invalid JSON: " + e.what());
+  }
+  const auto fail = [&](const std::string& where, const std::string& what) { throw_config(path + ": " + where + ": " + what); };
+  if (!doc.is_object()) fail("/", "expected an object");
+  ConsoleProfile p;
+  const std::string instance = doc.value("instance", default_instance);
+  p.description = doc.value("description", "");
+  if (doc.contains("rate_hz")) {
+    if (!doc["rate_hz"].is_number() || !(doc["rate_hz"].get<double>() > 0) || doc["rate_hz"].get<double>() > 1000) {
+      fail("/rate_hz", "expected a number in (0, 1000]");
+    }
+    p.rate_hz = doc["rate_hz"].get<double>();
+  }
+  const std::string interpolation = doc.value("interpolation", "linear");
+  if (interpolation != "linear" && interpolation != "step") fail("/interpolation", "expected \"linear\" or \"step\"");
+  p.linear = interpolation == "linear";
+  if (!doc.contains("keyframes") || !doc["keyframes"].is_array() || doc["keyframes"].empty()) {
+    fail("/keyframes", "expected a non-empty array");
+  }
+  double last_t = -1.0;
+  for (std::size_t i = 0; i < doc["keyframes"].size(); ++i) {
+    const json& k = doc["keyframes"][i];
+    const std::string where = "/keyframes/" + std::to_string(i);
+    if (!k.is_object() || !k.contains("t_s") || !k["t_s"].is_number()) fail(where + "/t_s", "expected a number of seconds");
+    ConsoleProfile::Keyframe frame;
+    frame.t_s = k["t_s"].get<double>();
+    if (!std::isfinite(frame.t_s) || frame.t_s < 0 || frame.t_s < last_t) fail(where + "/t_s", "times must be >= 0 and increasing");
+    last_t = frame.t_s;
+    if (!k.contains("values") || !k["values"].is_object()) fail(where + "/values", "expected an object of variable: value");
+    for (const auto& item : k["values"].items()) {
+      if (!item.value().is_number() || !std::isfinite(item.value().get<double>())) fail(where + "/values/" + item.key(), "expected a finite number");
+      const std::string name = item.key().find('.') == std::string::npos ? instance + "." + item.key() : item.key();
+      frame.values[name] = item.value().get<double>();
+      if (std::find(p.variables.begin(), p.variables.end(), name) == p.variables.end()) p.variables.push_back(name);
+    }
+    p.keyframes.push_back(std::move(frame));
+  }
+  return p;
+}
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - (q > 0 ? 1 : 0));
+  return v[i];
+}
+
+// Raw, non-blocking terminal input for --keys; restores the terminal on destruction.
+class RawTerminal {
+ public:
+  RawTerminal() {
+    active_ = isatty(STDIN_FILENO) && tcgetattr(STDIN_FILENO, &saved_) == 0;
+    if (!active_) return;
+    termios raw = saved_;
+    raw.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));
+    raw.c_cc[VMIN] = 0;
+    raw.c_cc[VTIME] = 0;
+    tcsetattr(STDIN_FILENO, TCSANOW, &raw);
+  }
+  ~RawTerminal() {
+    if (active_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
+  }
+  int read_key() {
+    pollfd p{STDIN_FILENO, POLLIN, 0};
+    if (poll(&p, 1, 0) <= 0) return -1;
+    char c = 0;
+    return ::read(STDIN_FILENO, &c, 1) == 1 ? static_cast<unsigned char>(c) : -1;
+  }
+
+ private:
+  termios saved_{};
+  bool active_ = false;
+};
+
+}  // namespace
+
+ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
+  ConsoleProfile profile;
+  if (!options.profile.empty()) {
+    profile = load_console_profile(options.profile, options.instance);
+  } else if (options.keys) {
+    for (const char* v : {"craneSetPoint1[1]", "craneSetPoint1[2]", "craneSetPoint1[3]", "craneSetPoint1[4]", "winchSetPoint"}) {
+      profile.variables.push_back(options.instance + "." + v);
+    }
+  } else {
+    throw std::runtime_error("the console needs --profile FILE or --keys");
+  }
+  const double rate_hz = options.rate_hz > 0 ? options.rate_hz : profile.rate_hz;
+  const std::size_t n = profile.variables.size();
+
+  client::Client client;
+  client.connect(options.url);
+  const json welcome = client.hello(options.name, options.token);
+  const auto& inputs = welcome["operator_inputs"];
+  for (const auto& v : profile.variables) {
+    if (std::find(inputs.begin(), inputs.end(), v) == inputs.end()) {
+      throw std::runtime_error("'" + v + "' is not an operator input of the server's scenario '" +
+                               welcome["scenario"]["name"].get<std::string>() + "'");
+    }
+  }
+
+  // Round-trip bookkeeping, shared with the client's network thread (observer).
+  struct Pending {
+    double value;
+    clock_type::time_point sent;
+  };
+  std::mutex mutex;
+  std::vector<std::deque<Pending>> pending(n);
+  std::vector<double> latencies;
+  latencies.reserve(100000);
+  ConsoleReport report;
+  std::int64_t last_step = -1;
+  int decimation = 1;
+  std::vector<std::size_t> column(n, 0);  // telemetry column of each profile variable
+
+  client.send(json{{"type", "subscribe"}, {"id", "sub"}, {"variables", profile.variables}});
+  const auto subscribed = client.wait_reply("sub", std::chrono::seconds(5));
+  if (!subscribed || subscribed->message["type"] != "subscribed") {
+    throw std::runtime_error("subscribe refused: " + (subscribed ? subscribed->message.dump() : std::string("no reply")));
+  }
+  decimation = subscribed->message["decimation"].get<int>();
+  const auto& names = subscribed->message["variables"];
+  for (std::size_t v = 0; v < n; ++v) {
+    column[v] = static_cast<std::size_t>(std::find(names.begin(), names.end(), profile.variables[v]) - names.begin());
+  }
+  client.send(json{{"type", "control_acquire"}, {"id", "acquire"}, {"token", options.token}});
+  const auto acquired = client.wait_reply("acquire", std::chrono::seconds(5));
+  if (!acquired || acquired->message["type"] != "control") {
+    throw std::runtime_error("control refused: " + (acquired ? acquired->message.dump() : std::string("no reply")));
+  }
+  log << "console: connected to " << options.url << " (" << welcome["scenario"]["name"].get<std::string>()
+      << "), controlling " << n << " set-points at " << rate_hz << " Hz\n";
+
+  client.set_observer([&](const client::Received& r) {
+    const json& m = r.message;
+    const std::string type = m.value("type", "");
+    std::lock_guard<std::mutex> lock(mutex);
+    if (type == "error") {
+      ++report.errors;
+      if (report.first_error.empty()) report.first_error = m.dump();
+      return false;
+    }
+    if (type != "telemetry") return type != "status";  // keep other messages (acks, alarms) in the queue
+    ++report.telemetry_frames;
+    const std::int64_t step = m["step"].get<std::int64_t>();
+    if (last_step >= 0 && step > last_step + decimation) report.step_gaps += (step - last_step) / decimation - 1;
+    last_step = step;
+    report.frames_dropped_by_server = m["dropped"].get<std::int64_t>();
+    const auto& values = m["values"];
+    for (std::size_t v = 0; v < n; ++v) {
+      if (column[v] >= values.size() || !values[column[v]].is_number()) continue;
+      const double shown = values[column[v]].get<double>();
+      auto& q = pending[v];
+      // The newest pending value equal to what the frame shows; older ones were superseded before a step boundary.
+      for (std::size_t k = q.size(); k-- > 0;) {
+        if (q[k].value == shown) {
+          latencies.push_back(std::chrono::duration<double>(r.at - q[k].sent).count());
+          q.erase(q.begin(), q.begin() + static_cast<long>(k) + 1);
+          break;
+        }
+      }
+    }
+    return false;
+  });
+
+  std::vector<double> last_sent(n, std::nan(""));
+  std::vector<double> keyboard(n, 0.0);
+  const auto send_values = [&](const std::vector<double>& values) {
+    json m{{"type", "setpoint"}};
+    json v = json::object();
+    const auto now = clock_type::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      for (std::size_t i = 0; i < n; ++i) {
+        v[profile.variables[i]] = values[i];
+        if (!(values[i] == last_sent[i])) {
+          pending[i].push_back({values[i], now});
+          if (pending[i].size() > 1000) pending[i].pop_front();
+          last_sent[i] = values[i];
+        }
+      }
+      ++report.setpoints_sent;
+    }
+    m["values"] = std::move(v);
+    client.send(m);
+  };
+
+  // Absolute schedule: tick k is due at start + k / rate (no drift).
+  const auto start = clock_type::now();
+  const auto period = std::chrono::duration<double>(1.0 / rate_hz);
+  RawTerminal terminal;
+  if (options.keys) {
+    log << "keys: a/d slew, w/s boom, i/k jib, j/l telescope, u/o winch (each press steps by 0.25), space: all zero, q: quit\n";
+  }
+  for (std::int64_t tick = 0;; ++tick) {
+    const double t = static_cast<double>(tick) / rate_hz;
+    if (!client.is_open()) throw std::runtime_error("the server closed the connection");
+    if (options.keys) {
+      bool quit = false;
+      for (int key = terminal.read_key(); key >= 0; key = terminal.read_key()) {
+        static const char* const minus = "awiju";
+        static const char* const plus = "dskjo";
+        if (key == 'q') quit = true;
+        if (key == ' ') std::fill(keyboard.begin(), keyboard.end(), 0.0);
+        for (std::size_t a = 0; a < 5 && a < n; ++a) {
+          if (key == minus[a]) keyboard[a] = std::max(-1.0, keyboard[a] - 0.25);
+          if (key == plus[a]) keyboard[a] = std::min(1.0, keyboard[a] + 0.25);
+        }
+      }
+      if (quit || (options.keys_duration_s > 0 && t > options.keys_duration_s)) break;
+      send_values(keyboard);
+    } else {
+      if (t > profile.duration_s()) break;
+      send_values(profile.values_at(t));
+    }
+    std::this_thread::sleep_until(start + std::chrono::duration_cast<clock_type::duration>(period * static_cast<double>(tick + 1)));
+  }
+  // Leave the crane still, let the last frames arrive, give the lease back.
+  send_values(std::vector<double>(n, 0.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  client.send(json{{"type", "control_release"}, {"id", "release"}});
+  client.wait_reply("release", std::chrono::seconds(2));
+  client.set_observer({});
+  client.close();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  report.latency_samples = static_cast<std::int64_t>(latencies.size());
+  report.latency_p50_s = percentile(latencies, 0.50);
+  report.latency_p99_s = percentile(latencies, 0.99);
+  report.latency_max_s = latencies.empty() ? 0.0 : *std::max_element(latencies.begin(), latencies.end());
+  return report;
+}
+
+void print_console_report(const ConsoleReport& r, std::ostream& out) {
+  out << "console: " << r.setpoints_sent << " set-point messages sent, " << r.telemetry_frames << " telemetry frames received\n";
+  out << "round trip (set-point sent -> telemetry shows it applied): " << r.latency_samples << " samples, p50 "
+      << r.latency_p50_s * 1e3 << " ms, p99 " << r.latency_p99_s * 1e3 << " ms, max " << r.latency_max_s * 1e3 << " ms\n";
+  out << "lost telemetry frames: " << r.step_gaps << " (gaps in the step sequence; of them dropped by the server for a full send buffer: "
+      << r.frames_dropped_by_server << ")\n";
+  if (r.errors) out << "errors from the server: " << r.errors << " (first: " << r.first_error << ")\n";
+}
+
+}  // namespace marops::app

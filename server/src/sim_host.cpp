@@ -1,0 +1,357 @@
+#include "sim_host.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "marops/core/error.hpp"
+#include "marops/core/observer.hpp"
+#include "marops/models/register.hpp"
+
+namespace marops::server {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using protocol::ErrorCode;
+using protocol::ProtocolError;
+using protocol::SimCommand;
+using protocol::SimState;
+
+std::string make_run_id() {
+  static std::atomic<int> counter{0};
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y%m%dT%H%M%SZ", &utc);
+  return std::string(text) + "-" + std::to_string(++counter);
+}
+
+// One execution with its recorder, command log and reader of every catalogue variable.
+struct SimulationHost::Run {
+  Scenario scenario;
+  std::shared_ptr<const LoadedScenario> loaded;
+  VariableReader reader;
+  std::string directory;
+  std::ofstream command_log;
+  bool failed = false;
+  std::string failure;
+};
+
+SimulationHost::SimulationHost(HostOptions options) : options_(std::move(options)), pacer_(options_.rtf) {
+  moving_.reserve(64);
+}
+
+SimulationHost::~SimulationHost() { stop(); }
+
+std::optional<std::string> SimulationHost::resolve_scenario_name(const std::string& name) const {
+  if (!protocol::is_safe_scenario_name(name) || options_.scenarios_dir.empty()) return std::nullopt;
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(options_.scenarios_dir, ec);
+  if (ec) return std::nullopt;
+  for (const std::string& candidate : {name, name + ".json"}) {
+    const fs::path p = fs::weakly_canonical(root / candidate, ec);
+    if (ec || !fs::is_regular_file(p, ec)) continue;
+    // Still inside the folder after resolving symbolic links.
+    const auto rel = p.lexically_relative(root);
+    if (rel.empty() || *rel.begin() == "..") continue;
+    if (p.extension() != ".json") continue;
+    return p.string();
+  }
+  return std::nullopt;
+}
+
+void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
+  auto run = std::make_unique<Run>();
+  run->scenario = std::move(scenario);
+  Execution& execution = *run->scenario.execution;
+  auto loaded = std::make_shared<LoadedScenario>();
+  loaded->generation = ++generation_;
+  loaded->catalogue = protocol::Catalogue(execution.system(), run->scenario.operator_inputs);
+  loaded->info.name = run->scenario.name;
+  loaded->info.file = file;
+  loaded->info.description = run->scenario.description;
+  loaded->info.base_step_s = to_seconds(execution.base_step());
+  std::vector<std::string> names;
+  names.reserve(loaded->catalogue.variables().size());
+  for (const auto& v : loaded->catalogue.variables()) names.push_back(v.name);
+  run->reader = VariableReader(execution.system(), names);
+
+  if (!options_.runs_dir.empty()) {
+    std::string id;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      id = make_run_id();
+      if (!fs::exists(fs::path(options_.runs_dir) / id)) break;
+    }
+    loaded->info.run_id = id;
+    run->directory = (fs::path(options_.runs_dir) / id).string();
+    fs::create_directories(run->directory);
+    std::ofstream(fs::path(run->directory) / "scenario.json") << run->scenario.resolved.dump(2) << "\n";
+    run->command_log.open(fs::path(run->directory) / "commands.jsonl");
+    execution.add_observer(std::make_shared<CsvRecorder>((fs::path(run->directory) / "results.csv").string(),
+                                                         run->scenario.record_patterns, run->scenario.record_decimation));
+    Run* raw = run.get();
+    execution.set_command_listener([raw](std::int64_t step, const Command& c) {
+      json line{{"step", step}, {"variable", c.variable}, {"value", c.real_value}, {"source", c.source}};
+      raw->command_log << line.dump() << '\n';
+    });
+  }
+  execution.initialize();  // throws: the caller keeps the previous run
+  run->loaded = loaded;
+  run_ = std::move(run);
+  scenario_file_ = file;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    scenario_ = loaded;
+    inputs_.clear();
+    inputs_generation_ = loaded->generation;
+    auto frame = std::make_shared<Frame>();
+    frame->generation = loaded->generation;
+    frame->time = execution.time();
+    frame->step = execution.step_count();
+    frame->values.resize(run_->reader.size());
+    run_->reader.read(execution.system(), frame->values.data());
+    frame_ = frame;
+  }
+  if (on_scenario_) on_scenario_(loaded);
+}
+
+void SimulationHost::end_run() {
+  if (!run_) return;
+  Execution& execution = *run_->scenario.execution;
+  execution.terminate();  // flushes the recorder
+  if (!run_->directory.empty()) {
+    run_->command_log.flush();
+    json info{{"steps", execution.step_count()},
+              {"time_s", to_seconds(execution.time())},
+              {"scenario", run_->loaded->info.name},
+              {"scenario_file", run_->loaded->info.file},
+              {"failed", run_->failed},
+              {"failure", run_->failed ? json(run_->failure) : json(nullptr)}};
+    std::ofstream(fs::path(run_->directory) / "run.json") << info.dump(2) << "\n";
+  }
+  run_.reset();
+}
+
+void SimulationHost::load_initial(const std::string& path) {
+  if (started_) throw_usage("load_initial after start");
+  begin_run(load_scenario(path, models::builtin_registry()), path);
+  publish_state();
+}
+
+std::shared_ptr<const LoadedScenario> SimulationHost::scenario() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return scenario_;
+}
+
+std::shared_ptr<const Frame> SimulationHost::latest_frame() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return frame_;
+}
+
+HostStatus SimulationHost::status() const {
+  HostStatus s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s = status_;
+  }
+  s.pacer = pacer_.statistics();  // thread-safe in the pacer
+  return s;
+}
+
+bool SimulationHost::push_commands(std::uint64_t generation, std::vector<Command> commands) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (generation != inputs_generation_) return false;
+    for (auto& c : commands) inputs_.push_back(std::move(c));
+  }
+  wake_.notify_one();
+  return true;
+}
+
+void SimulationHost::request(const SimCommand& command, Done done) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    requests_.emplace_back(command, std::move(done));
+  }
+  wake_.notify_one();
+}
+
+void SimulationHost::publish_state() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (run_) {
+      const Execution& e = *run_->scenario.execution;
+      status_.time = e.time();
+      status_.step = e.step_count();
+      status_.scenario = run_->loaded->info.name;
+      status_.run_id = run_->loaded->info.run_id;
+      status_.state = run_->failed ? SimState::failed : (paused_ ? SimState::paused : SimState::running);
+      status_.failure = run_->failed ? std::optional<std::string>(run_->failure) : std::nullopt;
+    }
+  }
+  if (on_state_) on_state_();
+}
+
+void SimulationHost::start(bool paused) {
+  if (started_) return;
+  if (!run_) throw_usage("SimulationHost::start without a scenario");
+  started_ = true;
+  paused_ = paused;
+  publish_state();
+  thread_ = std::thread([this, paused] { thread_main(paused); });
+}
+
+void SimulationHost::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_requested_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  end_run();
+}
+
+void SimulationHost::step_once() {
+  Execution& execution = *run_->scenario.execution;
+  // Set-points validated by the network thread take effect at this step boundary.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    moving_.swap(inputs_);
+  }
+  for (auto& c : moving_) execution.commands().push(std::move(c));
+  moving_.clear();
+  try {
+    execution.step();
+  } catch (const std::exception& e) {
+    run_->failed = true;
+    run_->failure = execution.failure_message().empty() ? e.what() : execution.failure_message();
+    run_->command_log.flush();
+    publish_state();
+    return;
+  }
+  auto frame = std::make_shared<Frame>();
+  frame->generation = run_->loaded->generation;
+  frame->time = execution.time();
+  frame->step = execution.step_count();
+  frame->values.resize(run_->reader.size());
+  run_->reader.read(execution.system(), frame->values.data());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    frame_ = frame;
+    status_.time = frame->time;
+    status_.step = frame->step;
+  }
+  if (on_frame_) on_frame_(frame);
+}
+
+void SimulationHost::handle(const SimCommand& command, const Done& done) {
+  const auto reply = [&](const std::optional<ProtocolError>& error) {
+    if (done) done(error);
+  };
+  Execution& execution = *run_->scenario.execution;
+  switch (command.kind) {
+    case SimCommand::Kind::pause:
+      if (!paused_) {
+        paused_ = true;
+        pacer_.pause();
+      }
+      reply(std::nullopt);
+      break;
+    case SimCommand::Kind::resume:
+      if (run_->failed) {
+        reply(ProtocolError(ErrorCode::sim_failed, "the run failed: " + run_->failure + "; reset or load a scenario"));
+        return;
+      }
+      if (paused_) {
+        paused_ = false;
+        pacer_.resume(execution.time());
+      }
+      reply(std::nullopt);
+      break;
+    case SimCommand::Kind::step:
+      if (run_->failed) {
+        reply(ProtocolError(ErrorCode::sim_failed, "the run failed: " + run_->failure + "; reset or load a scenario"));
+        return;
+      }
+      if (!paused_) {
+        reply(ProtocolError(ErrorCode::bad_message, "single steps are only possible while paused", "command"));
+        return;
+      }
+      for (std::int64_t i = 0; i < command.steps && !run_->failed; ++i) step_once();
+      reply(std::nullopt);
+      break;
+    case SimCommand::Kind::set_rtf:
+      pacer_.set_target_factor(command.rtf, execution.time());
+      if (paused_) pacer_.pause();
+      reply(std::nullopt);
+      break;
+    case SimCommand::Kind::reset:
+    case SimCommand::Kind::load: {
+      std::string file = scenario_file_;
+      if (command.kind == SimCommand::Kind::load) {
+        const auto resolved = resolve_scenario_name(command.scenario);
+        if (!resolved) {
+          reply(ProtocolError(ErrorCode::scenario_not_found,
+                              "no scenario '" + command.scenario + "' in the scenarios folder", "scenario"));
+          return;
+        }
+        file = *resolved;
+      }
+      Scenario next;
+      try {
+        next = load_scenario(file, models::builtin_registry());
+      } catch (const std::exception& e) {
+        reply(ProtocolError(ErrorCode::scenario_invalid, e.what(), command.kind == SimCommand::Kind::load ? "scenario" : ""));
+        return;
+      }
+      end_run();
+      try {
+        begin_run(std::move(next), file);
+      } catch (const std::exception& e) {
+        // Initialization failed: try to come back to the previous scenario so the server always has a run.
+        std::string message = e.what();
+        try {
+          begin_run(load_scenario(scenario_file_, models::builtin_registry()), scenario_file_);
+        } catch (const std::exception&) {
+        }
+        if (!run_) throw;  // nothing to run at all: the thread ends (reported by the caller)
+        reply(ProtocolError(ErrorCode::scenario_invalid, message, "scenario"));
+        publish_state();
+        return;
+      }
+      pacer_.start(run_->scenario.execution->time());
+      if (paused_) pacer_.pause();
+      reply(std::nullopt);
+      break;
+    }
+  }
+  publish_state();
+}
+
+void SimulationHost::thread_main(bool paused) {
+  pacer_.start(run_->scenario.execution->time());
+  if (paused) pacer_.pause();
+  std::vector<std::pair<SimCommand, Done>> requests;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (stop_requested_) break;
+      if (paused_ || run_->failed) {
+        wake_.wait_for(lock, std::chrono::milliseconds(50), [&] { return stop_requested_ || !requests_.empty(); });
+        if (stop_requested_) break;
+      }
+      requests.swap(requests_);
+    }
+    for (const auto& [command, done] : requests) handle(command, done);
+    requests.clear();
+    if (paused_ || run_->failed) continue;
+    step_once();
+    if (!run_->failed) pacer_.wait_until(run_->scenario.execution->time());
+  }
+}
+
+}  // namespace marops::server

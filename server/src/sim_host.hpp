@@ -1,0 +1,134 @@
+#pragma once
+// The simulation side of the server: one thread that owns the Execution, paced to the wall clock by the core's
+// RealTimePacer. The network thread reaches it only through
+//   - push_commands(): set-points, tagged with the scenario generation they were validated against (stale ones are
+//     dropped), moved into the execution's command queue just before the next step (they take effect at that step);
+//   - request(): simulation control (pause, resume, step, reset, set_rtf, load), answered by a callback on the
+//     simulation thread;
+// and it reads back the published immutable Frame (all catalogue values after a step), the loaded scenario
+// (catalogue, info) and a status snapshot. Each loaded scenario, and each reset, is one run: runs/<id>/ with
+// scenario.json, results.csv, commands.jsonl and run.json. A model fault puts the host in the failed state (visible
+// in the status) until a reset or a load; the host itself keeps running.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "marops/core/command.hpp"
+#include "marops/core/pacer.hpp"
+#include "marops/core/scenario.hpp"
+#include "marops/protocol/catalogue.hpp"
+#include "marops/protocol/client_messages.hpp"
+#include "marops/protocol/server_messages.hpp"
+
+namespace marops::server {
+
+// What the network thread knows of a loaded scenario. Immutable once published.
+struct LoadedScenario {
+  std::uint64_t generation = 0;
+  protocol::ScenarioInfo info;
+  protocol::Catalogue catalogue;
+};
+
+// All catalogue values after one step (same order as catalogue.variables()).
+struct Frame {
+  std::uint64_t generation = 0;
+  time_ns time = 0;
+  std::int64_t step = 0;
+  std::vector<double> values;
+};
+
+struct HostOptions {
+  std::string scenarios_dir;     // `sim load NAME` resolves NAME(.json) inside it, never outside
+  std::string runs_dir = "runs";  // empty: record nothing
+  double rtf = 1.0;
+};
+
+struct HostStatus {
+  protocol::SimState state = protocol::SimState::running;
+  time_ns time = 0;
+  std::int64_t step = 0;
+  std::string scenario, run_id;
+  PacerStatistics pacer;
+  std::optional<std::string> failure;
+};
+
+class SimulationHost {
+ public:
+  using Done = std::function<void(const std::optional<protocol::ProtocolError>&)>;
+
+  explicit SimulationHost(HostOptions options);
+  ~SimulationHost();
+  SimulationHost(const SimulationHost&) = delete;
+  SimulationHost& operator=(const SimulationHost&) = delete;
+
+  // Loads the first scenario (a file path) before start(); throws marops::Error like load_scenario.
+  void load_initial(const std::string& path);
+  // Called on the simulation thread after each step with the new frame; after each load/reset with the scenario;
+  // after each change of state. Set before start().
+  void set_frame_listener(std::function<void(std::shared_ptr<const Frame>)> f) { on_frame_ = std::move(f); }
+  void set_scenario_listener(std::function<void(std::shared_ptr<const LoadedScenario>)> f) { on_scenario_ = std::move(f); }
+  void set_state_listener(std::function<void()> f) { on_state_ = std::move(f); }
+
+  void start(bool paused = false);
+  // Stops the thread, finishes the run (flushes results, writes run.json). Idempotent.
+  void stop();
+
+  std::shared_ptr<const LoadedScenario> scenario() const;
+  std::shared_ptr<const Frame> latest_frame() const;
+  HostStatus status() const;
+
+  // Returns false (nothing queued) when generation is not the current scenario's.
+  bool push_commands(std::uint64_t generation, std::vector<Command> commands);
+  void request(const protocol::SimCommand& command, Done done);
+
+  // The path `name` designates inside scenarios_dir, or nullopt when unsafe or missing.
+  std::optional<std::string> resolve_scenario_name(const std::string& name) const;
+
+ private:
+  struct Run;  // one execution and its run folder
+  void thread_main(bool paused);
+  void handle(const protocol::SimCommand& command, const Done& done);
+  void step_once();
+  void begin_run(Scenario scenario, const std::string& file);
+  void end_run();
+  void publish_state();
+
+  HostOptions options_;
+  std::function<void(std::shared_ptr<const Frame>)> on_frame_;
+  std::function<void(std::shared_ptr<const LoadedScenario>)> on_scenario_;
+  std::function<void()> on_state_;
+
+  // Simulation-thread state.
+  std::unique_ptr<Run> run_;
+  std::string scenario_file_;
+  RealTimePacer pacer_;
+  bool paused_ = false;
+  std::uint64_t generation_ = 0;
+  std::vector<Command> moving_;
+
+  // Shared with other threads.
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_requested_ = false;
+  std::vector<std::pair<protocol::SimCommand, Done>> requests_;
+  std::vector<Command> inputs_;
+  std::uint64_t inputs_generation_ = 0;
+  std::shared_ptr<const LoadedScenario> scenario_;
+  std::shared_ptr<const Frame> frame_;
+  HostStatus status_;
+  std::thread thread_;
+  bool started_ = false;
+};
+
+// A fresh run id: UTC time and a counter, e.g. 20261214T041500Z-3.
+std::string make_run_id();
+
+}  // namespace marops::server
