@@ -6,7 +6,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch_browser, open_page, screenshot, start_server, until } from './harness.mjs';
 
-const SLEW = 'crane.state[1]';
+let SLEW = 'crane.slewAngle'; // or crane.state[1] (theta1), whichever the scenario has
 const SLEW_SETPOINT = 'crane.craneSetPoint1[1]';
 const HS = 'vesselModel.wave_height';
 
@@ -42,6 +42,8 @@ describe('browser operator panel', () => {
     await a.page.waitForFunction(() => (window.marops.frames || 0) > 3, null, { timeout: 15000 });
     const scenario = await a.page.textContent('#scenario-name');
     assert.notEqual(scenario, 'n/a');
+    SLEW = await a.page.evaluate(() => window.marops.catalogue.first('crane.slewAngle', 'crane.state[1]'));
+    assert.ok(SLEW, 'the scenario has a crane slew angle');
     assert.deepEqual(a.errors, []);
   });
 
@@ -93,6 +95,21 @@ describe('browser operator panel', () => {
     await until(async () => Math.abs((await read(a.page, HS)) - expected) < 1e-9, `Hs to become ${expected} m`);
     await a.page.waitForTimeout(1500); // let the sea build in the picture for the screenshot
     await screenshot(a.page, `panel_sea_${target}`);
+  });
+
+  test('plots pause and export what they show as CSV', async () => {
+    await a.page.click('#plots-pause');
+    const [download] = await Promise.all([
+      a.page.waitForEvent('download', { timeout: 5000 }),
+      a.page.click('.plot-card[data-plot="motion"] header button'),
+    ]);
+    const file = await download.path();
+    const text = (await import('node:fs')).readFileSync(file, 'utf8').trim().split('\n');
+    assert.match(text[0], /^"t_s","roll \(vesselModel\.cgShipMotion\.angularDisplacement\.roll\)"/);
+    assert.ok(text.length > 10, `${text.length} lines`);
+    const shown = await a.page.evaluate(() => window.marops.plots.plots.find((p) => p.def.id === 'motion').u.data[0].length);
+    assert.equal(text.length - 1, shown, 'one CSV row per point shown');
+    await a.page.click('#plots-pause');
   });
 
   test('a second page without the lease cannot drive', async () => {

@@ -18,6 +18,7 @@ const VM = 'vesselModel.cgShipMotion';
 const VESSEL_VARS = [`${VM}.ned.north`, `${VM}.ned.east`, `${VM}.ned.down`,
   `${VM}.angularDisplacement.roll`, `${VM}.angularDisplacement.pitch`, `${VM}.angularDisplacement.yaw`];
 const CRANE_STATE = [1, 2, 3, 4].map((i) => `crane.state[${i}]`);
+const CRANE_JOINTS = ['crane.slewAngle', 'crane.mainBoomAngle', 'crane.outerBoomAngle', 'crane.telescopeExtension'];
 const TIP = [1, 2, 3].map((i) => `crane.tipPosition[${i}]`);
 const LOAD = [1, 2, 3].map((i) => `crane.loadPosition[${i}]`);
 
@@ -56,7 +57,7 @@ app.conn = conn;
 
 // Panel variables first (so a 1024-variable cap never drops them), then every other non-parameter variable.
 function subscription(catalogue) {
-  const first = [...VESSEL_VARS, ...CRANE_STATE, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
+  const first = [...VESSEL_VARS, ...CRANE_JOINTS, ...CRANE_STATE, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
     ...plot_definitions(catalogue).flatMap((d) => d.series.flatMap((s) => s.names))].filter((n) => catalogue.has(n));
   const rest = catalogue.names().filter((n) => catalogue.get(n).causality !== 'parameter');
   return [...new Set([...first, ...rest])];
@@ -108,7 +109,12 @@ function configure(catalogue) {
   if (scene) {
     const geometry = {};
     for (const k of ['a', 'b', 'c', 'l0', 'l1', 'l2', 'l3']) { const s = catalogue.start(`crane.${k}`); if (s !== undefined) geometry[k] = s; }
-    scene.set_crane_geometry(geometry);
+    const mount = {};
+    for (const [k, n] of [['from_ap_m', 'input_x_rel_ap'], ['starboard_m', 'input_y_rel_cl'], ['above_base_m', 'input_z_rel_bl']]) {
+      const s = catalogue.start(`crane.${n}`);
+      if (s !== undefined) mount[k] = s;
+    }
+    scene.set_crane_geometry(geometry, mount);
   }
   controls.configure(catalogue);
   update_lease_ui();
@@ -253,6 +259,8 @@ function vessel_pose() {
   return { north: v[0], east: v[1], down: v[2], roll: v[3], pitch: v[4], yaw: v[5] };
 }
 function crane_pose() {
+  const j = CRANE_JOINTS.map(value);
+  if (j.every((x) => x !== undefined)) return { theta1: j[0], theta2: j[1], theta3: j[2], d4: j[3] };
   const s = CRANE_STATE.map(value);
   if (s.some((x) => x === undefined)) return null;
   return { theta1: s[0], cl1: s[1], cl2: s[2], cl3: s[3] };
@@ -270,10 +278,13 @@ function display_time() {
 }
 
 const READOUT = [
-  ['slew', () => fmt(value('crane.state[1]') / DEG, 1, '°')],
+  ['slew', () => fmt(value(app.catalogue?.first('crane.slewAngle', 'crane.state[1]')) / DEG, 1, '°')],
+  ['main / outer boom', () => ['crane.mainBoomAngle', 'crane.outerBoomAngle'].map((n) => fmt(value(n) / DEG, 1, '°')).join(' / ')],
   ['cl1 / cl2 / cl3', () => ['crane.state[2]', 'crane.state[3]', 'crane.state[4]'].map((n) => fmt(value(n), 2)).join(' / ')],
   ['tip N/E/D', () => TIP.map((n) => fmt(value(n), 1)).join(' / ')],
   ['tip ship x/y/z', () => [1, 2, 3].map((i) => fmt(value(`crane.tipPositionShipFrame[${i}]`), 1)).join(' / ')],
+  ['wire length / tension', () => `${fmt(value('crane.wireLength'), 2, ' m')} / ${fmt(value('crane.wireTension') / 1e3, 2, ' kN')}`],
+  ['load moment use', () => fmt(100 * value('crane.loadMomentUtilisation'), 0, ' %')],
   ['overload', () => { const o = value('crane.overload'); return o === undefined ? 'n/a' : o >= 0.5 ? 'YES' : 'no'; }],
 ];
 function update_readouts() {
@@ -298,13 +309,15 @@ function update_readouts() {
   }
 }
 
-let last_readout = 0;
+// The 3-D view takes at most about a third of the main thread: after a render of T ms the next waits 2 T (software
+// WebGL on a small machine renders slowly; the controls and the plots must stay responsive).
+let last_readout = 0, next_render = 0;
 function animate() {
   requestAnimationFrame(animate);
   const now = performance.now();
   if (now - last_readout > 100) { update_readouts(); last_readout = now; }
   plots.draw();
-  if (!scene) return;
+  if (!scene || now < next_render) return;
   const sp = app.dp?.shown;
   const setpoint = sp && value(sp.north) !== undefined && value(sp.east) !== undefined
     ? { north: value(sp.north), east: value(sp.east), yaw: value(sp.yaw) || 0 } : null;
@@ -315,6 +328,8 @@ function animate() {
       t: display_time(),
     });
     app.rendered = (app.rendered || 0) + 1;
+    const took = performance.now() - now;
+    next_render = now + Math.max(1000 / 60, 3 * took);
   } catch (e) {
     app.messages.push(`3-D view: ${e.message}`);
   }

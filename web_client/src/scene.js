@@ -129,14 +129,14 @@ function build_vessel() {
 
 // Crane in its own frame (x along slew zero, y to port, z up), mounted on the vessel with a half-turn about x so that
 // it sits in body axes (y starboard, z down).
-function build_crane(geometry) {
+function build_crane(geometry, mount_at) {
   const g = geometry;
   const orange = 0xd9401e, grey = 0x3a3f45;
   const mount = new THREE.Group();
-  mount.position.copy(body(CRANE_MOUNT.from_ap_m, CRANE_MOUNT.starboard_m, CRANE_MOUNT.above_base_m));
+  mount.position.copy(body(mount_at.from_ap_m, mount_at.starboard_m, mount_at.above_base_m));
   mount.rotation.x = Math.PI;
   // Pedestal down to the deck, then the column (l0 + l1) up to the main boom pivot.
-  const pedestal_h = CRANE_MOUNT.above_base_m - HULL.depth_m;
+  const pedestal_h = Math.max(0.3, mount_at.above_base_m - HULL.depth_m);
   const pedestal = new THREE.Mesh(new THREE.CylinderGeometry(0.45, 0.55, pedestal_h, 16), new THREE.MeshLambertMaterial({ color: grey }));
   pedestal.rotation.x = Math.PI / 2;
   pedestal.position.z = -pedestal_h / 2;
@@ -183,7 +183,7 @@ export class Scene3D {
     this.ned.matrix.set(0, 1, 0, 0, 0, 0, -1, 0, -1, 0, 0, 0, 0, 0, 0, 1);
     this.scene.add(this.ned);
 
-    this.sea = new SeaSurface(700, 220);
+    this.sea = new SeaSurface(700, 160);
     this.ned.add(this.sea.mesh);
 
     this.vessel = build_vessel();
@@ -191,6 +191,7 @@ export class Scene3D {
     this.ned.add(this.vessel);
     this.crane = null;
     this.crane_geometry = { ...DEFAULT_GEOMETRY };
+    this.crane_mount = { ...CRANE_MOUNT };
 
     this.wire = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
       new THREE.LineBasicMaterial({ color: 0x111111 }));
@@ -221,8 +222,10 @@ export class Scene3D {
     this.resize_observer.observe(container);
   }
 
-  set_crane_geometry(geometry) {
+  // geometry: {a, b, c, l0..l3} (m) of the crane model; mount: {from_ap_m, starboard_m, above_base_m}.
+  set_crane_geometry(geometry, mount) {
     this.crane_geometry = { ...DEFAULT_GEOMETRY, ...geometry };
+    this.crane_mount = { ...CRANE_MOUNT, ...mount };
     if (this.crane) { this.vessel.remove(this.crane.mount); this.crane = null; }
   }
 
@@ -235,7 +238,8 @@ export class Scene3D {
     this.camera.updateProjectionMatrix();
   }
 
-  // pose: {vessel: {north, east, down, roll, pitch, yaw} | null, crane: {theta1, cl1, cl2, cl3} | null,
+  // pose: {vessel: {north, east, down, roll, pitch, yaw} | null,
+  //        crane: {theta1, theta2, theta3, d4} (joints) or {theta1, cl1, cl2, cl3} (actuators) | null,
   //        wire_ned: {dn, de, dd} (load minus tip) | null, setpoint: {north, east, yaw} | null,
   //        sea: {hs, tp, from_rad}, t}
   update(pose) {
@@ -246,8 +250,9 @@ export class Scene3D {
       this.vessel.rotation.set(v.roll, v.pitch, v.yaw, 'ZYX');
     }
     if (pose.crane && v) {
-      if (!this.crane) { this.crane = build_crane(this.crane_geometry); this.vessel.add(this.crane.mount); }
-      const q = joints_from_state(pose.crane.theta1, pose.crane.cl1, pose.crane.cl2, pose.crane.cl3);
+      if (!this.crane) { this.crane = build_crane(this.crane_geometry, this.crane_mount); this.vessel.add(this.crane.mount); }
+      const k = pose.crane;
+      const q = k.theta2 !== undefined ? k : joints_from_state(k.theta1, k.cl1, k.cl2, k.cl3);
       const c = this.crane;
       c.slew.rotation.z = q.theta1;
       c.main.rotation.y = -q.theta2;
