@@ -95,8 +95,10 @@ class VesselModel : public ContinuousComponent {
   void compute_external(const double* eta);
   void compute_wind(double t, const double* x, double* tau) const;
   void compute_waves(double t, const double* x, double* tau) const;
-  void refresh_wave_coefficients(double heading_rad);
+  void refresh_wave_coefficients(double t, double heading_rad);
   ocean::EnvironmentTarget environment_target() const;
+  void check_environment_inputs() const;  // throws Error(model) naming the input
+  static int ratio_dof_index(int k) { return k + 2; }  // damping_ratio_ = heave, roll, pitch
 
   // ---- parameters ----
   double initial_north_ = 0, initial_east_ = 0, initial_down_ = 0;
@@ -146,14 +148,13 @@ class VesselModel : public ContinuousComponent {
   ForceRaoTable rao_;
   ocean::Environment environment_;
   // Per wave component and set (0: ramp target, 1: ramp origin): force coefficients (re, im) for 6 DOF at the
-  // heading of the current macro step, per unit amplitude, and the mean drift force per unit amplitude^2 (surge, sway).
-  struct WaveCoefficients {
-    std::vector<double> force;  // [component][dof][re, im] = 12 per component
-    std::vector<double> drift;  // [component][surge, sway]
-  };
-  WaveCoefficients coefficients_[2];
-  double coefficient_heading_ = 0.0;
-  bool coefficients_valid_ = false;
+  // heading of the current macro step, per unit amplitude (times wave_force_scale).
+  // Mean drift force (surge, sway, body axes) for this macro step.
+  std::vector<double> coefficients_[2];  // [component][dof][re, im] = 12 per component
+  double drift_body_[2] = {0, 0};
+  // Forces of the last right-hand-side evaluation (for the outputs) and scratch for the accelerations.
+  double last_wave_[6] = {0}, last_wind_[6] = {0};
+  double xdot_scratch_[12] = {0};
 };
 
 }  // namespace marops::models

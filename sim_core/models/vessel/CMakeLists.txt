@@ -1,0 +1,3 @@
+add_library(marops_models_vessel vessel_model.cpp force_rao.cpp register.cpp)
+target_link_libraries(marops_models_vessel PUBLIC marops_core marops_models_ocean)
+target_include_directories(marops_models_vessel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)

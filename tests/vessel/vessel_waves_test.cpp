@@ -1,0 +1,129 @@
+// Wave response: roll in head, following and beam seas; regular beam waves at the roll resonance against the
+// single-DOF amplitude; ramps without force jumps; determinism.
+#include <gtest/gtest.h>
+
+#include "vessel_harness.hpp"
+
+using namespace vessel_test;
+
+namespace {
+double roll_rms(double wave_direction, std::uint64_t seed = 3) {
+  Harness h(seed);
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 2.0);
+  h.set("peak_period", 7.0);
+  h.set("wave_direction", wave_direction);
+  h.initialize();
+  double sum = 0.0;
+  int n = 0;
+  h.run(400.0, 0.05, [&](double t) {
+    if (t > 100.0) {
+      const double r = h.get("cgShipMotion.angularDisplacement.roll");
+      sum += r * r;
+      ++n;
+    }
+  });
+  return std::sqrt(sum / n);
+}
+}  // namespace
+
+TEST(VesselWaves, HeadAndFollowingSeasExciteFarLessRollThanBeamSeas) {
+  // Vessel heading north. Head sea: waves from the north (0); following: from the south (pi); beam: from the east.
+  // The Froude-Krylov roll moment of a symmetric hull vanishes for waves along the centreline, so head and following
+  // roll is driven only through the tiny couplings: we ask for < 5 % of the beam-sea roll (it is orders below).
+  const double beam = roll_rms(0.5 * pi);
+  const double head = roll_rms(0.0);
+  const double following = roll_rms(pi);
+  EXPECT_GT(beam, 0.005);  // ~1 deg rms in Hs 2 m beam seas
+  EXPECT_LT(head, 0.05 * beam);
+  EXPECT_LT(following, 0.05 * beam);
+}
+
+TEST(VesselWaves, RegularBeamWavesAtRollResonanceBoundedByDamping) {
+  // Regular beam waves at the roll natural frequency, H = 0.3 m. Single-DOF steady amplitude from the model's own
+  // coefficients: phi_a = |F4| a / sqrt((C44 - (I + A) w^2)^2 + (B44 w)^2) (= |F4| a / (B44 w) at resonance).
+  // The model's roll is linear and decoupled except for second-order Coriolis terms and the slow sway drift (drift
+  // turned off here, wave_drift_scale 0); tolerance 3 % covers those and the amplitude read-out at 0.01 s.
+  Harness h;
+  h.set("wave_spectrum", 3);
+  h.set("wave_height", 0.3);
+  h.set("wave_direction", 0.5 * pi);  // from the east, vessel heading north: waves travel to port (beta = 3 pi / 2)
+  h.set("wave_drift_scale", 0.0);
+  h.set("environment_ramp_time", 0.0);
+  // The roll natural period of the default Gunnerus data (computed as in the decay test).
+  const double inertia = 574128.0 * 9.0 + 1.82e6, c44 = 1025.0 * 9.81 * 560.12 * 2.304;
+  const double wn = std::sqrt(c44 / inertia);
+  h.set("peak_period", 2.0 * pi / wn);
+  h.initialize();
+  double rao[12];
+  h.model->force_rao().interpolate(wn, 1.5 * pi, rao);
+  const double f4 = std::hypot(rao[6], rao[7]);
+  const double b44 = h.model->linear_damping_total(3);
+  const double a = 0.15;
+  const double expected = f4 * a / std::sqrt(std::pow(c44 - inertia * wn * wn, 2) + std::pow(b44 * wn, 2));
+  double lo = 1e9, hi = -1e9;
+  h.run(300.0, 0.01, [&](double t) {
+    if (t > 240.0) {
+      const double r = h.get("cgShipMotion.angularDisplacement.roll");
+      lo = std::min(lo, r);
+      hi = std::max(hi, r);
+    }
+  });
+  const double amplitude = 0.5 * (hi - lo);
+  EXPECT_GT(f4, 0.0);
+  EXPECT_NEAR(amplitude / expected, 1.0, 0.03);
+  EXPECT_LE(amplitude, 1.03 * f4 * a / (b44 * wn));  // bounded by the damping
+}
+
+TEST(VesselWaves, SameSeedSameMotionOtherSeedOtherMotion) {
+  auto run = [](std::uint64_t seed) {
+    Harness h(seed);
+    h.set("wave_spectrum", 1);
+    h.set("wave_height", 1.5);
+    h.set("wave_direction", 2.0);
+    h.initialize();
+    h.run(30.0, 0.05);
+    return std::make_pair(h.get("cgShipMotion.angularDisplacement.roll"), h.get("cgShipMotion.ned.down"));
+  };
+  const auto a = run(5), b = run(5), c = run(6);
+  EXPECT_EQ(a, b);  // bit-identical
+  EXPECT_NE(a, c);
+}
+
+TEST(VesselWaves, SeaStateChangeRampsWithoutForceJump) {
+  // Hs 1 -> 3 m (amplitude blend) and then a direction change (cross-fade) during the run. A jump would change the
+  // heave force by about its own size in one step; a smooth sea changes it by ~w dt of it. We require that the
+  // largest one-step change after each change stays below 3x the largest one-step change before it.
+  Harness h;
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 1.0);
+  h.set("wave_direction", 0.0);
+  h.set("environment_ramp_time", 10.0);
+  h.initialize();
+  double last = h.get("waveForce.heave");
+  double before = 0.0, after_hs = 0.0, after_dir = 0.0;
+  h.run(150.0, 0.01, [&](double t) {
+    if (std::fabs(t - 60.0) < 1e-9) h.set("wave_height", 3.0);
+    if (std::fabs(t - 100.0) < 1e-9) h.set("wave_direction", 1.2);
+    const double f = h.get("waveForce.heave");
+    const double d = std::fabs(f - last);
+    last = f;
+    if (t > 20.0 && t <= 60.0) before = std::max(before, d);
+    if (t > 60.0 && t <= 62.0) after_hs = std::max(after_hs, d);
+    if (t > 100.0 && t <= 102.0) after_dir = std::max(after_dir, d);
+  });
+  EXPECT_GT(before, 0.0);
+  EXPECT_LT(after_hs, 3.0 * before);
+  EXPECT_LT(after_dir, 3.0 * 3.0 * before);  // after the Hs ramp the sea is 3x higher
+}
+
+TEST(VesselWaves, WaveElevationOutputMatchesTheEnvironmentAtTheCg) {
+  Harness h(8);
+  h.set("wave_spectrum", 2);
+  h.set("wave_height", 1.0);
+  h.initialize();
+  h.run(20.0, 0.1);
+  const double n = h.get("cgShipMotion.ned.north"), e = h.get("cgShipMotion.ned.east");
+  EXPECT_NEAR(h.get("wave_elevation"), h.model->environment().elevation(h.time(), n, e), 1e-12);
+  EXPECT_NE(h.get("wave_elevation"), 0.0);
+}
