@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "cli_plot.hpp"
 #include "marops/core/scenario.hpp"
 #include "marops/models/register.hpp"
 
@@ -29,6 +30,7 @@ struct RunOptions {
   std::string realtime;  // "" off; "1" default factor when given without value
   bool realtime_given = false;
   bool quiet = false;
+  bool plot = false;
 };
 
 void print_summary(const Scenario& s, const Execution& e, double wall_s, const RealTimePacer* pacer, const fs::path& out,
@@ -143,6 +145,10 @@ int run_scenario(const RunOptions& o) {
   e.terminate();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!o.quiet) print_summary(scenario, e, wall_s, pacer.get(), out, recorder->rows_written(), false);
+  if (o.plot) {
+    const int panels = write_svg_plot((out / "results.csv").string(), {}, (out / "plot.svg").string(), scenario.name);
+    if (!o.quiet) std::cout << "  plot             " << (out / "plot.svg").string() << " (" << panels << " panels)\n";
+  }
   return code;
 }
 
@@ -256,6 +262,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
                              "as fast as possible)");
   rt->expected(0, 1);
   run->add_flag("--quiet", options->quiet, "Print nothing but errors");
+  run->add_flag("--plot", options->plot, "Also write DIR/plot.svg with the recorded variables (up to 16 panels)");
   run->callback([options, rt, &exit_code] {
     options->realtime_given = rt->count() > 0;
     exit_code = guarded("run", [&] { return run_scenario(*options); });

@@ -1,6 +1,7 @@
 // marops: co-simulation of marine operations. `marops --help` lists the commands.
 #include <CLI/CLI.hpp>
 
+#include "cli_plot.hpp"
 #include "cli_run.hpp"
 #include "marops/core/version.hpp"
 #include "server_commands.hpp"
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   marops::app::add_run_command(app, exit_code);
   marops::app::add_inspect_command(app, exit_code);
+  marops::app::add_plot_command(app, exit_code);
   marops::app::add_server_commands(app, exit_code);
   try {
     app.parse(argc, argv);

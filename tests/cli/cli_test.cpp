@@ -128,3 +128,21 @@ TEST(Cli, HelpAndVersion) {
   EXPECT_NE(run("inspect --help").output.find("SCENARIO"), std::string::npos);
   EXPECT_EQ(run("no-such-command").exit_code, 2);
 }
+
+TEST(Cli, PlotWritesOnePanelPerVariable) {
+  const fs::path out = temp_dir("plot");
+  const Result r = run("run " + source("scenarios/examples/mass_spring_damper.json") + " --out " + out.string() + " --plot");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream svg(out / "plot.svg");
+  std::stringstream text;
+  text << svg.rdbuf();
+  const std::string s = text.str();
+  std::size_t polylines = 0;
+  for (std::size_t p = s.find("<polyline"); p != std::string::npos; p = s.find("<polyline", p + 1)) ++polylines;
+  EXPECT_EQ(polylines, 2u);  // msd.x and msd.v, the scenario's recording list
+  EXPECT_NE(s.find(">msd.v<"), std::string::npos);
+  const Result bad = run("plot " + (out / "results.csv").string() + " --columns nothing.here");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("no column matches"), std::string::npos) << bad.output;
+  fs::remove_all(out);
+}
