@@ -81,12 +81,23 @@ TEST(DPController, BringsTheSurrogateBackAndRejectsAConstantDisturbance) {
   EXPECT_NEAR(c.get("cmd.force.y"), 10e3, 200.0);
 }
 
+TEST(DPController, CommandsNothingDuringTheTwoStepWarmUp) {
+  Harness c("DPController");
+  c.initialize();
+  c.set("enable", 1.0);
+  c.set("sensor.northPosition", 5.0);  // the observer's first estimate, arriving late
+  c.step(0.01);
+  EXPECT_EQ(c.get("cmd.force.x"), 0.0);
+  EXPECT_EQ(c.get("desired.north"), 5.0);  // the reference model starts at the vessel, not at 0
+}
+
 TEST(DPController, DisableZeroesAndResetsTheIntegrator) {
   Harness c("DPController");
   c.initialize();
   c.set("enable", 1.0);
   c.set("sensor.northPosition", 0.0);
   c.step(0.01);
+  c.step(0.01);  // the two warm-up steps of the Jacobi chain
   c.set("sensor.northPosition", 2.0);  // a constant error of 2 m against a reference at 0
   for (int k = 0; k < 1000; ++k) c.step(0.01);
   EXPECT_LT(c.get("cmd.force.x"), -6.15e3 * 1.5);  // P plus accumulated integral
@@ -107,6 +118,7 @@ TEST(DPController, AntiWindupClipsTheIntegralAndTheOutput) {
   c.initialize();
   c.set("enable", 1.0);
   c.step(0.01);
+  c.step(0.01);  // warm-up
   c.set("sensor.northPosition", 100.0);  // huge error: P alone saturates
   for (int k = 0; k < 10000; ++k) c.step(0.01);
   EXPECT_DOUBLE_EQ(c.get("cmd.force.x"), -50e3);

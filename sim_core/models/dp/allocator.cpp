@@ -12,7 +12,7 @@ namespace marops::models {
 
 namespace {
 constexpr double pi = 3.14159265358979323846;
-}
+}  // namespace
 
 Allocator::Allocator() : NativeComponent("Allocator", "thrust allocation: weighted pseudo-inverse, saturation, azimuth rate limits") {
   for (std::size_t i = 0; i < 2; ++i) {
@@ -153,17 +153,16 @@ void Allocator::on_step(time_ns, time_ns dt) {
   const double max_turn = max_azimuth_rate_ * to_seconds(dt);
   for (std::size_t i = 0; i < 2; ++i) {
     const double fx = u[2 * static_cast<int>(i)], fy = u[2 * static_cast<int>(i) + 1];
-    double force = std::hypot(fx, fy);
-    double target = std::atan2(fy, fx);
-    if (force < steering_deadband_) target = az_angle_[i];
-    if (allow_reverse_thrust_ && std::fabs(wrap_to_pi(target - az_angle_[i])) > 0.5 * pi) {
-      target = wrap_to_pi(target + pi);
-      force = -force;
+    double target = az_angle_[i];
+    if (std::hypot(fx, fy) >= steering_deadband_) {
+      target = std::atan2(fy, fx);
+      if (allow_reverse_thrust_ && std::fabs(wrap_to_pi(target - az_angle_[i])) > 0.5 * pi) target = wrap_to_pi(target + pi);
     }
     const double turn = std::clamp(wrap_to_pi(target - az_angle_[i]), -max_turn, max_turn);
     az_angle_[i] = wrap_to_pi(az_angle_[i] + turn);
-    const double projected = force * std::cos(wrap_to_pi(target - az_angle_[i]));
-    az_force_[i] = projected * force >= 0.0 ? projected : 0.0;
+    // Signed projection of the desired force on the actual thrust axis.
+    const double projected = fx * std::cos(az_angle_[i]) + fy * std::sin(az_angle_[i]);
+    az_force_[i] = (allow_reverse_thrust_ || projected > 0.0) ? projected : 0.0;
   }
   tunnel_force_ = u[4];
   achieved_force();

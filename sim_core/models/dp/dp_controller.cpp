@@ -57,6 +57,7 @@ void DPController::on_initialize() {
   cmd_.fill(0.0);
   integral_.fill(0.0);
   was_enabled_ = false;
+  steps_ = 0;
   reset_to_measurement();
 }
 
@@ -69,7 +70,10 @@ void DPController::reset_to_measurement() {
 }
 
 void DPController::on_step(time_ns, time_ns dt) {
-  if (!enable_) {
+  // The sensors of the first two steps are not yet valid in a Jacobi chain (the observer's first estimate arrives one
+  // step late): the reference model tracks them and nothing is commanded.
+  if (steps_ < 2) ++steps_;
+  if (!enable_ || steps_ < 2) {
     cmd_.fill(0.0);
     integral_.fill(0.0);
     reset_to_measurement();
@@ -132,12 +136,14 @@ void DPController::save_internal(ComponentState& s) const {
   for (double v : prefilter_) s.reals.push_back(v);
   for (double v : integral_) s.reals.push_back(v);
   s.integers.push_back(was_enabled_ ? 1 : 0);
+  s.integers.push_back(steps_);
 }
 
 void DPController::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) {
   for (double& v : prefilter_) v = s.reals[real_cursor++];
   for (double& v : integral_) v = s.reals[real_cursor++];
   was_enabled_ = s.integers[int_cursor++] != 0;
+  steps_ = static_cast<int>(s.integers[int_cursor++]);
 }
 
 }  // namespace marops::models

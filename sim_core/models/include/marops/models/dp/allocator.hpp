@@ -10,10 +10,10 @@
 // Saturation: a thruster above its limit is fixed at the limit (same direction) and the others re-solved for the rest
 // (redistributed pseudo-inverse, Durham 1993). Best effort when even that fails: the largest s in [0, 1] for which
 // s tau is feasible (bisection), so the achieved force s tau keeps the demanded direction.
-// Then per azimuth: angle_d = atan2(f_y, f_x) (held when the force is below steering_deadband); with reverse thrust
-// allowed the azimuth turns to angle_d or angle_d + pi, whichever is nearer, and reverses the thrust; the angle moves
-// at most max_azimuth_rate * dt per step; the thrust command is the projection of the desired force on the actual
-// direction (cos of the remaining angle error), so nothing is pushed the wrong way while turning.
+// Then per azimuth: angle_d = atan2(f_y, f_x) (held when |f| is below steering_deadband); with reverse thrust
+// allowed the azimuth turns to angle_d or angle_d + pi, whichever is nearer; the angle moves at most
+// max_azimuth_rate * dt per step; the thrust command is the signed projection of the desired (f_x, f_y) on the actual
+// thrust axis (negative only with allow_reverse_thrust), so nothing is pushed the wrong way while turning.
 // Inputs desiredGenForce.{north,east,yaw} are body-frame X, Y, N (names kept from the original). Outputs: azimuth
 // angles (rad, 0 forward, + to starboard) and thrust commands (N), tunnel force (N, + to starboard), and the
 // generalised force the commands achieve (alloc.force.north/east = body X/Y, alloc.torque.yaw = N), saturation_scale s.

@@ -16,6 +16,8 @@
 // Anti-windup: each |Ki z| is clipped to integral_limit_fraction * max force, and z stops integrating while the output
 // is saturated in the direction of the error. Outputs are clipped to max_force.surge, max_force.sway, max_torque.yaw.
 // enable = false: outputs zero, integrators reset, the reference model follows the measured position (bumpless start).
+// The first two steps after initialize count as disabled: in a Jacobi chain the observer's first estimate arrives one
+// step late, and a reference model reset to its initial zero output would command a jump.
 #include <array>
 
 #include "marops/core/native_component.hpp"
@@ -58,6 +60,7 @@ class DPController : public NativeComponent {
   std::array<double, 3> prefilter_{};
   std::array<double, 3> integral_{};
   bool was_enabled_ = false;
+  int steps_ = 0;  // steps since initialize, counted to 2 (warm-up of the Jacobi chain)
 };
 
 }  // namespace marops::models
