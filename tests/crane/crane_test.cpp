@@ -324,3 +324,18 @@ TEST(Crane, BadParametersAreRejectedAtInitializeNamingTheParameter) {
   EXPECT_NE(message_of("wire_initial_length", 500.0).find("wire_initial_length"), std::string::npos);
   EXPECT_NE(message_of("l2", std::nan("")).find("l2"), std::string::npos);
 }
+
+TEST(Crane, PowerDemandIsIdlePlusLiftingPowerOverEfficiency) {
+  Harness h(make_crane());
+  h.set("wire_initial_length", 10.0);
+  h.initialize();
+  for (int i = 0; i < 100; ++i) h.step();
+  EXPECT_NEAR(h.get("powerDemand"), 5000.0, 1e-6);  // at rest: idle only
+  h.set("winchSetPoint", -0.5);                      // haul in: lifts the payload at 0.5 m/s
+  for (int i = 0; i < 300; ++i) h.step();
+  // P = idle + m g v / eta (the payload moves at constant speed: tension m g within the 0.5 % of the winch test).
+  EXPECT_NEAR(h.get("powerDemand"), 5000.0 + 700.0 * g * 0.5 / 0.7, 0.005 * 700.0 * g * 0.5 / 0.7);
+  h.set("winchSetPoint", 0.5);  // lowering is not regenerated
+  for (int i = 0; i < 300; ++i) h.step();
+  EXPECT_NEAR(h.get("powerDemand"), 5000.0, 1e-6);
+}

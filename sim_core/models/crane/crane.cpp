@@ -88,6 +88,11 @@ Crane::Crane()
   real("outreach_full", &outreach_full_m_, Causality::parameter, "m", "load chart: full reach").min(0.1);
   integer("actuator_substeps", &actuator_substeps_, Causality::parameter, "actuator sub-steps per macro step")
       .range(1, 1000);
+  real("idle_power", &idle_power_w_, Causality::parameter, "W", "hydraulic power pack at standby").min(0.0);
+  real("hydraulic_efficiency", &hydraulic_efficiency_, Causality::parameter, "", "mechanical / electrical power")
+      .range(0.05, 1.0);
+  real("slew_friction_torque", &slew_friction_torque_nm_, Causality::parameter, "N.m", "slew bearing friction")
+      .min(0.0);
 
   // Inputs.
   real_array("craneSetPoint1", set_point1_.data(), 4, Causality::input, "",
@@ -160,6 +165,7 @@ Crane::Crane()
   real("ratedCapacity", &rated_capacity_kg_, Causality::output, "kg", "allowed payload at this outreach");
   real("loadMomentUtilisation", &utilisation_, Causality::output, "", "loadMoment / ratedLoadMoment");
   real("structureMass", &structure_mass_out_kg_, Causality::output, "kg", "mass of the four links");
+  real("powerDemand", &power_demand_w_, Causality::output, "W", "electrical power of the hydraulic power pack");
   boolean("overload", &overload_, Causality::output, "load moment above the load chart");
   integer("rejectedSetPoints", &rejected_set_points_, Causality::output, "non-finite set-points replaced by 0");
   integer("clampedSetPoints", &clamped_set_points_, Causality::output, "set-points clamped to a speed limit");
@@ -428,6 +434,18 @@ Crane::TipKinematics Crane::tip_kinematics(double tau) const {
   return k;
 }
 
+void Crane::posture_heights(double tau, double& cg_z, double& tip_z) const {
+  double q[5], qd[5], qdd[5];
+  interpolate(tau, q, qd, qdd);
+  const JointPosition joints = joints_from_actuators(q[0], q[1], q[2], q[3]);
+  const LinkCentres c = link_centres(geometry_, joints);
+  const double m = structure_mass_kg();
+  cg_z = m > 0.0 ? (link_mass_kg_[0] * c.column.z() + link_mass_kg_[1] * c.main_boom.z() +
+                    link_mass_kg_[2] * c.outer_boom.z() + link_mass_kg_[3] * c.telescope.z()) / m
+                 : 0.0;
+  tip_z = tip_in_crane_frame(geometry_, joints).z();
+}
+
 void Crane::derivatives(double t, const double* x, double* xdot) {
   if (released_) {
     for (int i = 0; i < 6; ++i) xdot[i] = 0.0;
@@ -522,6 +540,18 @@ void Crane::update_outputs(double t, const double* x) {
   load_moment_nm_ = tension * outreach_m_;
   utilisation_ = load_moment_nm_ / rated_load_moment_nm_;
   overload_ = utilisation_ > 1.0;
+
+  // Hydraulic power: lifting the structure's CG and the payload (tip rising or wire hauled in) relative to the ship,
+  // and the slew friction; lowering is not regenerated.
+  const double eps = finite_difference_s;
+  double cg_plus, tip_plus, cg_minus, tip_minus;
+  posture_heights(tau + eps, cg_plus, tip_plus);
+  posture_heights(tau - eps, cg_minus, tip_minus);
+  const double cg_rate = (cg_plus - cg_minus) / (2.0 * eps), tip_rate = (tip_plus - tip_minus) / (2.0 * eps);
+  const double lift_structure = std::max(0.0, m_s * gravity_m_per_s2_ * cg_rate);
+  const double lift_payload = std::max(0.0, tension * (tip_rate - qd[4]));
+  const double slew = slew_friction_torque_nm_ * std::fabs(qd[0]);
+  power_demand_w_ = idle_power_w_ + (lift_structure + lift_payload + slew) / hydraulic_efficiency_;
 }
 
 }  // namespace marops::models::crane

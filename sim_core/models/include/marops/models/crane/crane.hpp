@@ -21,6 +21,8 @@
 // x forward, y starboard, z up); loadForce (NED force of the wire on the tip, N) at tipPositionShipFrame (rel AP/BL, ship
 // axes). Bad set-points (non-finite) are replaced by 0 and counted in rejectedSetPoints with a message; set-points beyond
 // the speed limits are clamped and counted in clampedSetPoints. Non-finite ship motion inputs hold their last finite value.
+// powerDemand (W, for the power plant's crane_load): idle power plus the positive mechanical power of lifting the
+// structure and the payload relative to the ship and of the slew friction, divided by the hydraulic efficiency.
 #include <array>
 #include <string>
 
@@ -61,6 +63,8 @@ class Crane : public ContinuousComponent {
   double sanitize_set_point(double value);
   void snapshot_ship();
   void reject(const char* message);
+  // Heights above the mount of the structure's CG and of the tip for the posture at local time tau (ship-relative).
+  void posture_heights(double tau, double& cg_z, double& tip_z) const;
 
   // ---- parameters ----
   CraneGeometry geometry_;
@@ -88,6 +92,9 @@ class Crane : public ContinuousComponent {
   double outreach_short_m_ = 4.0;
   double outreach_full_m_ = 20.3;
   std::int64_t actuator_substeps_ = 10;
+  double idle_power_w_ = 5000.0;
+  double hydraulic_efficiency_ = 0.7;
+  double slew_friction_torque_nm_ = 10000.0;
 
   // ---- inputs ----
   std::array<double, 4> set_point1_{};
@@ -123,6 +130,7 @@ class Crane : public ContinuousComponent {
   double outreach_m_ = 0.0, wire_length_out_m_ = 0.0, winch_speed_out_m_per_s_ = 0.0, wire_tension_n_ = 0.0;
   double load_moment_nm_ = 0.0, rated_load_moment_nm_ = 0.0, rated_capacity_kg_ = 0.0, utilisation_ = 0.0;
   double structure_mass_out_kg_ = 0.0;
+  double power_demand_w_ = 0.0;
   bool overload_ = false;
   std::int64_t rejected_set_points_ = 0;
   std::int64_t clamped_set_points_ = 0;
