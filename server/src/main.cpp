@@ -3,6 +3,7 @@
 
 #include "cli_plot.hpp"
 #include "cli_run.hpp"
+#include "cli_sweep.hpp"
 #include "marops/core/version.hpp"
 #include "server_commands.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   marops::app::add_run_command(app, exit_code);
   marops::app::add_inspect_command(app, exit_code);
   marops::app::add_plot_command(app, exit_code);
+  marops::app::add_sweep_command(app, exit_code);
   marops::app::add_server_commands(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -146,3 +146,46 @@ TEST(Cli, PlotWritesOnePanelPerVariable) {
   EXPECT_NE(bad.output.find("no column matches"), std::string::npos) << bad.output;
   fs::remove_all(out);
 }
+
+TEST(Cli, SweepStatisticsMatchAnIndependentCalculation) {
+  // One factor with two levels of k, no damping: x(t) = cos(sqrt(k) t). The sweep's mean, std, min and max over
+  // t >= 1 s must equal the same statistics computed here from the closed form on the same 1 ms grid; the integrator
+  // runs at relative tolerance 1e-10, so 1e-6 is a wide margin.
+  const fs::path dir = temp_dir("sweep");
+  fs::create_directories(dir);
+  std::ofstream(dir / "sweep.json") << R"({"scenario": ")" << source("scenarios/examples/mass_spring_damper.json")
+                                     << R"(", "duration_s": 5, "statistics_from_s": 1, "statistics": ["msd.x"],
+      "set": {"msd.c": 0},
+      "factors": [{"name": "k", "set": ["msd.k"], "levels": {"4": 4, "9": 9}}]})";
+  // The scenario path is absolute here; the sweep resolves it relative to the sweep file, which keeps absolute paths.
+  const Result r = run("sweep " + (dir / "sweep.json").string() + " --out " + (dir / "out").string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream csv(dir / "out" / "sweep.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "case,k,msd.x.mean,msd.x.std,msd.x.min,msd.x.p25,msd.x.median,msd.x.p75,msd.x.max,error");
+  for (double k : {4.0, 9.0}) {
+    ASSERT_TRUE(std::getline(csv, line));
+    std::vector<double> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    double sum = 0, sum2 = 0, lo = 1e9, hi = -1e9;
+    int n = 0;
+    for (int i = 1000; i <= 5000; ++i) {
+      const double x = std::cos(std::sqrt(k) * i * 1e-3);
+      sum += x;
+      sum2 += x * x;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      ++n;
+    }
+    const double mean = sum / n, stddev = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_NEAR(cells[2], mean, 1e-6) << line;
+    EXPECT_NEAR(cells[3], stddev, 1e-6) << line;
+    EXPECT_NEAR(cells[4], lo, 1e-6) << line;
+    EXPECT_NEAR(cells[8], hi, 1e-6) << line;
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "boxplot.svg"));
+  fs::remove_all(dir);
+}

@@ -1,0 +1,374 @@
+#include "cli_sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "marops/core/error.hpp"
+#include "marops/core/scenario.hpp"
+#include "marops/models/register.hpp"
+
+namespace marops::app {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;  // keeps the order of levels as written
+
+namespace {
+
+struct Factor {
+  std::string name;
+  std::vector<std::string> variables;
+  double scale = 1.0;  // applied to every level value (e.g. degrees -> rad)
+  std::vector<std::pair<std::string, std::vector<double>>> levels;
+};
+
+struct Sweep {
+  std::string file;
+  std::string scenario;
+  std::optional<double> duration_s;
+  double statistics_from_s = 0.0;
+  std::vector<std::string> statistics;
+  std::vector<Factor> factors;
+  std::vector<std::pair<std::string, std::string>> fixed_sets;
+};
+
+struct Case {
+  std::vector<std::size_t> level_index;  // per factor
+  std::string label;
+};
+
+struct Stats {
+  double mean = 0, stddev = 0, min = 0, p25 = 0, median = 0, p75 = 0, max = 0;
+  std::size_t samples = 0;
+};
+
+[[noreturn]] void fail(const Sweep& s, const std::string& path, const std::string& what) {
+  throw_config(s.file + ": " + path + ": " + what);
+}
+
+Sweep read_sweep(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorCategory::io, "cannot open '" + path + "'");
+  json j;
+  Sweep s;
+  s.file = path;
+  try {
+    in >> j;
+  } catch (const json::parse_error& e) {
+    throw_config(path + ": invalid JSON: " + e.what());
+  }
+  if (!j.is_object()) fail(s, "/", "expected an object");
+  for (const auto& [key, _] : j.items()) {
+    static const std::vector<std::string> allowed = {"scenario", "duration_s", "statistics_from_s", "statistics",
+                                                     "factors", "set", "description"};
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) fail(s, "/" + key, "unknown key \"" + key + "\"");
+  }
+  if (!j.contains("scenario") || !j["scenario"].is_string()) fail(s, "/scenario", "expected the scenario file (a string, relative to this file)");
+  s.scenario = (fs::path(path).parent_path() / j["scenario"].get<std::string>()).string();
+  if (j.contains("duration_s")) {
+    if (!j["duration_s"].is_number() || !(j["duration_s"].get<double>() > 0)) fail(s, "/duration_s", "expected a positive number");
+    s.duration_s = j["duration_s"].get<double>();
+  }
+  if (j.contains("statistics_from_s")) {
+    if (!j["statistics_from_s"].is_number()) fail(s, "/statistics_from_s", "expected a number of seconds");
+    s.statistics_from_s = j["statistics_from_s"].get<double>();
+  }
+  if (!j.contains("statistics") || !j["statistics"].is_array() || j["statistics"].empty()) {
+    fail(s, "/statistics", "expected a non-empty array of variable names");
+  }
+  for (std::size_t i = 0; i < j["statistics"].size(); ++i) {
+    if (!j["statistics"][i].is_string()) fail(s, "/statistics/" + std::to_string(i), "expected a variable name");
+    s.statistics.push_back(j["statistics"][i].get<std::string>());
+  }
+  if (j.contains("set")) {
+    if (!j["set"].is_object()) fail(s, "/set", "expected an object of instance.variable -> value");
+    for (const auto& [k, v] : j["set"].items()) {
+      if (!v.is_number() && !v.is_boolean()) fail(s, "/set/" + k, "expected a number or a boolean");
+      s.fixed_sets.emplace_back(k, v.is_boolean() ? (v.get<bool>() ? "true" : "false") : v.dump());
+    }
+  }
+  if (!j.contains("factors") || !j["factors"].is_array() || j["factors"].empty()) fail(s, "/factors", "expected a non-empty array");
+  for (std::size_t f = 0; f < j["factors"].size(); ++f) {
+    const std::string fp = "/factors/" + std::to_string(f);
+    const json& jf = j["factors"][f];
+    Factor factor;
+    if (!jf.is_object() || !jf.contains("name") || !jf["name"].is_string()) fail(s, fp + "/name", "expected a factor name");
+    factor.name = jf["name"].get<std::string>();
+    if (!jf.contains("set") || !jf["set"].is_array() || jf["set"].empty()) fail(s, fp + "/set", "expected an array of variable names");
+    for (const auto& v : jf["set"]) {
+      if (!v.is_string()) fail(s, fp + "/set", "expected variable names");
+      factor.variables.push_back(v.get<std::string>());
+    }
+    if (jf.contains("scale")) {
+      if (!jf["scale"].is_number()) fail(s, fp + "/scale", "expected a number");
+      factor.scale = jf["scale"].get<double>();
+    }
+    if (!jf.contains("levels") || !jf["levels"].is_object() || jf["levels"].empty()) fail(s, fp + "/levels", "expected an object label -> values");
+    for (const auto& [label, values] : jf["levels"].items()) {
+      std::vector<double> v;
+      if (values.is_number()) {
+        v.assign(factor.variables.size(), values.get<double>());  // one value for every variable of the factor
+      } else if (values.is_array() && values.size() == factor.variables.size()) {
+        for (const auto& x : values) {
+          if (!x.is_number()) fail(s, fp + "/levels/" + label, "expected numbers");
+          v.push_back(x.get<double>());
+        }
+      } else {
+        fail(s, fp + "/levels/" + label, "expected a number or an array of " + std::to_string(factor.variables.size()) + " numbers");
+      }
+      for (double& x : v) x *= factor.scale;
+      factor.levels.emplace_back(label, v);
+    }
+    s.factors.push_back(std::move(factor));
+  }
+  return s;
+}
+
+std::vector<Case> enumerate(const Sweep& s) {
+  std::vector<Case> cases(1);
+  for (std::size_t f = 0; f < s.factors.size(); ++f) {
+    std::vector<Case> next;
+    for (const auto& c : cases) {
+      for (std::size_t l = 0; l < s.factors[f].levels.size(); ++l) {
+        Case n = c;
+        n.level_index.push_back(l);
+        n.label += (n.label.empty() ? "" : " ") + s.factors[f].name + "=" + s.factors[f].levels[l].first;
+        next.push_back(n);
+      }
+    }
+    cases = std::move(next);
+  }
+  return cases;
+}
+
+// Collects every sample of the statistics variables from the window start on.
+class SampleCollector : public Observer {
+ public:
+  SampleCollector(std::vector<std::string> names, time_ns from) : names_(std::move(names)), from_(from) {}
+  void on_start(const Execution& e) override {
+    reader_ = VariableReader(e.system(), names_);
+    row_.assign(names_.size(), 0.0);
+    samples_.assign(names_.size(), {});
+    collect(e);
+  }
+  void on_step(const Execution& e) override { collect(e); }
+  const std::vector<std::vector<double>>& samples() const { return samples_; }
+
+ private:
+  void collect(const Execution& e) {
+    if (e.time() < from_) return;
+    reader_.read(e.system(), row_.data());
+    for (std::size_t i = 0; i < row_.size(); ++i) samples_[i].push_back(row_[i]);
+  }
+  std::vector<std::string> names_;
+  time_ns from_;
+  VariableReader reader_;
+  std::vector<double> row_;
+  std::vector<std::vector<double>> samples_;
+};
+
+Stats statistics_of(std::vector<double> v) {
+  Stats s;
+  s.samples = v.size();
+  if (v.empty()) return s;
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / double(v.size());
+  double var = 0;
+  for (double x : v) var += (x - s.mean) * (x - s.mean);
+  s.stddev = std::sqrt(var / double(v.size()));
+  std::sort(v.begin(), v.end());
+  auto q = [&](double p) {  // linear interpolation between order statistics
+    const double pos = p * double(v.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(pos);
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+  };
+  s.min = v.front();
+  s.p25 = q(0.25);
+  s.median = q(0.5);
+  s.p75 = q(0.75);
+  s.max = v.back();
+  return s;
+}
+
+void write_boxplot(const std::string& path, const std::string& title, const std::vector<Case>& cases,
+                   const std::vector<std::string>& names, const std::vector<std::vector<Stats>>& stats) {
+  const double box_w = 26, gap = 14, left = 80, top = 40, panel_h = 260, bottom = 140;
+  const double width = left + cases.size() * (box_w + gap) + 40;
+  const double height = top + names.size() * (panel_h + bottom);
+  std::ofstream out(path);
+  if (!out) throw Error(ErrorCategory::io, "cannot write '" + path + "'");
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
+      << "<text x='" << left << "' y='22' font-size='15'>" << title << "</text>\n";
+  for (std::size_t v = 0; v < names.size(); ++v) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& c : stats) {
+      lo = std::min(lo, c[v].min);
+      hi = std::max(hi, c[v].max);
+    }
+    if (!(hi > lo)) {
+      lo -= 1;
+      hi += 1;
+    }
+    const double y0 = top + v * (panel_h + bottom) + 14;
+    auto Y = [&](double x) { return y0 + panel_h - (x - lo) / (hi - lo) * panel_h; };
+    out << "<text x='" << left << "' y='" << y0 - 4 << "' font-weight='bold'>" << names[v] << " (whiskers min/max, box p25-p75, line median)</text>\n";
+    out << "<rect x='" << left << "' y='" << y0 << "' width='" << width - left - 20 << "' height='" << panel_h << "' fill='none' stroke='#888'/>\n";
+    for (int k = 0; k <= 4; ++k) {
+      const double x = lo + (hi - lo) * k / 4.0;
+      out << "<text x='" << left - 6 << "' y='" << Y(x) + 4 << "' text-anchor='end'>" << std::setprecision(3) << x << "</text>\n";
+    }
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      const Stats& s = stats[c][v];
+      const double x = left + 10 + c * (box_w + gap), xm = x + box_w / 2;
+      out << "<line x1='" << xm << "' x2='" << xm << "' y1='" << Y(s.min) << "' y2='" << Y(s.max) << "' stroke='#444'/>\n"
+          << "<rect x='" << x << "' y='" << Y(s.p75) << "' width='" << box_w << "' height='" << std::max(1.0, Y(s.p25) - Y(s.p75))
+          << "' fill='#9cc3e6' stroke='#1f5fa8'/>\n"
+          << "<line x1='" << x << "' x2='" << x + box_w << "' y1='" << Y(s.median) << "' y2='" << Y(s.median) << "' stroke='#c0392b' stroke-width='2'/>\n"
+          << "<text transform='translate(" << xm + 4 << "," << y0 + panel_h + 8 << ") rotate(60)'>" << cases[c].label << "</text>\n";
+    }
+  }
+  out << "</svg>\n";
+}
+
+int run_sweep(const std::string& path, const std::string& out_dir, int jobs, bool quiet) {
+  const Sweep sweep = read_sweep(path);
+  const auto cases = enumerate(sweep);
+  fs::create_directories(out_dir);
+  // Validate once (names, values) before spending time on the runs.
+  {
+    ScenarioOverrides o;
+    o.duration_s = sweep.duration_s;
+    o.sets = sweep.fixed_sets;
+    for (const auto& f : sweep.factors) {
+      for (std::size_t k = 0; k < f.variables.size(); ++k) o.sets.emplace_back(f.variables[k], std::to_string(f.levels[0].second[k]));
+    }
+    Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), o);
+    expand_patterns(s.execution->system(), sweep.statistics);
+    if (s.duration <= 0) throw_config(path + ": the scenario has no duration; set duration_s in the sweep");
+  }
+
+  std::vector<std::vector<Stats>> results(cases.size());
+  std::vector<std::string> failures(cases.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print_mutex;
+  ProgressBar bar(!quiet && stderr_is_terminal());
+  auto worker = [&] {
+    for (std::size_t c = next++; c < cases.size(); c = next++) {
+      ScenarioOverrides o;
+      o.duration_s = sweep.duration_s;
+      o.sets = sweep.fixed_sets;
+      for (std::size_t f = 0; f < sweep.factors.size(); ++f) {
+        const auto& factor = sweep.factors[f];
+        const auto& values = factor.levels[cases[c].level_index[f]].second;
+        for (std::size_t k = 0; k < factor.variables.size(); ++k) {
+          std::ostringstream v;
+          v << std::setprecision(17) << values[k];
+          o.sets.emplace_back(factor.variables[k], v.str());
+        }
+      }
+      try {
+        Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), o);
+        const auto names = expand_patterns(s.execution->system(), sweep.statistics);
+        auto collector = std::make_shared<SampleCollector>(names, s.start_time + from_seconds(sweep.statistics_from_s));
+        s.execution->add_observer(collector);
+        s.execution->initialize();
+        s.execution->run_until(s.start_time + s.duration);
+        s.execution->terminate();
+        for (const auto& v : collector->samples()) results[c].push_back(statistics_of(v));
+      } catch (const std::exception& e) {
+        failures[c] = e.what();
+      }
+      const std::size_t finished = ++done;
+      std::lock_guard<std::mutex> lock(print_mutex);
+      bar.update(double(finished) / double(cases.size()));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  bar.finish();
+
+  Scenario names_source = load_scenario(sweep.scenario, models::builtin_registry());
+  const auto names = expand_patterns(names_source.execution->system(), sweep.statistics);
+  std::ofstream csv(fs::path(out_dir) / "sweep.csv");
+  csv << "case";
+  for (const auto& f : sweep.factors) csv << "," << f.name;
+  for (const auto& n : names) {
+    for (const char* k : {"mean", "std", "min", "p25", "median", "p75", "max"}) csv << "," << n << "." << k;
+  }
+  csv << ",error\n" << std::setprecision(10);
+  int failed = 0;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    csv << c;
+    for (std::size_t f = 0; f < sweep.factors.size(); ++f) csv << "," << sweep.factors[f].levels[cases[c].level_index[f]].first;
+    for (std::size_t v = 0; v < names.size(); ++v) {
+      if (results[c].size() != names.size()) {
+        csv << ",,,,,,,";
+        continue;
+      }
+      const Stats& s = results[c][v];
+      csv << "," << s.mean << "," << s.stddev << "," << s.min << "," << s.p25 << "," << s.median << "," << s.p75 << "," << s.max;
+    }
+    csv << "," << (failures[c].empty() ? "" : "\"" + failures[c] + "\"") << "\n";
+    if (!failures[c].empty()) {
+      ++failed;
+      std::cerr << "case " << c << " (" << cases[c].label << ") failed: " << failures[c] << "\n";
+    }
+  }
+  if (failed == 0) {
+    write_boxplot((fs::path(out_dir) / "boxplot.svg").string(), fs::path(path).filename().string(), cases, names, results);
+  }
+  if (!quiet) {
+    std::cout << "sweep: " << cases.size() << " cases, " << failed << " failed\n"
+              << "  " << (fs::path(out_dir) / "sweep.csv").string() << "\n";
+    if (failed == 0) std::cout << "  " << (fs::path(out_dir) / "boxplot.svg").string() << "\n";
+    for (std::size_t c = 0; c < cases.size() && failed == 0; ++c) {
+      std::cout << "  " << std::left << std::setw(40) << cases[c].label << std::right;
+      for (std::size_t v = 0; v < names.size(); ++v) {
+        std::cout << "  mean " << std::setprecision(4) << results[c][v].mean << " std " << results[c][v].stddev;
+      }
+      std::cout << "\n";
+    }
+  }
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string file, out = "out/sweep";
+    int jobs = 0;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a scenario for every combination of factor levels (SWEEP.json) and summarize outputs");
+  sweep->add_option("SWEEP", o->file, "Sweep file (JSON; see docs/case_studies.md)")->required();
+  sweep->add_option("--out", o->out, "Output folder for sweep.csv and boxplot.svg")->capture_default_str();
+  sweep->add_option("--jobs", o->jobs, "Runs in parallel (default: the number of cores)");
+  sweep->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  sweep->callback([o, &exit_code] {
+    try {
+      const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      exit_code = run_sweep(o->file, o->out, jobs, o->quiet);
+    } catch (const Error& e) {
+      std::cerr << "marops sweep: " << to_string(e.category()) << ": " << e.what() << "\n";
+      exit_code = exit_code_for(e);
+    }
+  });
+}
+
+}  // namespace marops::app
