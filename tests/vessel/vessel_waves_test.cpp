@@ -127,3 +127,27 @@ TEST(VesselWaves, WaveElevationOutputMatchesTheEnvironmentAtTheCg) {
   EXPECT_NEAR(h.get("wave_elevation"), h.model->environment().elevation(h.time(), n, e), 1e-12);
   EXPECT_NE(h.get("wave_elevation"), 0.0);
 }
+
+TEST(VesselWaves, MeanDriftPushesAlongThePropagationDirection) {
+  // Beam sea from the east on a vessel heading north: the waves travel west (beta = 3 pi / 2), the drift force is
+  // -sum 1/2 rho g a^2 (1 - exp(-2 k T_eq)) L_eq in sway (to port = west) and zero in surge. First-order forces off
+  // (wave_force_scale 0) so the output is the drift alone; compared with the sum over the environment's components.
+  Harness h(2);
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 2.0);
+  h.set("wave_direction", 0.5 * pi);
+  h.set("wave_force_scale", 0.0);
+  h.initialize();
+  h.run(0.01);
+  const double length = 282.05 / 9.6, depth = 560.12 / 282.05;
+  double expected = 0.0;
+  for (const auto& c : h.model->environment().components(0)) {
+    expected -= 0.5 * 1025.0 * 9.81 * c.amplitude * c.amplitude * (1.0 - std::exp(-2.0 * c.wavenumber * depth)) * length;
+  }
+  EXPECT_LT(expected, 0.0);
+  EXPECT_NEAR(h.get("waveForce.sway") / expected, 1.0, 1e-9);
+  EXPECT_NEAR(h.get("waveForce.surge") / expected, 0.0, 1e-9);
+  EXPECT_EQ(h.get("waveForce.heave"), 0.0);
+  h.run(120.0, 0.05);
+  EXPECT_LT(h.get("cgShipMotion.ned.east"), -0.05);  // drifts west
+}

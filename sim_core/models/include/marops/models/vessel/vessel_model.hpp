@@ -5,6 +5,8 @@
 //   eta_dot = J(eta) nu
 //   (M_RB + M_A) nu_dot = tau_ext + tau_wave1 + tau_drift + tau_wind - C_RB(nu) nu - C_A(nu_r) nu_r - D(nu_r) nu_r
 //                         - g(eta) + M_A nu_c_dot,            nu_r = nu - nu_c (current)
+// with the Coriolis terms of the horizontal-plane motion (u, v, r) only (unified manoeuvring-seakeeping model) and
+// wave, wind and hydrostatic forces in the heading-aligned level frame (linear seakeeping; see the doc).
 //
 // Frames and conventions (used by the other components):
 //  - Body frame (Fossen): x forward, y starboard, z down; body origin at the centre of gravity (CG).
@@ -21,6 +23,7 @@
 //   additionalBodyForce[i].pointOfAttackRel2APAndBL.{xpos,ypos,zpos}  m
 //   additionalNedForce[j].force.{north,east,down}                     N, NED axes, j = 0..1 (crane structure, payload)
 //   additionalNedForce[j].pointOfAttackRel2APAndBL.{xpos,ypos,zpos}   m (a point fixed in the ship, rel. AP/BL)
+//     (a NED force is turned into ship axes by the heading only, consistent with the linear restoring)
 //   wave_height (m: Hs, or crest-to-trough height of a regular wave), peak_period (s: Tp, or the regular period),
 //   wave_direction (rad, coming from), wave_spectrum (integer: 0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular,
 //   4 custom table from spectrum_file, 5 measured series from wave_series_file), global_cur_vel (m/s),
