@@ -39,8 +39,9 @@ describe('panel with the mass-spring-damper example', () => {
     await p.page.waitForFunction(() => document.getElementById('lease-state').textContent === 'you', null, { timeout: 5000 });
     await p.page.evaluate(() => {
       const s = document.getElementById('sp-push_offset');
-      s.value = String(Number(s.max) / 2);
+      s.value = String(s.max ? Number(s.max) / 2 : 0.5);
       s.dispatchEvent(new Event('input', { bubbles: true }));
+      s.dispatchEvent(new Event('change', { bubbles: true }));
     });
     await until(async () => (await p.page.evaluate(() => window.marops.value('push.offset'))) > 0, 'push.offset to change');
     await p.page.click('#release-control');

@@ -6,12 +6,13 @@ import { read_gamepad } from './gamepad.js';
 export const SEND_PERIOD_MS = 66; // about 15 Hz
 
 // The crane's axes: catalogue name candidates and the range used when the catalogue declares none.
+// Without min/max on the set-point, the range is +/- the crane's speed-limit parameter (limit), else fallback.
 export const CRANE_AXES = [
-  { key: 'slew', label: 'slew', unit: 'rad/s', names: ['crane.craneSetPoint1[1]'], fallback: [-0.2, 0.2] },
-  { key: 'main_boom', label: 'main boom', unit: 'm/s', names: ['crane.craneSetPoint1[2]'], fallback: [-0.05, 0.05] },
-  { key: 'outer_boom', label: 'outer boom', unit: 'm/s', names: ['crane.craneSetPoint1[3]'], fallback: [-0.05, 0.05] },
-  { key: 'telescope', label: 'telescope', unit: 'm/s', names: ['crane.craneSetPoint1[4]'], fallback: [-0.2, 0.2] },
-  { key: 'winch', label: 'winch', unit: 'm/s', names: ['crane.winchSetPoint', 'crane.winchSetPoint[1]'], fallback: [-0.5, 0.5] },
+  { key: 'slew', label: 'slew', unit: 'rad/s', names: ['crane.craneSetPoint1[1]'], limit: 'crane.slew_speed_max', fallback: 0.2 },
+  { key: 'main_boom', label: 'main boom', unit: 'm/s', names: ['crane.craneSetPoint1[2]'], limit: 'crane.cylinder_speed_max[1]', fallback: 0.1 },
+  { key: 'outer_boom', label: 'outer boom', unit: 'm/s', names: ['crane.craneSetPoint1[3]'], limit: 'crane.cylinder_speed_max[2]', fallback: 0.1 },
+  { key: 'telescope', label: 'telescope', unit: 'm/s', names: ['crane.craneSetPoint1[4]'], limit: 'crane.cylinder_speed_max[3]', fallback: 0.5 },
+  { key: 'winch', label: 'winch', unit: 'm/s', names: ['crane.winchSetPoint', 'crane.winchSetPoint[1]'], limit: 'crane.winch_speed_max', fallback: 1.0 },
 ];
 
 // Normalised command u in [-1, 1] to a value in [min, max]: each sign scales to its own end, so 0 stays 0.
@@ -81,7 +82,8 @@ export class Controls {
       const name = catalogue.first(a.names);
       const usable = !!name && catalogue.is_operator_input(name);
       const range = name ? catalogue.range(name) : {};
-      const min = range.min ?? a.fallback[0], max = range.max ?? a.fallback[1];
+      const limit = catalogue.start(a.limit) ?? a.fallback;
+      const min = range.min ?? -limit, max = range.max ?? limit;
       const row = this.slider_row(box, a.label, a.key, min, max, usable ? `${name} [${a.unit}]` : `${a.names[0]}: n/a in this scenario`);
       row.row.classList.toggle('missing', !usable);
       return { ...a, name, usable, min, max, ...row, value: 0 };
@@ -89,22 +91,11 @@ export class Controls {
     const known = new Set([...CRANE_AXES.flatMap((a) => a.names), ...(this.ui.reserved_inputs || [])]);
     this.extra = [];
     const others = [...catalogue.operator_inputs].filter((n) => !known.has(n) && catalogue.has(n));
-    if (others.length) {
-      const title = document.createElement('div');
-      title.className = 'hint';
-      title.textContent = 'other operator inputs';
-      box.append(title);
-    }
-    for (const name of others.slice(0, 12)) {
-      const v = catalogue.get(name);
-      const start = typeof v.start === 'number' ? v.start : 0;
-      const span = Math.max(1, Math.abs(start) * 2);
-      const min = v.min ?? (v.type === 'boolean' ? 0 : -span), max = v.max ?? (v.type === 'boolean' ? 1 : span);
-      const row = this.slider_row(box, name, name, min, max, `${name}${v.unit ? ` [${v.unit}]` : ''}`, start, v.type);
-      const entry = { name, usable: true, min, max, ...row, value: start, type: v.type };
-      row.input.addEventListener('input', () => { entry.value = this.slider_value(entry); this.held.set(name, entry.value); this.send_now(); });
-      this.extra.push(entry);
-    }
+    const panel = document.getElementById('inputs-panel');
+    const list = document.getElementById('other-inputs');
+    list.innerHTML = '';
+    panel.hidden = others.length === 0;
+    for (const name of others.slice(0, 32)) this.extra.push(this.input_row(list, catalogue.get(name)));
     for (const a of this.axes) a.input.addEventListener('input', () => this.send_now());
     this.set_enabled(this.conn.holds_control());
   }
@@ -128,6 +119,49 @@ export class Controls {
     row.append(l, input, out);
     box.append(row);
     return { row, input, out };
+  }
+
+  // A control for any other operator input: a checkbox (boolean), a number field (integer, or real without a range),
+  // or a slider (real with min and max). Changes are sent at once and then held (refreshed) while in control.
+  input_row(list, v) {
+    const row = document.createElement('label');
+    row.className = 'input-row';
+    row.title = `${v.name}${v.unit && v.unit !== '-' ? ` [${v.unit}]` : ''}${v.description ? `: ${v.description}` : ''}`;
+    const text = document.createElement('span');
+    text.textContent = v.name;
+    const input = document.createElement('input');
+    input.id = `sp-${v.name.replace(/[^a-zA-Z0-9_]/g, '_')}`;
+    const start = typeof v.start === 'number' ? v.start : typeof v.start === 'boolean' ? +v.start : 0;
+    const has_range = typeof v.min === 'number' && typeof v.max === 'number';
+    if (v.type === 'boolean') {
+      input.type = 'checkbox';
+      input.checked = !!start;
+    } else if (v.type === 'real' && has_range) {
+      input.type = 'range';
+      input.min = String(v.min); input.max = String(v.max); input.step = String((v.max - v.min) / 400);
+      input.value = String(start);
+    } else {
+      input.type = 'number';
+      input.step = v.type === 'integer' ? '1' : 'any';
+      if (typeof v.min === 'number') input.min = String(v.min);
+      if (typeof v.max === 'number') input.max = String(v.max);
+      input.value = String(start);
+    }
+    const out = document.createElement('output');
+    out.textContent = v.type === 'boolean' ? '' : fmt(start, 2);
+    row.append(text, input, out);
+    list.append(row);
+    const entry = { name: v.name, usable: true, input, out, type: v.type, value: start };
+    input.addEventListener(v.type === 'boolean' || input.type === 'number' ? 'change' : 'input', () => {
+      let x;
+      if (v.type === 'boolean') x = input.checked;
+      else { x = Number(input.value); if (!Number.isFinite(x)) return; if (v.type === 'integer') x = Math.round(x); }
+      entry.value = x;
+      if (v.type !== 'boolean') out.textContent = fmt(x, 2);
+      this.held.set(v.name, x);
+      this.send_now();
+    });
+    return entry;
   }
 
   slider_value(entry) {

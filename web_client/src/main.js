@@ -91,13 +91,13 @@ function configure(catalogue) {
   app.catalogue = catalogue;
   app.frame = null;
   // DP variables: the controller's enable and the set-point inputs, if the scenario lets the operator set them.
-  const input = (...c) => { const n = catalogue.first(...c); return n && catalogue.is_operator_input(n) ? n : undefined; };
+  const input = (...c) => c.flat().find((n) => catalogue.has(n) && catalogue.is_operator_input(n));
   const any = (axis) => catalogue.first(`waypointProvider.targetWP.${axis}`, ...catalogue.matching(new RegExp(`^(waypointProvider|dpController)\\..*\\.${axis}$`)));
   app.dp = {
     enable: input('dpController.enable'),
-    inputs: { north: input(...catalogue.matching(/^(waypointProvider|dpController)\..*north$/)),
-      east: input(...catalogue.matching(/^(waypointProvider|dpController)\..*east$/)),
-      yaw: input(...catalogue.matching(/^(waypointProvider|dpController)\..*(yaw|heading|psi)$/)) },
+    inputs: { north: input('waypointProvider.targetWP.north', catalogue.matching(/^(waypointProvider|dpController)\..*north$/)),
+      east: input('waypointProvider.targetWP.east', catalogue.matching(/^(waypointProvider|dpController)\..*east$/)),
+      yaw: input('waypointProvider.targetWP.yaw', catalogue.matching(/^(waypointProvider|dpController)\..*(yaw|heading|psi)$/)) },
     shown: { north: any('north'), east: any('east'), yaw: any('yaw') },
   };
   app.reserved_inputs = [app.dp.enable, ...Object.values(app.dp.inputs), ...Object.values(ENVIRONMENT_VARIABLES)].filter(Boolean);

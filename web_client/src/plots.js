@@ -48,7 +48,7 @@ export function plot_definitions(catalogue) {
   const vm = 'vesselModel.cgShipMotion';
   const setpoint = (axis) => catalogue.first(
     `waypointProvider.targetWP.${axis}`, `dpController.ref.${axis}`, ...catalogue.matching(new RegExp(`\\.ref\\.${axis}$`)));
-  const thruster_series = catalogue.matching(/^(azimuth\d+|tunnelThruster)\.output_force_[a-z]+$/).slice(0, 8)
+  const thruster_series = catalogue.matching(/^(azimuth\d+|tunnelThruster)\.output_force_(surge|sway)$/).slice(0, 8)
     .map((n) => variable(n.replace('.output_force_', ' F').replace('tunnelThruster', 'tunnel'), n, 1e-3));
   const power = ['Ptot', 'available_power'].map((v) => catalogue.first(`powerPlant.${v}`, ...catalogue.matching(new RegExp(`\\.${v}$`))))
     .filter(Boolean).map((n) => variable(n.split('.').pop(), n, 1e-3));
