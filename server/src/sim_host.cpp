@@ -47,6 +47,10 @@ SimulationHost::SimulationHost(HostOptions options) : options_(std::move(options
 
 SimulationHost::~SimulationHost() { stop(); }
 
+const ComponentRegistry& SimulationHost::registry() const {
+  return options_.registry ? *options_.registry : models::builtin_registry();
+}
+
 std::optional<std::string> SimulationHost::resolve_scenario_name(const std::string& name) const {
   if (!protocol::is_safe_scenario_name(name) || options_.scenarios_dir.empty()) return std::nullopt;
   std::error_code ec;
@@ -138,7 +142,7 @@ void SimulationHost::end_run() {
 
 void SimulationHost::load_initial(const std::string& path) {
   if (started_) throw_usage("load_initial after start");
-  begin_run(load_scenario(path, models::builtin_registry()), path);
+  begin_run(load_scenario(path, registry()), path);
   publish_state();
 }
 
@@ -303,7 +307,7 @@ void SimulationHost::handle(const SimCommand& command, const Done& done) {
       }
       Scenario next;
       try {
-        next = load_scenario(file, models::builtin_registry());
+        next = load_scenario(file, registry());
       } catch (const std::exception& e) {
         reply(ProtocolError(ErrorCode::scenario_invalid, e.what(), command.kind == SimCommand::Kind::load ? "scenario" : ""));
         return;
@@ -315,7 +319,7 @@ void SimulationHost::handle(const SimCommand& command, const Done& done) {
         // Initialization failed: try to come back to the previous scenario so the server always has a run.
         std::string message = e.what();
         try {
-          begin_run(load_scenario(scenario_file_, models::builtin_registry()), scenario_file_);
+          begin_run(load_scenario(scenario_file_, registry()), scenario_file_);
         } catch (const std::exception&) {
         }
         if (!run_) throw;  // nothing to run at all: the thread ends (reported by the caller)

@@ -49,6 +49,7 @@ struct HostOptions {
   std::string scenarios_dir;     // `sim load NAME` resolves NAME(.json) inside it, never outside
   std::string runs_dir = "runs";  // empty: record nothing
   double rtf = 1.0;
+  const ComponentRegistry* registry = nullptr;  // component types; nullptr: models::builtin_registry()
 };
 
 struct HostStatus {
@@ -100,6 +101,7 @@ class SimulationHost {
   void begin_run(Scenario scenario, const std::string& file);
   void end_run();
   void publish_state();
+  const ComponentRegistry& registry() const;
 
   HostOptions options_;
   std::function<void(std::shared_ptr<const Frame>)> on_frame_;

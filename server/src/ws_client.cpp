@@ -23,7 +23,7 @@ class Client::Impl {
       auto con = endpoint_.get_con_from_hdl(h);
       std::lock_guard<std::mutex> lock(mutex_);
       open_ = true;
-      subprotocol_ = con->get_subprotocol();
+      subprotocol_ = con->get_response_header("Sec-WebSocket-Protocol");
       cv_.notify_all();
     });
     const auto closed = [this](websocketpp::connection_hdl h) {

@@ -217,7 +217,6 @@ class WsServer::Impl {
       timer->async_wait([this, timer](const boost::system::error_code&) { io_.stop(); });
     });
     thread_.join();
-    host_.set_frame_listener({});
   }
 
   unsigned short port() const { return port_; }

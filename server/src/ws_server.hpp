@@ -26,7 +26,8 @@ struct ServerOptions {
 
 class WsServer {
  public:
-  // The host must outlive the server. Throws std::runtime_error when a non-loopback bind has no token.
+  // The host must outlive the server, and its simulation thread must be stopped (SimulationHost::stop) before the
+  // server is destroyed: the host's listeners post into the server's event loop. Throws std::runtime_error when a non-loopback bind has no token.
   WsServer(SimulationHost& host, ServerOptions options);
   ~WsServer();
   WsServer(const WsServer&) = delete;
