@@ -19,6 +19,11 @@ const VESSEL_VARS = [`${VM}.ned.north`, `${VM}.ned.east`, `${VM}.ned.down`,
   `${VM}.angularDisplacement.roll`, `${VM}.angularDisplacement.pitch`, `${VM}.angularDisplacement.yaw`];
 const CRANE_STATE = [1, 2, 3, 4].map((i) => `crane.state[${i}]`);
 const CRANE_JOINTS = ['crane.slewAngle', 'crane.mainBoomAngle', 'crane.outerBoomAngle', 'crane.telescopeExtension'];
+// Geometry parameters and mount inputs of the crane model: read from telemetry (the values in force), else the
+// catalogue's start values.
+const CRANE_GEOMETRY = { a: 'crane.a', b: 'crane.b', c: 'crane.c', l0: 'crane.l0', l1: 'crane.l1', l2: 'crane.l2', l3: 'crane.l3' };
+const CRANE_MOUNT_VARS = { from_ap_m: 'crane.input_x_rel_ap', starboard_m: 'crane.input_y_rel_cl', above_base_m: 'crane.input_z_rel_bl' };
+const CRANE_PARAMETERS = [...Object.values(CRANE_GEOMETRY), ...Object.values(CRANE_MOUNT_VARS)];
 const TIP = [1, 2, 3].map((i) => `crane.tipPosition[${i}]`);
 const LOAD = [1, 2, 3].map((i) => `crane.loadPosition[${i}]`);
 
@@ -57,7 +62,7 @@ app.conn = conn;
 
 // Panel variables first (so a 1024-variable cap never drops them), then every other non-parameter variable.
 function subscription(catalogue) {
-  const first = [...VESSEL_VARS, ...CRANE_JOINTS, ...CRANE_STATE, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
+  const first = [...VESSEL_VARS, ...CRANE_JOINTS, ...CRANE_STATE, ...CRANE_PARAMETERS, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
     ...plot_definitions(catalogue).flatMap((d) => d.series.flatMap((s) => s.names))].filter((n) => catalogue.has(n));
   const rest = catalogue.names().filter((n) => catalogue.get(n).causality !== 'parameter');
   return [...new Set([...first, ...rest])];
@@ -106,16 +111,7 @@ function configure(catalogue) {
   const support = conn.environment_support();
   for (const [key, id] of Object.entries(ENV_INPUTS)) $(id).disabled = !support[key];
   $('env-readout').textContent = Object.values(support).some(Boolean) ? '' : 'environment n/a in this scenario';
-  if (scene) {
-    const geometry = {};
-    for (const k of ['a', 'b', 'c', 'l0', 'l1', 'l2', 'l3']) { const s = catalogue.start(`crane.${k}`); if (s !== undefined) geometry[k] = s; }
-    const mount = {};
-    for (const [k, n] of [['from_ap_m', 'input_x_rel_ap'], ['starboard_m', 'input_y_rel_cl'], ['above_base_m', 'input_z_rel_bl']]) {
-      const s = catalogue.start(`crane.${n}`);
-      if (s !== undefined) mount[k] = s;
-    }
-    scene.set_crane_geometry(geometry, mount);
-  }
+  app.crane_geometry_key = null;
   controls.configure(catalogue);
   update_lease_ui();
 }
@@ -258,6 +254,21 @@ function vessel_pose() {
   if (v.some((x) => x === undefined)) return null;
   return { north: v[0], east: v[1], down: v[2], roll: v[3], pitch: v[4], yaw: v[5] };
 }
+// Re-poses the crane model's geometry in the scene when the values in force change (first frame, new scenario).
+function update_crane_geometry() {
+  const pick = (table) => {
+    const out = {};
+    for (const [k, n] of Object.entries(table)) { const x = value(n) ?? app.catalogue?.start(n); if (x !== undefined) out[k] = x; }
+    return out;
+  };
+  const geometry = pick(CRANE_GEOMETRY), mount = pick(CRANE_MOUNT_VARS);
+  const key = JSON.stringify([geometry, mount]);
+  if (key === app.crane_geometry_key) return;
+  app.crane_geometry_key = key;
+  app.crane_geometry = { geometry, mount };
+  scene.set_crane_geometry(geometry, mount);
+}
+
 function crane_pose() {
   const j = CRANE_JOINTS.map(value);
   if (j.every((x) => x !== undefined)) return { theta1: j[0], theta2: j[1], theta3: j[2], d4: j[3] };
@@ -322,6 +333,7 @@ function animate() {
   const setpoint = sp && value(sp.north) !== undefined && value(sp.east) !== undefined
     ? { north: value(sp.north), east: value(sp.east), yaw: value(sp.yaw) || 0 } : null;
   try {
+    if (app.frame) update_crane_geometry();
     scene.update({
       vessel: vessel_pose(), crane: crane_pose(), wire_ned: wire_vector(), setpoint,
       sea: { hs: value(ENVIRONMENT_VARIABLES.wave_height), tp: value(ENVIRONMENT_VARIABLES.peak_period), from_rad: value(ENVIRONMENT_VARIABLES.wave_direction) },

@@ -182,6 +182,7 @@ export class Scene3D {
     this.ned.matrixAutoUpdate = false;
     this.ned.matrix.set(0, 1, 0, 0, 0, 0, -1, 0, -1, 0, 0, 0, 0, 0, 0, 1);
     this.scene.add(this.ned);
+    this.ned.updateMatrixWorld(true);
 
     this.sea = new SeaSurface(700, 160);
     this.ned.add(this.sea.mesh);
@@ -289,9 +290,10 @@ export class Scene3D {
     const sea = pose.sea || {};
     this.sea.set_sea_state(sea.hs || 0, sea.tp || 10, sea.from_rad || 0);
     const centre = v || { north: 0, east: 0 };
-    this.sea.update(pose.t || 0, centre.north, centre.east);
     this.follow(v);
     this.controls.update();
+    const camera_ned = this.ned.worldToLocal(this.camera.position.clone());
+    this.sea.update(pose.t || 0, centre.north, centre.east, camera_ned);
     this.renderer.render(this.scene, this.camera);
   }
 

@@ -67,8 +67,10 @@ const vertex_shader = `
   uniform vec4 wave[N];      // amplitude, omega, k, phase
   uniform vec2 direction[N]; // cos, sin of the propagation direction
   varying vec3 v_normal_ned;
+  varying vec3 v_to_camera_ned;
   varying float v_eta;
   varying float v_dist;
+  uniform vec3 camera_ned;
   void main() {
     vec2 ne = position.xy + offset_ne;
     float eta = 0.0;
@@ -82,6 +84,7 @@ const vertex_shader = `
     // NED: z is down, so the surface sits at z = -eta; the upward normal is (-d eta/dn, -d eta/de, 1) flipped to NED.
     v_normal_ned = normalize(vec3(-grad.x, -grad.y, -1.0));
     v_eta = eta;
+    v_to_camera_ned = camera_ned - vec3(ne, -eta);
     vec4 world = modelMatrix * vec4(position.xy, -eta, 1.0);
     v_dist = length(world.xyz - cameraPosition);
     gl_Position = projectionMatrix * viewMatrix * world;
@@ -94,13 +97,19 @@ const fragment_shader = `
   uniform vec3 sky_colour;
   uniform float hs;
   varying vec3 v_normal_ned;
+  varying vec3 v_to_camera_ned;
   varying float v_eta;
   varying float v_dist;
   void main() {
     vec3 sun_ned = normalize(vec3(0.4, 0.3, -0.85));
-    float diffuse = clamp(dot(v_normal_ned, sun_ned), 0.0, 1.0);
+    vec3 n = normalize(v_normal_ned);
+    vec3 v = normalize(v_to_camera_ned);
+    float diffuse = clamp(dot(n, sun_ned), 0.0, 1.0);
     float crest = clamp(v_eta / max(hs, 0.2) + 0.5, 0.0, 1.0);
-    vec3 colour = mix(deep_colour, crest_colour, crest * 0.6) * (0.55 + 0.6 * diffuse);
+    vec3 water = mix(deep_colour, crest_colour, crest * 0.6) * (0.6 + 0.5 * diffuse);
+    // Schlick's Fresnel term: the sky shows in the water at grazing angles.
+    float fresnel = 0.02 + 0.98 * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);
+    vec3 colour = mix(water, sky_colour * 0.9, fresnel * 0.8);
     float fade = clamp((v_dist - 150.0) / 450.0, 0.0, 1.0);
     gl_FragColor = vec4(mix(colour, sky_colour, fade), 1.0);
   }
@@ -122,6 +131,7 @@ export class SeaSurface {
       crest_colour: { value: new THREE.Color(0x5fa8c8) },
       sky_colour: { value: new THREE.Color(0x9cc3dc) },
       hs: { value: 0 },
+      camera_ned: { value: new THREE.Vector3() },
     };
     const material = new THREE.ShaderMaterial({
       uniforms: this.uniforms, vertexShader: vertex_shader, fragmentShader: fragment_shader, side: THREE.DoubleSide,
@@ -151,8 +161,9 @@ export class SeaSurface {
   }
 
   // Moves the grid under the camera's target in whole cells (so the pattern stays fixed on the earth) and sets time.
-  update(t_s, centre_north, centre_east) {
+  update(t_s, centre_north, centre_east, camera_ned) {
     this.uniforms.time_s.value = t_s;
+    if (camera_ned) this.uniforms.camera_ned.value.copy(camera_ned);
     const n = Math.round(centre_north / this.spacing_m) * this.spacing_m;
     const e = Math.round(centre_east / this.spacing_m) * this.spacing_m;
     this.mesh.position.set(n, e, 0);
