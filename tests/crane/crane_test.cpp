@@ -301,7 +301,8 @@ TEST(Crane, BadSetPointsAreClampedOrRejectedAndNeverGoNaN) {
   }
   EXPECT_GT(h.get("rejectedSetPoints"), 0.0);
   EXPECT_GT(h.get("clampedSetPoints"), 0.0);
-  EXPECT_FALSE(h.get_string("message").empty());
+  EXPECT_GT(h.get("lastProblem"), 0.0);
+  EXPECT_STRNE(mc::Crane::problem_text(static_cast<std::int64_t>(h.get("lastProblem"))), "unknown");
   EXPECT_LE(std::fabs(h.get("actuatorSpeed[4]")), 0.5 + 1e-12);  // telescope speed limit
   EXPECT_LE(std::fabs(h.get("winchSpeed")), 1.0 + 1e-12);
   EXPECT_DOUBLE_EQ(h.get("actuatorSpeed[1]"), 0.0);  // NaN slew became 0

@@ -9,10 +9,9 @@ namespace marops::models::crane {
 
 namespace {
 // Replaces a non-finite value by 0, counting it.
-double checked(double value, std::int64_t& rejected, std::string& message, const char* text) {
+double checked(double value, std::int64_t& rejected) {
   if (std::isfinite(value)) return value;
   ++rejected;
-  message.assign(text);
   return 0.0;
 }
 }  // namespace
@@ -41,23 +40,20 @@ TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that c
                      "input_cg_z_rel_bl", "cmd"});
   }
   integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
-  string("message", &message_, Causality::output, "last input problem");
 }
 
 void TipSetPoint::on_initialize() {
-  message_.reserve(128);
   on_step(0, 0);
 }
 
 void TipSetPoint::on_step(time_ns, time_ns) {
-  const char* text = "TipSetPoint: non-finite input treated as 0";
   Eigen::Vector3d r, v, w;
   for (int i = 0; i < 3; ++i) {
-    const double tip = checked(tip_ship_m_[i], rejected_, message_, text);
-    const double cg = checked(cg_ship_m_[i], rejected_, message_, text);
+    const double tip = checked(tip_ship_m_[i], rejected_);
+    const double cg = checked(cg_ship_m_[i], rejected_);
     r[i] = tip - cg;
-    v[i] = checked(ship_speed_body_[i], rejected_, message_, text);
-    w[i] = checked(ship_rate_body_[i], rejected_, message_, text);
+    v[i] = checked(ship_speed_body_[i], rejected_);
+    w[i] = checked(ship_rate_body_[i], rejected_);
   }
   r.z() = -r.z();  // ship axes (z up) -> body axes (z down)
   const Eigen::Vector3d induced = v + w.cross(r);
@@ -97,7 +93,6 @@ TipController::TipController() : NativeComponent("TipController", "actuator spee
         .depends_on({"tipSetPoint[1]", "tipSetPoint[2]", "tipSetPoint[3]", "state[1]", "state[2]", "state[3]", "state[4]"});
   }
   integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
-  string("message", &message_, Causality::output, "last input problem");
 }
 
 void TipController::on_initialize() {
@@ -105,7 +100,6 @@ void TipController::on_initialize() {
     const std::string n = "cl" + std::to_string(i + 1);
     if (!(stroke_min_m_[i] < stroke_max_m_[i])) fail_parameter(n + "_min", "must be < " + n + "_max");
   }
-  message_.reserve(128);
   on_step(0, 0);
 }
 
@@ -152,11 +146,10 @@ std::array<double, 4> TipController::solve(const std::array<double, 3>& tip_velo
 }
 
 void TipController::on_step(time_ns, time_ns) {
-  const char* text = "TipController: non-finite input treated as 0";
   std::array<double, 3> v{};
   std::array<double, 4> s{};
-  for (int i = 0; i < 3; ++i) v[i] = checked(tip_set_point_[i], rejected_, message_, text);
-  for (int i = 0; i < 4; ++i) s[i] = checked(state_[i], rejected_, message_, text);
+  for (int i = 0; i < 3; ++i) v[i] = checked(tip_set_point_[i], rejected_);
+  for (int i = 0; i < 4; ++i) s[i] = checked(state_[i], rejected_);
   for (int i = 1; i < 4; ++i) s[i] = std::clamp(s[i], stroke_min_m_[i - 1], stroke_max_m_[i - 1]);
   crane_set_point_ = solve(v, s);
 }
@@ -182,26 +175,23 @@ AHCController::AHCController() : NativeComponent("AHCController", "winch speed c
                    "shipMotionPitchSpeed", "shipMotionHeaveSpeed", "input_cg_x_rel_ap", "input_cg_y_rel_cl",
                    "input_cg_z_rel_bl", "tipVelocity[1]", "tipVelocity[2]", "tipVelocity[3]", "cmd"});
   integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
-  string("message", &message_, Causality::output, "last input problem");
 }
 
 void AHCController::on_initialize() {
-  message_.reserve(128);
   on_step(0, 0);
 }
 
 void AHCController::on_step(time_ns, time_ns) {
-  const char* text = "AHCController: non-finite input treated as 0";
   double tip_down_velocity = 0.0;
   if (use_tip_velocity_) {
-    tip_down_velocity = checked(tip_velocity_ned_[2], rejected_, message_, text);
+    tip_down_velocity = checked(tip_velocity_ned_[2], rejected_);
   } else {
     // Body vector CG -> tip (x forward, y starboard, z down); down velocity w + (omega x r)_z for small angles.
-    const double rx = checked(tip_ship_m_[0], rejected_, message_, text) - checked(cg_ship_m_[0], rejected_, message_, text);
-    const double ry = checked(tip_ship_m_[1], rejected_, message_, text) - checked(cg_ship_m_[1], rejected_, message_, text);
-    const double p = checked(roll_rate_, rejected_, message_, text);
-    const double q = checked(pitch_rate_, rejected_, message_, text);
-    tip_down_velocity = checked(heave_speed_, rejected_, message_, text) + p * ry - q * rx;
+    const double rx = checked(tip_ship_m_[0], rejected_) - checked(cg_ship_m_[0], rejected_);
+    const double ry = checked(tip_ship_m_[1], rejected_) - checked(cg_ship_m_[1], rejected_);
+    const double p = checked(roll_rate_, rejected_);
+    const double q = checked(pitch_rate_, rejected_);
+    tip_down_velocity = checked(heave_speed_, rejected_) + p * ry - q * rx;
   }
   const double k = cmd_ ? gain_ : 0.0;
   load_set_point_ = std::clamp(-k * tip_down_velocity, -winch_speed_max_, winch_speed_max_);

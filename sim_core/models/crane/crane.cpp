@@ -169,7 +169,8 @@ Crane::Crane()
   boolean("overload", &overload_, Causality::output, "load moment above the load chart");
   integer("rejectedSetPoints", &rejected_set_points_, Causality::output, "non-finite set-points replaced by 0");
   integer("clampedSetPoints", &clamped_set_points_, Causality::output, "set-points clamped to a speed limit");
-  string("message", &message_, Causality::output, "last set-point or input problem");
+  integer("lastProblem", &last_problem_, Causality::output,
+          "0 none, 1 non-finite set-point -> 0, 2 set-point clamped to a limit, 3 non-finite ship input held");
 
   // Locals: the actuator states (saved and restored with the component).
   real_array("actuatorPositionState", actuator_position_.data(), 4, Causality::local, "", "theta1, cl1, cl2, cl3");
@@ -215,8 +216,7 @@ void Crane::initialize_model() {
   released_ = false;
   rejected_set_points_ = 0;
   clamped_set_points_ = 0;
-  message_.reserve(256);
-  message_.clear();
+  last_problem_ = 0;
   structure_mass_out_kg_ = structure_mass_kg();
 
   step_start_s_ = to_seconds(context().start_time);
@@ -231,6 +231,9 @@ void Crane::initialize_model() {
   ship_v0_.setZero();
   ship_a0_.setZero();
   euler0_ = {};
+  last_rate_ = {};
+  last_mount_ = mount_ship_m_;
+  last_cg_ = cg_ship_m_;
   snapshot_ship();
 }
 
@@ -244,14 +247,24 @@ void Crane::initial_state(double* x) {
   }
 }
 
-void Crane::reject(const char* text) {
-  ++rejected_set_points_;
-  message_.assign(text);  // capacity reserved at initialize: no allocation for these short texts
+const char* Crane::problem_text(std::int64_t code) {
+  switch (code) {
+    case 0: return "none";
+    case 1: return "non-finite crane or winch set-point replaced by 0";
+    case 2: return "crane or winch set-point beyond its speed limit clamped";
+    case 3: return "non-finite ship-motion input: last finite value held";
+    default: return "unknown";
+  }
+}
+
+void Crane::report(std::int64_t problem) {
+  if (problem == 1) ++rejected_set_points_;
+  last_problem_ = problem;
 }
 
 double Crane::sanitize_set_point(double value) {
   if (!std::isfinite(value)) {
-    reject("non-finite crane or winch set-point replaced by 0");
+    report(1);
     return 0.0;
   }
   return value;
@@ -260,14 +273,23 @@ double Crane::sanitize_set_point(double value) {
 void Crane::snapshot_ship() {
   // Non-finite inputs hold the last finite value.
   for (int i = 0; i < 3; ++i) {
+    const double* inputs[8] = {&ship_position_ned_m_[i], &ship_euler_rad_[i], &ship_velocity_ned_m_per_s_[i],
+                               &ship_rate_body_rad_per_s_[i], &ship_acceleration_body_m_per_s2_[i],
+                               &ship_angular_acceleration_body_rad_per_s2_[i], &mount_ship_m_[i], &cg_ship_m_[i]};
+    for (const double* x : inputs) {
+      if (!std::isfinite(*x)) report(3);
+    }
     ship_position_ned_m_[i] = finite_or(ship_position_ned_m_[i], ship_p0_[i]);
     ship_euler_rad_[i] = finite_or(ship_euler_rad_[i], euler0_[i]);
     ship_velocity_ned_m_per_s_[i] = finite_or(ship_velocity_ned_m_per_s_[i], ship_v0_[i]);
-    ship_rate_body_rad_per_s_[i] = finite_or(ship_rate_body_rad_per_s_[i], 0.0);
+    ship_rate_body_rad_per_s_[i] = finite_or(ship_rate_body_rad_per_s_[i], last_rate_[i]);
     ship_acceleration_body_m_per_s2_[i] = finite_or(ship_acceleration_body_m_per_s2_[i], 0.0);
     ship_angular_acceleration_body_rad_per_s2_[i] = finite_or(ship_angular_acceleration_body_rad_per_s2_[i], 0.0);
-    mount_ship_m_[i] = finite_or(mount_ship_m_[i], 0.0);
-    cg_ship_m_[i] = finite_or(cg_ship_m_[i], 0.0);
+    mount_ship_m_[i] = finite_or(mount_ship_m_[i], last_mount_[i]);
+    cg_ship_m_[i] = finite_or(cg_ship_m_[i], last_cg_[i]);
+    last_rate_[i] = ship_rate_body_rad_per_s_[i];
+    last_mount_[i] = mount_ship_m_[i];
+    last_cg_[i] = cg_ship_m_[i];
   }
   for (int i = 0; i < 3; ++i) {
     ship_p0_[i] = ship_position_ned_m_[i];
@@ -307,7 +329,7 @@ void Crane::advance_actuators(double dt_s) {
   }
   if (clamped) {
     ++clamped_set_points_;
-    message_.assign("set-point beyond a speed limit clamped");
+    report(2);
   }
 
   double pos[5] = {actuator_position_[0], actuator_position_[1], actuator_position_[2], actuator_position_[3],

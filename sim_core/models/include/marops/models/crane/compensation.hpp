@@ -13,7 +13,7 @@
 // AHCController winch payout speed cancelling the tip's heave: loadSetPoint = -gain * (tip NED down velocity), from the
 //                 crane's tipVelocity[3] input when use_tip_velocity is set, otherwise from the ship speeds
 //                 (w + p r_y - q r_x, small angles). Clamped to winch_speed_max; zero when cmd is false.
-// Non-finite inputs count in rejectedInputs and are treated as 0 (message output), outputs stay finite.
+// Non-finite inputs are treated as 0 and counted in rejectedInputs; outputs stay finite.
 #include <array>
 #include <string>
 
@@ -39,7 +39,6 @@ class TipSetPoint : public NativeComponent {
   bool cmd_ = false;
   std::array<double, 3> tip_set_point_{};
   std::int64_t rejected_ = 0;
-  std::string message_;
 };
 
 class TipController : public NativeComponent {
@@ -64,7 +63,6 @@ class TipController : public NativeComponent {
   std::array<double, 4> state_{-1.57, 1.8, 1.2, 1.5};
   std::array<double, 4> crane_set_point_{};
   std::int64_t rejected_ = 0;
-  std::string message_;
 };
 
 class AHCController : public NativeComponent {
@@ -86,7 +84,6 @@ class AHCController : public NativeComponent {
   bool cmd_ = false;
   double load_set_point_ = 0.0;
   std::int64_t rejected_ = 0;
-  std::string message_;
 };
 
 }  // namespace marops::models::crane

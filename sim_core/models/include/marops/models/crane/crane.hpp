@@ -19,8 +19,9 @@
 //
 // Outputs to the vessel: craneForce (NED weight of the structure, N) at cranePosition (its CG, rel AP/BL in ship axes,
 // x forward, y starboard, z up); loadForce (NED force of the wire on the tip, N) at tipPositionShipFrame (rel AP/BL, ship
-// axes). Bad set-points (non-finite) are replaced by 0 and counted in rejectedSetPoints with a message; set-points beyond
-// the speed limits are clamped and counted in clampedSetPoints. Non-finite ship motion inputs hold their last finite value.
+// axes). Bad set-points (non-finite) are replaced by 0 and counted in rejectedSetPoints; set-points beyond the speed
+// limits are clamped and counted in clampedSetPoints; non-finite ship motion inputs hold their last finite value. The
+// integer output lastProblem tells the latest kind (problem_text gives the message).
 // powerDemand (W, for the power plant's crane_load): idle power plus the positive mechanical power of lifting the
 // structure and the payload relative to the ship and of the slew friction, divided by the hydraulic efficiency.
 #include <array>
@@ -40,6 +41,9 @@ class Crane : public ContinuousComponent {
   // Kinematic helpers for tests and controllers (valid after initialize).
   const CraneGeometry& geometry() const { return geometry_; }
   double structure_mass_kg() const;
+  // Text of a lastProblem code: 0 none, 1 non-finite set-point replaced by 0, 2 set-point beyond a speed limit
+  // clamped, 3 non-finite ship-motion input (last finite value held).
+  static const char* problem_text(std::int64_t code);
 
  protected:
   std::size_t state_size() const override { return 6; }
@@ -62,7 +66,7 @@ class Crane : public ContinuousComponent {
   void advance_actuators(double dt_s);
   double sanitize_set_point(double value);
   void snapshot_ship();
-  void reject(const char* message);
+  void report(std::int64_t problem);
   // Heights above the mount of the structure's CG and of the tip for the posture at local time tau (ship-relative).
   void posture_heights(double tau, double& cg_z, double& tip_z) const;
 
@@ -134,7 +138,7 @@ class Crane : public ContinuousComponent {
   bool overload_ = false;
   std::int64_t rejected_set_points_ = 0;
   std::int64_t clamped_set_points_ = 0;
-  std::string message_;
+  std::int64_t last_problem_ = 0;
 
   // ---- actuator state (locals: saved and restored with the component) ----
   std::array<double, 4> actuator_position_{};  // theta1 (rad), cl1, cl2, cl3 (m)
@@ -150,6 +154,7 @@ class Crane : public ContinuousComponent {
   Eigen::Vector3d ship_p0_ = Eigen::Vector3d::Zero(), ship_v0_ = Eigen::Vector3d::Zero(),
                   ship_a0_ = Eigen::Vector3d::Zero();
   std::array<double, 3> euler0_{}, euler_rate0_{}, euler_acc0_{};
+  std::array<double, 3> last_rate_{}, last_mount_{}, last_cg_{};  // last finite inputs
 };
 
 }  // namespace marops::models::crane
