@@ -1,5 +1,7 @@
 // A step allocates no heap memory once initialized, also across sea-state changes (ramps) and wind/current changes.
-// Counts calls of the global operator new in this test executable.
+// Counts calls of the global operator new in this test executable (malloc/free pairing throughout; GCC's
+// mismatched-new-delete analysis cannot see that pairing through the replacement).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -17,8 +19,15 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
+void* operator new[](std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace vessel_test;
 

@@ -155,6 +155,7 @@ void Environment::start(double t, const EnvironmentTarget& target) {
   build_components(target, sets_[0]);
   sets_[1].clear();
   coherent_ = true;
+  ++generation_;
   wave_ramp_active_ = false;
   wave_ramp_start_ = t;
   velocity_from(target.current_speed, target.current_direction_rad, current_to_);
@@ -198,6 +199,7 @@ void Environment::update(double t, const EnvironmentTarget& desired) {
     target_.tp_s = desired.tp_s;
     target_.wave_direction_rad = desired.wave_direction_rad;
     wave_ramp_start_ = t;
+    ++generation_;
     wave_ramp_active_ = settings_.ramp_time_s > 0.0;
     if (!wave_ramp_active_) sets_[1].clear();
   }

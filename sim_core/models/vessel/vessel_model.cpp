@@ -397,30 +397,43 @@ void VesselModel::compute_external(const double* eta) {
 
 void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
   // Per component: the RAO at its frequency and its heading relative to the bow (propagation direction = coming-from
-  // direction + pi), times the force scale; and the mean drift of the whole sea at this heading.
+  // direction + pi), times the force scale; refreshed when the sets change or the heading moved by > 0.002 rad.
+  const bool refresh = environment_.generation() != coefficient_generation_ ||
+                       std::fabs(heading - coefficient_heading_) > 0.002;
+  if (refresh) {
+    coefficient_generation_ = environment_.generation();
+    coefficient_heading_ = heading;
+    for (int s = 0; s < 2; ++s) {
+      const auto& comps = environment_.components(s);
+      double* c = coefficients_[s].data();
+      for (std::size_t i = 0; i < comps.size(); ++i) {
+        rao_.interpolate(comps[i].omega, comps[i].direction + pi - heading, c + 12 * i);
+        for (int k = 0; k < 12; ++k) c[12 * i + static_cast<std::size_t>(k)] *= wave_force_scale_;
+      }
+    }
+  }
+  // The mean drift of the whole sea at the coefficient heading; it changes only with the sets, the heading and
+  // during a wave ramp (and once more when a ramp has ended).
+  const bool ramp = environment_.wave_ramp_active(t_mid);
+  if (!refresh && !ramp && !drift_ramp_was_active_) return;
+  drift_ramp_was_active_ = ramp;
   double w_target, w_origin;
   environment_.wave_weights(t_mid, w_target, w_origin);
   const double weights[2] = {w_target, w_origin};
   const double rg = water_density_ * gravity_;
   const double length = waterplane_area_ / beam_;
   const double depth = displaced_volume_ / waterplane_area_;
-  drift_body_[0] = drift_body_[1] = 0.0;
   const bool coherent = environment_.coherent();
-  for (int s = 0; s < 2; ++s) {
+  drift_body_[0] = drift_body_[1] = 0.0;
+  for (int s = 0; s < (coherent ? 1 : 2); ++s) {
     const auto& comps = environment_.components(s);
-    double* c = coefficients_[s].data();
+    const auto& other = environment_.components(1);
     for (std::size_t i = 0; i < comps.size(); ++i) {
-      const double beta = comps[i].direction + pi - heading;
-      rao_.interpolate(comps[i].omega, beta, c + 12 * i);
-      for (int k = 0; k < 12; ++k) c[12 * i + static_cast<std::size_t>(k)] *= wave_force_scale_;
       // Mean drift (docs/models/vessel.md): 1/2 rho g a^2 R(k) (B |cos beta| + L |sin beta|) along the propagation,
       // with the reflection coefficient R = 1 - exp(-2 k depth) (long waves pass, short waves reflect).
       double amplitude = weights[s] * comps[i].amplitude;
-      if (coherent) {
-        if (s == 1) continue;
-        const auto& other = environment_.components(1);
-        if (w_origin != 0.0 && i < other.size()) amplitude += w_origin * other[i].amplitude;
-      }
+      if (coherent && w_origin != 0.0 && i < other.size()) amplitude += w_origin * other[i].amplitude;
+      const double beta = comps[i].direction + pi - coefficient_heading_;
       const double reflection = 1.0 - std::exp(-2.0 * comps[i].wavenumber * depth);
       const double cb = std::cos(beta), sb = std::sin(beta);
       const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (beam_ * std::fabs(cb) + length * std::fabs(sb));

@@ -81,6 +81,9 @@ class Environment {
   bool coherent() const { return coherent_; }
   bool wave_ramp_active(double t) const { return wave_ramp_active_ && t < wave_ramp_start_ + settings_.ramp_time_s; }
   std::size_t component_count() const { return sets_[0].size(); }
+  // Incremented whenever the component sets change (start, the start of a wave ramp): users may cache per-component
+  // data until it changes.
+  std::uint64_t generation() const { return generation_; }
 
   // Elevation (m) at the NED point (north, east) at time t.
   double elevation(double t, double north, double east) const;
@@ -109,6 +112,7 @@ class Environment {
   bool pending_waves_ = false;
   std::vector<WaveComponent> sets_[2];
   bool coherent_ = true;
+  std::uint64_t generation_ = 0;
   bool wave_ramp_active_ = false;
   double wave_ramp_start_ = 0.0;
   // current and wind: NED vectors from / to and ramp start

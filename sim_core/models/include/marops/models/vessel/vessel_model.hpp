@@ -155,6 +155,11 @@ class VesselModel : public ContinuousComponent {
   // Mean drift force (surge, sway, body axes) for this macro step.
   std::vector<double> coefficients_[2];  // [component][dof][re, im] = 12 per component
   double drift_body_[2] = {0, 0};
+  // The RAO coefficients are refreshed when the sets change or the heading moved by more than 0.002 rad since the
+  // last refresh (the RAO changes by < 0.2 % of its magnitude over that: below the table's interpolation error).
+  std::uint64_t coefficient_generation_ = ~std::uint64_t{0};
+  double coefficient_heading_ = 0.0;
+  bool drift_ramp_was_active_ = false;
   // Forces of the last right-hand-side evaluation (for the outputs) and scratch for the accelerations.
   double last_wave_[6] = {0}, last_wind_[6] = {0};
   double xdot_scratch_[12] = {0};
