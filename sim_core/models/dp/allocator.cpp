@@ -129,7 +129,8 @@ void Allocator::on_step(time_ns, time_ns dt) {
     if (!std::isfinite(tau[i])) tau[i] = 0.0;  // a non-finite demand gives no force rather than NaN thrust
   }
   // Redistributed pseudo-inverse for the whole demand; when infeasible, the largest s in [0, 1] for which s tau is
-  // feasible (bisection: feasibility is monotone in s along one direction for these box-like limits).
+  // feasible (bisection: the attainable set is convex and contains 0, so feasibility along s tau is monotone; the
+  // redistribution is a heuristic, not an exact QP, so s can be slightly conservative).
   Eigen::Matrix<double, 5, 1> u;
   double scale = 1.0;
   if (!solve_redistributed(b, w_inv, tau, u)) {
