@@ -58,6 +58,7 @@ class Harness {
     }
   }
   double time() const { return marops::to_seconds(t_); }
+  void set_time(double seconds) { t_ = marops::from_seconds(seconds); }  // after restore_state
   std::unique_ptr<marops::models::VesselModel> model;
 
  private:

@@ -151,3 +151,38 @@ TEST(VesselWaves, MeanDriftPushesAlongThePropagationDirection) {
   h.run(120.0, 0.05);
   EXPECT_LT(h.get("cgShipMotion.ned.east"), -0.05);  // drifts west
 }
+
+TEST(VesselWaves, SaveRestoreFixesTheFuture) {
+  // Save during a wave ramp and a current ramp, run on with a later change, restore, run the same again twice.
+  // The two runs from the snapshot are bit-identical (the snapshot fixes the future). Against the uninterrupted
+  // run they agree to the integrator tolerance only: the core restarts CVODE at a restore (new step-size history);
+  // rtol 1e-6 over 15 s of wave motion gives differences ~1e-4 of the signal, we allow 1e-3 m / 1e-3 rad.
+  Harness h(4);
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 1.0);
+  h.set("global_cur_vel", 0.2);
+  h.initialize();
+  h.run(10.0, 0.05);
+  h.set("wave_direction", 1.0);
+  h.set("global_cur_vel", 0.4);
+  h.run(3.0, 0.05);
+  const marops::ComponentState saved = h.model->save_state();
+  const double saved_time = h.time();
+  auto continue_run = [&] {
+    h.set("wave_height", 2.0);  // a change after the snapshot: the restore must undo it
+    h.run(15.0, 0.05);
+    return std::vector<double>{h.get("cgShipMotion.angularDisplacement.roll"), h.get("cgShipMotion.ned.north"),
+                               h.get("cgShipMotion.ned.down"), h.get("waveForce.heave")};
+  };
+  const auto original = continue_run();
+  h.model->restore_state(saved);
+  h.set_time(saved_time);
+  const auto first = continue_run();
+  h.model->restore_state(saved);
+  h.set_time(saved_time);
+  const auto second = continue_run();
+  EXPECT_EQ(first, second);
+  EXPECT_NEAR(first[0], original[0], 1e-3);
+  EXPECT_NEAR(first[1], original[1], 1e-3);
+  EXPECT_NEAR(first[2], original[2], 1e-3);
+}

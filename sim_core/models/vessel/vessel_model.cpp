@@ -354,6 +354,27 @@ void VesselModel::check_environment_inputs() const {
   if (!std::isfinite(wind_direction_)) bad("input_global_wind_dir", "must be finite");
 }
 
+// Internal state beyond the bound variables: the environment (targets, ramps) and the RAO-coefficient cache key, so
+// that a restored run continues bit-identically (the coefficients are rebuilt at the saved heading).
+void VesselModel::save_internal(ComponentState& s) const {
+  environment_.save(s.reals);
+  s.reals.insert(s.reals.end(), {coefficient_heading_, drift_body_[0], drift_body_[1], drift_ramp_was_active_ ? 1.0 : 0.0});
+  s.reals.insert(s.reals.end(), external_body_, external_body_ + 6);
+}
+
+void VesselModel::restore_internal(const ComponentState& s, std::size_t& r, std::size_t& /*k*/) {
+  environment_.restore(s.reals, r);
+  const double heading = s.reals.at(r);
+  coefficient_generation_ = ~std::uint64_t{0};
+  coefficient_heading_ = heading;
+  refresh_wave_coefficients(0.0, heading);  // rebuilds the coefficients at the saved heading
+  drift_body_[0] = s.reals.at(r + 1);
+  drift_body_[1] = s.reals.at(r + 2);
+  drift_ramp_was_active_ = s.reals.at(r + 3) != 0.0;
+  r += 4;
+  for (double& e : external_body_) e = s.reals.at(r++);
+}
+
 void VesselModel::initial_state(double* x) {
   x[0] = initial_north_;
   x[1] = initial_east_;

@@ -94,6 +94,11 @@ class Environment {
   const EnvironmentTarget& target() const { return target_; }
   const EnvironmentSettings& settings() const { return settings_; }
 
+  // Mutable state for save/restore (component state of the vessel): targets, ramp times and blend vectors. restore()
+  // rebuilds the component sets from the saved targets (deterministic) and bumps generation().
+  void save(std::vector<double>& out) const;
+  void restore(const std::vector<double>& in, std::size_t& cursor);
+
   // Builds the component set for a target into out (sized to the grid). Public for tests.
   void build_components(const EnvironmentTarget& target, std::vector<WaveComponent>& out) const;
   // Gust amplitudes for a mean speed into out (size gust_components). Public for tests.
@@ -108,8 +113,7 @@ class Environment {
   double regular_phase_ = 0.0;
   std::vector<double> gust_frequency_hz_, gust_bin_width_, gust_phase_;
   // state
-  EnvironmentTarget target_, pending_;
-  bool pending_waves_ = false;
+  EnvironmentTarget target_, origin_;  // origin_: the waves the running ramp started from
   std::vector<WaveComponent> sets_[2];
   bool coherent_ = true;
   std::uint64_t generation_ = 0;

@@ -88,6 +88,8 @@ class VesselModel : public ContinuousComponent {
   void update_outputs(double t, const double* x) override;
   void before_step(time_ns t, time_ns dt) override;
   void initialize_model() override;
+  void save_internal(ComponentState& state) const override;
+  void restore_internal(const ComponentState& state, std::size_t& real_cursor, std::size_t& int_cursor) override;
 
  private:
   struct PointForce {
