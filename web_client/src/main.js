@@ -64,7 +64,7 @@ app.conn = conn;
 function subscription(catalogue) {
   const first = [...VESSEL_VARS, ...CRANE_JOINTS, ...CRANE_STATE, ...CRANE_PARAMETERS, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
     ...plot_definitions(catalogue).flatMap((d) => d.series.flatMap((s) => s.names))].filter((n) => catalogue.has(n));
-  const rest = catalogue.names().filter((n) => catalogue.get(n).causality !== 'parameter');
+  const rest = catalogue.names().filter((n) => catalogue.get(n).causality !== 'parameter' || catalogue.is_operator_input(n));
   return [...new Set([...first, ...rest])];
 }
 
@@ -112,6 +112,7 @@ function configure(catalogue) {
   for (const [key, id] of Object.entries(ENV_INPUTS)) $(id).disabled = !support[key];
   $('env-readout').textContent = Object.values(support).some(Boolean) ? '' : 'environment n/a in this scenario';
   app.crane_geometry_key = null;
+  app.fields_filled = false;
   controls.configure(catalogue);
   update_lease_ui();
 }
@@ -224,6 +225,7 @@ for (const b of document.querySelectorAll('[data-preset]')) {
 
 // ---- DP ----
 $('dp-enable').addEventListener('change', (e) => {
+  app.dp_clicked_ms = performance.now();
   if (app.dp?.enable) report(controls.hold({ [app.dp.enable]: e.target.checked }), 'DP');
 });
 function send_dp_setpoint() {
@@ -298,8 +300,26 @@ const READOUT = [
   ['load moment use', () => fmt(100 * value('crane.loadMomentUtilisation'), 0, ' %')],
   ['overload', () => { const o = value('crane.overload'); return o === undefined ? 'n/a' : o >= 0.5 ? 'YES' : 'no'; }],
 ];
+// Once per scenario, the environment and DP fields take the values in force, so Apply sends what the user sees.
+function fill_fields() {
+  if (app.fields_filled || !app.frame) return;
+  app.fields_filled = true;
+  for (const [key, id] of Object.entries(ENV_INPUTS)) {
+    const x = value(ENVIRONMENT_VARIABLES[key]);
+    if (x !== undefined) $(id).value = String(+(DIRECTION_KEYS.has(key) ? x / DEG : x).toFixed(3));
+  }
+  for (const [axis, id] of [['north', 'dp-north'], ['east', 'dp-east'], ['yaw', 'dp-yaw']]) {
+    const x = value(app.dp?.inputs?.[axis]);
+    if (x !== undefined) $(id).value = String(+(axis === 'yaw' ? x / DEG : x).toFixed(2));
+  }
+}
+
 function update_readouts() {
   const f = app.frame;
+  fill_fields();
+  if (app.dp?.enable && value(app.dp.enable) !== undefined && performance.now() - (app.dp_clicked_ms || 0) > 1500) {
+    $('dp-enable').checked = !!value(app.dp.enable);
+  }
   $('sim-time').textContent = f ? `${f.t.toFixed(2)} s` : 'n/a';
   const grid = $('crane-readout');
   if (grid.childElementCount !== READOUT.length * 2) {
