@@ -242,6 +242,31 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
     client.send(m);
   };
 
+  // Benchmark load: observers subscribed at the full step rate, counting what they receive.
+  struct ObserverCounts {
+    std::atomic<std::int64_t> frames{0}, values{0}, dropped{0};
+  };
+  std::vector<std::unique_ptr<client::Client>> observers;
+  auto counts = std::make_shared<ObserverCounts>();
+  const std::vector<std::string> observe = options.observe_patterns.empty() ? profile.variables : options.observe_patterns;
+  for (int i = 0; i < options.observers; ++i) {
+    auto o = std::make_unique<client::Client>();
+    o->connect(options.url);
+    o->hello("observer-" + std::to_string(i + 1), options.token);
+    o->send(json{{"type", "subscribe"}, {"id", "sub"}, {"variables", observe}});
+    const auto r = o->wait_reply("sub", std::chrono::seconds(5));
+    if (!r || r->message["type"] != "subscribed") throw std::runtime_error("observer subscribe refused: " + (r ? r->message.dump() : std::string("no reply")));
+    o->set_observer([counts](const client::Received& m) {
+      if (m.message.value("type", "") != "telemetry") return false;
+      counts->frames.fetch_add(1, std::memory_order_relaxed);
+      counts->values.fetch_add(static_cast<std::int64_t>(m.message["values"].size()), std::memory_order_relaxed);
+      counts->dropped.store(m.message["dropped"].get<std::int64_t>(), std::memory_order_relaxed);
+      return false;
+    });
+    observers.push_back(std::move(o));
+  }
+  const auto observe_start = clock_type::now();
+
   // Absolute schedule: tick k is due at start + k / rate (no drift).
   const auto start = clock_type::now();
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
@@ -277,7 +302,25 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   client.send(json{{"type", "control_release"}, {"id", "release"}});
   client.wait_reply("release", std::chrono::seconds(2));
+  report.observers = options.observers;
+  report.observe_seconds = std::chrono::duration<double>(clock_type::now() - observe_start).count();
+  report.observer_frames = counts->frames.load();
+  report.observer_values = counts->values.load();
+  for (auto& o : observers) {
+    o->set_observer({});
+    o->close();
+  }
+  observers.clear();
+  report.observer_dropped = counts->dropped.load();
   client.set_observer({});
+  client.send(json{{"type", "status"}, {"id", "final-status"}});
+  if (const auto st = client.wait_reply("final-status", std::chrono::seconds(2)); st && st->message["type"] == "status") {
+    report.server_lateness_p50_s = st->message["lateness_s"]["p50"].get<double>();
+    report.server_lateness_p99_s = st->message["lateness_s"]["p99"].get<double>();
+    report.server_lateness_max_s = st->message["lateness_s"]["max"].get<double>();
+    report.server_overruns = st->message["overruns"].get<std::int64_t>();
+    report.server_rtf_total = st->message["rtf"]["total"].get<double>();
+  }
   client.close();
 
   std::lock_guard<std::mutex> lock(mutex);
@@ -294,6 +337,13 @@ void print_console_report(const ConsoleReport& r, std::ostream& out) {
       << r.latency_p50_s * 1e3 << " ms, p99 " << r.latency_p99_s * 1e3 << " ms, max " << r.latency_max_s * 1e3 << " ms\n";
   out << "lost telemetry frames: " << r.step_gaps << " (gaps in the step sequence; of them dropped by the server for a full send buffer: "
       << r.frames_dropped_by_server << ")\n";
+  if (r.observers > 0) {
+    out << "observers: " << r.observers << ", telemetry " << static_cast<double>(r.observer_frames) / r.observe_seconds
+        << " frames/s, " << static_cast<double>(r.observer_values) / r.observe_seconds << " values/s in total\n";
+  }
+  out << "server pacing: lateness p50 " << r.server_lateness_p50_s * 1e3 << " ms, p99 " << r.server_lateness_p99_s * 1e3
+      << " ms, max " << r.server_lateness_max_s * 1e3 << " ms, overruns " << r.server_overruns << ", total rtf "
+      << r.server_rtf_total << "\n";
   if (r.errors) out << "errors from the server: " << r.errors << " (first: " << r.first_error << ")\n";
 }
 

@@ -45,6 +45,9 @@ struct ConsoleOptions {
   std::string token;
   std::string name = "marops-console";
   double keys_duration_s = 0.0;   // keyboard mode: stop after this time (0: until 'q')
+  // Load for benchmarks: extra observer connections, each subscribed to observe_patterns at the full step rate.
+  int observers = 0;
+  std::vector<std::string> observe_patterns;  // empty: the profile's variables
 };
 
 struct ConsoleReport {
@@ -56,6 +59,14 @@ struct ConsoleReport {
   std::int64_t step_gaps = 0;           // frames missing from the step sequence
   std::int64_t errors = 0;              // error messages received
   std::string first_error;
+  // Observers (options.observers > 0): telemetry frames and values they received, over observe_seconds.
+  int observers = 0;
+  std::int64_t observer_frames = 0, observer_values = 0, observer_dropped = 0;
+  double observe_seconds = 0.0;
+  // The server's pacing at the end (its status message).
+  double server_lateness_p50_s = 0.0, server_lateness_p99_s = 0.0, server_lateness_max_s = 0.0;
+  std::int64_t server_overruns = 0;
+  double server_rtf_total = 0.0;
 };
 
 // Runs the console; throws std::runtime_error when it cannot connect or take control.

@@ -154,6 +154,9 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   console->add_option("--token", console_args->token, "Token, when the server needs one");
   console->add_option("--name", console_args->name, "Client name shown to others")->capture_default_str();
   console->add_option("--duration", console_args->keys_duration_s, "Keyboard mode: stop after this many seconds");
+  console->add_option("--observers", console_args->observers, "Benchmark load: this many extra observer connections")
+      ->check(CLI::Range(0, 1000));
+  console->add_option("--observe", console_args->observe_patterns, "Variables/patterns the observers subscribe to (default: the profile's)");
   console->callback([console_args, &exit_code] {
     if (console_args->profile.empty() && !console_args->keys) {
       std::cerr << "marops console: give --profile FILE or --keys\n";

@@ -300,7 +300,11 @@ class WsServer::Impl {
     resource = resource.substr(0, resource.find('?'));
     if (resource == "/healthz") {
       const HostStatus s = host_.status();
-      json body{{"status", "ok"}, {"state", protocol::to_string(s.state)}, {"t", to_seconds(s.time)}, {"clients", sessions_.size()}};
+      json body{{"status", "ok"}, {"state", protocol::to_string(s.state)}, {"t", to_seconds(s.time)}, {"step", s.step},
+                {"clients", sessions_.size()}, {"scenario", s.scenario},
+                {"rtf", json{{"target", s.pacer.target_factor}, {"total", std::isfinite(s.pacer.total_factor) ? s.pacer.total_factor : 0.0}}},
+                {"lateness_s", json{{"p50", s.pacer.lateness_p50_s}, {"p99", s.pacer.lateness_p99_s}, {"max", s.pacer.lateness_max_s}}},
+                {"overruns", s.pacer.overruns}, {"paced_steps", s.pacer.paced_steps}};
       con->set_status(websocketpp::http::status_code::ok);
       con->replace_header("Content-Type", "application/json");
       con->set_body(body.dump());
@@ -653,7 +657,13 @@ class WsServer::Impl {
     add("dp_drift", {c.find("vesselModel.cgShipMotion.ned.north"), c.find("vesselModel.cgShipMotion.ned.east"),
                      find_suffix(".ref.north"), find_suffix(".ref.east")},
         options_.dp_drift_limit_m);
-    add("power_limit", {find_suffix(".Ptot")}, options_.power_limit_w);
+    // Power: the plant's thrust-limiting factor when it has one (< 1: power management is limiting), else Ptot.
+    if (find_suffix(".power_limit_factor") >= 0) {
+      add("power_limit", {find_suffix(".power_limit_factor")}, 1.0);
+    } else {
+      add("power_limit", {find_suffix(".Ptot")}, options_.power_limit_w);
+    }
+    power_by_factor_ = find_suffix(".power_limit_factor") >= 0;
   }
 
   void evaluate_alarms(const Frame& frame) {
@@ -679,6 +689,13 @@ class WsServer::Impl {
         std::ostringstream m;
         m.precision(3);
         m << "position " << value << " m from the DP reference, limit " << a.limit << " m";
+        message = m.str();
+      } else if (a.name == "power_limit" && power_by_factor_) {
+        value = v(0);
+        active = value < a.limit - 1e-3;
+        std::ostringstream m;
+        m.precision(3);
+        m << "power management limits thrust to " << value * 100.0 << " %";
         message = m.str();
       } else if (a.name == "power_limit") {
         value = v(0);
@@ -755,6 +772,7 @@ class WsServer::Impl {
   std::uint64_t session_counter_ = 0;
   std::shared_ptr<const LoadedScenario> scenario_;
   std::vector<AlarmDef> alarms_;
+  bool power_by_factor_ = false;
   std::unordered_map<std::string, std::string> prefixes_;
   std::vector<double> scratch_;
   std::unique_ptr<boost::asio::steady_timer> status_timer_, deadman_timer_;

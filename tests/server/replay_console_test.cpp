@@ -4,6 +4,7 @@
 
 #include "console.hpp"
 #include "marops/core/error.hpp"
+#include "marops/models/register.hpp"
 #include "replay.hpp"
 #include "server_fixture.hpp"
 
@@ -116,6 +117,10 @@ TEST(Console, ProfileErrorsNameTheFileAndPath) {
 TEST(DefaultScenario, ServesTheCraneScenarioWhenItExists) {
   const std::string crane = std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_crane.json";
   if (!std::filesystem::exists(crane)) GTEST_SKIP() << "scenarios/gunnerus_crane.json is not there yet";
+  const auto& registry = marops::models::builtin_registry();
+  if (!registry.contains("Crane") || !registry.contains("VesselModel")) {
+    GTEST_SKIP() << "the crane and vessel models are not built (partial MAROPS_MODEL_AREAS)";
+  }
   TestServer s({}, crane);
   auto c = connect(s);
   const json status = request(*c, json{{"type", "status"}}, "st");
