@@ -239,13 +239,82 @@ double parse_value_text(const std::string& text, VariableType type, const std::s
   return 0.0;
 }
 
+namespace {
+
+// "extends": a scenario may start from another one (relative path) and add to or override it:
+//  - top-level scalars (name, description, steps, duration, seed, tolerance) replace the base's;
+//  - components with a base instance's name merge into it ("parameters" key by key, other keys replace);
+//    other components are appended;
+//  - connections, events and operator_inputs are appended; recording replaces the base's.
+// The base's parameter_set paths are rewritten relative to the extending file. Chains are allowed, cycles are errors.
+json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain) {
+  if (!document.is_object() || !document.contains("extends")) return document;
+  const Node root(document, file, "");
+  const Node ext = root.at("extends");
+  const fs::path base_path = fs::path(file).parent_path() / ext.string();
+  const std::string base_file = base_path.lexically_normal().string();
+  for (const auto& c : chain) {
+    if (c == base_file) ext.fail("'extends' forms a cycle through '" + base_file + "'");
+  }
+  chain.push_back(base_file);
+  json base = resolve_extends(read_json_file(base_file, ext.where()), base_file, chain);
+  if (!base.is_object()) ext.fail("the extended scenario is not an object");
+  const fs::path base_dir = fs::path(base_file).parent_path();
+  const fs::path own_dir = fs::path(file).parent_path();
+  if (base.contains("components") && base["components"].is_array()) {
+    for (auto& c : base["components"]) {
+      if (c.is_object() && c.contains("parameter_set") && c["parameter_set"].is_string()) {
+        const fs::path target = (base_dir / c["parameter_set"].get<std::string>()).lexically_normal();
+        c["parameter_set"] = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
+      }
+    }
+  }
+  json merged = base;
+  merged.erase("extends");
+  for (const auto& [key, value] : document.items()) {
+    if (key == "extends") continue;
+    if (key == "components") {
+      root.at("components").require_array();
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        const Node c = root.at("components").at(i);
+        c.require_object();
+        const std::string name = c.at("name").string();
+        bool found = false;
+        for (auto& bc : merged["components"]) {
+          if (!bc.is_object() || bc.value("name", "") != name) continue;
+          found = true;
+          for (const auto& [ck, cv] : value[i].items()) {
+            if (ck == "parameters" && bc.contains("parameters") && bc["parameters"].is_object() && cv.is_object()) {
+              for (const auto& [pk, pv] : cv.items()) bc["parameters"][pk] = pv;
+            } else {
+              bc[ck] = cv;
+            }
+          }
+        }
+        if (!found) merged["components"].push_back(value[i]);
+      }
+    } else if (key == "connections" || key == "events" || key == "operator_inputs") {
+      root.at(key.c_str()).require_array();
+      if (!merged.contains(key)) merged[key] = json::array();
+      for (const auto& v : value) merged[key].push_back(v);
+    } else {
+      merged[key] = value;
+    }
+  }
+  return merged;
+}
+
+}  // namespace
+
 Scenario load_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
   return load_scenario_json(read_json_file(path, ""), path, registry, overrides);
 }
 
 Scenario load_scenario_json(const json& document, const std::string& file, const ComponentRegistry& registry,
                             const ScenarioOverrides& overrides) {
-  const Node root(document, file, "");
+  std::vector<std::string> chain{fs::path(file).lexically_normal().string()};
+  const json expanded = resolve_extends(document, file, chain);
+  const Node root(expanded, file, "");
   root.allow_keys({"name", "description", "base_step_s", "start_time_s", "duration_s", "seed", "tolerance",
                    "components", "connections", "events", "recording", "operator_inputs", "notes"});
   const fs::path directory = fs::path(file).parent_path();
@@ -263,7 +332,7 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   s.seed = overrides.seed ? *overrides.seed : (root.has("seed") ? root.at("seed").unsigned_integer() : 0);
   s.tolerance = root.has("tolerance") ? root.at("tolerance").positive() : 1e-6;
 
-  json resolved = document;
+  json resolved = expanded;
   resolved["base_step_s"] = to_seconds(s.base_step);
   resolved["duration_s"] = to_seconds(s.duration);
   resolved["seed"] = s.seed;

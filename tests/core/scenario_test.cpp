@@ -145,6 +145,36 @@ TEST_F(ScenarioFiles, OverridesApplyBeforeInitialization) {
   EXPECT_EQ(error_of(write("ok3.json", minimal), bad), "--set msd.v: the variable is output; only parameters and inputs can be set");
 }
 
+TEST_F(ScenarioFiles, ExtendsMergesComponentsAndAppendsEvents) {
+  write("params/spring.json", R"({ "parameters": { "k": 9.0 } })");
+  write("base.json", R"({ "name": "base", "base_step_s": 0.01, "duration_s": 1,
+    "components": [ { "name": "msd", "type": "MassSpringDamper", "parameter_set": "params/spring.json",
+                      "parameters": { "m": 2.0, "c": 0.1 } } ],
+    "events": [ { "time_s": 0.5, "set": "msd.force", "value": 1.0 } ] })");
+  fs::create_directories(dir_ / "variants");
+  const std::string p = write("variants/heavy.json", R"({ "extends": "../base.json", "name": "heavy", "duration_s": 2,
+    "components": [ { "name": "msd", "parameters": { "m": 8.0 } },
+                    { "name": "gen", "type": "SignalGenerator" } ],
+    "events": [ { "time_s": 1.0, "set": "msd.force", "value": 0.0 } ] })");
+  Scenario s = load_scenario(p, models::builtin_registry());
+  EXPECT_EQ(s.name, "heavy");
+  EXPECT_EQ(s.duration, 2 * ns_per_second);
+  const System& sys = s.execution->system();
+  EXPECT_EQ(sys.size(), 2u);
+  EXPECT_EQ(s.execution->get_real(sys.resolve("msd.m")), 8.0);  // overridden
+  EXPECT_EQ(s.execution->get_real(sys.resolve("msd.c")), 0.1);  // kept from the base
+  EXPECT_EQ(s.execution->get_real(sys.resolve("msd.k")), 9.0);  // the base's parameter set, path rewritten
+  EXPECT_EQ(s.resolved["events"].size(), 2u);
+  EXPECT_FALSE(s.resolved.contains("extends"));
+}
+
+TEST_F(ScenarioFiles, ExtendsCycleIsAnError) {
+  const std::string a = write("a.json", R"({ "extends": "b.json", "name": "a" })");
+  write("b.json", R"({ "extends": "a.json", "name": "b" })");
+  const std::string m = error_of(a);
+  EXPECT_NE(m.find("/extends: 'extends' forms a cycle"), std::string::npos) << m;
+}
+
 TEST(Scenario, ExampleMatchesClosedForm) {
   // scenarios/examples/mass_spring_damper.json: m = 1, k = 4, c = 0.4, x0 = 1, tolerance 1e-10.
   Scenario s = load_scenario(msd_path, models::builtin_registry());
