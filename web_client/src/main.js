@@ -156,6 +156,11 @@ conn.addEventListener('status', (e) => {
 conn.addEventListener('alarm', (e) => {
   const a = e.detail;
   if (a.active) app.alarms.set(a.name, a); else app.alarms.delete(a.name);
+  // The dead-man alarm is an event (a set-point fell back to 0), not a state: it shows for 5 s.
+  if (a.name === 'deadman' && a.active) {
+    clearTimeout(app.deadman_timer);
+    app.deadman_timer = setTimeout(() => { app.alarms.delete('deadman'); render_alarms(); }, 5000);
+  }
   render_alarms();
 });
 conn.addEventListener('error', (e) => {

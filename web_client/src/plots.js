@@ -104,6 +104,8 @@ export class Plots {
     }));
     // Hide the generic plots of instances that had nothing; keep the named plots visible with "n/a".
     this.definitions = this.definitions.filter((d) => d.series.length || !d.id.startsWith('generic_'));
+    // Plots with data first, the "n/a" ones after them (stable otherwise).
+    this.definitions.sort((p, q) => (q.series.length > 0) - (p.series.length > 0));
     const columns = [];
     this.plots = this.definitions.map((d) => {
       const card = document.createElement('div');
