@@ -104,6 +104,19 @@ TEST(TipSetPoint, CancelsTheRigidBodyVelocityOfTheTip) {
   EXPECT_NEAR(h.get("tipSetPoint[3]"), 0.3 + 0.1 * 9.0, 1e-12);  // ship z up = -(body z)
 }
 
+TEST(TipSetPoint, WashoutForgetsASteadyDrift) {
+  Harness h(std::make_unique<mc::TipSetPoint>());
+  h.set("washout_time_constant", 10.0);
+  h.set("cmd", 1.0);
+  h.initialize();
+  h.set("shipMotionSwaySpeed", 0.1);  // steady drift to starboard
+  h.step();
+  EXPECT_NEAR(h.get("tipSetPoint[2]"), -0.1 * std::exp(-0.001), 1e-9);  // first step: passes the step change
+  for (int i = 1; i < 5000; ++i) h.step();
+  // High-pass of a step: exp(-t / T) = exp(-5) after 50 s (exact discretization).
+  EXPECT_NEAR(h.get("tipSetPoint[2]"), -0.1 * std::exp(-5.0), 1e-9);
+}
+
 TEST(AHCController, WinchSpeedCancelsTheTipHeave) {
   Harness h(std::make_unique<mc::AHCController>());
   h.initialize();

@@ -114,22 +114,40 @@ TEST(CraneVesselCoupled, StaticHeelMatchesHydrostaticsAndSlewingToTheOtherSideMo
 namespace {
 
 struct WaveMotion {
-  double tip_rms, payload_heave_rms;
+  double tip_amplitude_m, payload_heave_amplitude_m;  // amplitudes at the wave frequency (m)
 };
 
-double rms(const std::vector<double>& x) {
-  double mean = 0.0;
-  for (double v : x) mean += v;
-  mean /= double(x.size());
-  double sum = 0.0;
-  for (double v : x) sum += (v - mean) * (v - mean);
-  return std::sqrt(sum / double(x.size()));
+// Amplitude of the motion at the wave frequency (single-bin Fourier projection over a whole number of wave periods):
+// what the compensation must cancel, free of the slow drift of the undamped (no DP) hull that the tip compensation's
+// washout leaves alone by design.
+constexpr double wave_period_s = 8.0;
+// A least-squares straight line is removed first: a ramp would leak range / (pi k) into the k-th bin.
+double amplitude_at_wave_frequency(const std::vector<double>& x, double dt_s) {
+  const double n = double(x.size());
+  double st = 0.0, sx = 0.0, stt = 0.0, stx = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = double(i);
+    st += t;
+    sx += x[i];
+    stt += t * t;
+    stx += t * x[i];
+  }
+  const double slope = (n * stx - st * sx) / (n * stt - st * st);
+  const double intercept = (sx - slope * st) / n;
+  const double w = 2.0 * pi / wave_period_s;
+  double c = 0.0, s = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = x[i] - (intercept + slope * double(i));
+    c += e * std::cos(w * dt_s * double(i));
+    s += e * std::sin(w * dt_s * double(i));
+  }
+  return 2.0 * std::hypot(c, s) / n;
 }
 
 WaveMotion run_in_waves(bool tip_on, bool ahc_on) {
   const nlohmann::json overrides = {
       {"vesselModel",
-       {{"wave_spectrum", 3}, {"wave_height", 1.0}, {"peak_period", 8.0}, {"wave_direction", 2.356194490192345},
+       {{"wave_spectrum", 3}, {"wave_height", 1.0}, {"peak_period", wave_period_s}, {"wave_direction", 2.356194490192345},
         {"wave_drift_scale", 0.0}, {"global_cur_vel", 0.0}, {"input_global_wind_vel", 0.0}, {"environment_ramp_time", 10.0}}},
       {"crane", {{"input_theta1_init", -1.2}, {"input_cl1_init", 1.5}, {"input_cl2_init", 1.6}, {"input_cl3_init", 5.0},
                  {"wire_initial_length", 6.0}}}};
@@ -141,30 +159,34 @@ WaveMotion run_in_waves(bool tip_on, bool ahc_on) {
   std::vector<double> tip[3], heave;
   while (marops::to_seconds(e.time()) < 120.0) {
     e.step();
-    if (marops::to_seconds(e.time()) > 40.0) {
+    if (marops::to_seconds(e.time()) > 40.0 + 1e-9) {  // 40..120 s: ten wave periods
       for (int k = 0; k < 3; ++k) tip[k].push_back(value(e, "crane.tipPosition[" + std::to_string(k + 1) + "]"));
       heave.push_back(value(e, "crane.loadPosition[3]"));
     }
   }
   EXPECT_FALSE(e.failed());
-  return {std::sqrt(rms(tip[0]) * rms(tip[0]) + rms(tip[1]) * rms(tip[1]) + rms(tip[2]) * rms(tip[2])), rms(heave)};
+  double tip_amp[3];
+  for (int k = 0; k < 3; ++k) tip_amp[k] = amplitude_at_wave_frequency(tip[k], 0.01);
+  return {std::sqrt(tip_amp[0] * tip_amp[0] + tip_amp[1] * tip_amp[1] +
+                    tip_amp[2] * tip_amp[2]),
+          amplitude_at_wave_frequency(heave, 0.01)};
 }
 
 }  // namespace
 
 TEST(CraneVesselCoupled, InRegularWavesHeaveCompensationCancelsMostOfThePayloadHeave) {
   const WaveMotion off = run_in_waves(false, false), on = run_in_waves(false, true);
-  ASSERT_GT(off.payload_heave_rms, 0.05);
+  ASSERT_GT(off.payload_heave_amplitude_m, 0.05);
   // The issue asks for at least 80 % less payload heave.
-  EXPECT_LT(on.payload_heave_rms, 0.2 * off.payload_heave_rms)
-      << "off " << off.payload_heave_rms << " on " << on.payload_heave_rms;
+  EXPECT_LT(on.payload_heave_amplitude_m, 0.2 * off.payload_heave_amplitude_m)
+      << "off " << off.payload_heave_amplitude_m << " on " << on.payload_heave_amplitude_m;
 }
 
 TEST(CraneVesselCoupled, InRegularWavesTipCompensationCancelsMostOfTheTipMotion) {
   const WaveMotion off = run_in_waves(false, false), on = run_in_waves(true, false);
-  ASSERT_GT(off.tip_rms, 0.05);
+  ASSERT_GT(off.tip_amplitude_m, 0.05);
   // The issue asks for at least 70 % less NED tip motion.
-  EXPECT_LT(on.tip_rms, 0.3 * off.tip_rms) << "off " << off.tip_rms << " on " << on.tip_rms;
+  EXPECT_LT(on.tip_amplitude_m, 0.3 * off.tip_amplitude_m) << "off " << off.tip_amplitude_m << " on " << on.tip_amplitude_m;
 }
 
 TEST(CraneVesselCoupled, DoneWhenSlewingThirtyDegreesPerMinuteRollsTheVessel) {

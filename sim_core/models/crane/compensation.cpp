@@ -20,6 +20,9 @@ double checked(double value, std::int64_t& rejected) {
 
 TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that cancels the vessel-induced tip motion") {
   real("gain", &gain_, Causality::parameter, "", "compensation gain (1: full)").range(0.0, 2.0).variability(Variability::tunable);
+  real("washout_time_constant", &washout_time_constant_s_, Causality::parameter, "s",
+       "high-pass of the induced velocity so slow vessel drift is not followed (0: off)")
+      .min(0.0);
   real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
   real("shipMotionSurgeSpeed", &ship_speed_body_[0], Causality::input, "m/s", "vessel surge speed");
   real("shipMotionSwaySpeed", &ship_speed_body_[1], Causality::input, "m/s", "vessel sway speed");
@@ -40,13 +43,15 @@ TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that c
                      "input_cg_z_rel_bl", "cmd"});
   }
   integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+  real_array("washoutState", low_pass_.data(), 3, Causality::local, "m/s", "low-passed induced velocity");
 }
 
 void TipSetPoint::on_initialize() {
+  low_pass_ = {};
   on_step(0, 0);
 }
 
-void TipSetPoint::on_step(time_ns, time_ns) {
+void TipSetPoint::on_step(time_ns, time_ns dt) {
   Eigen::Vector3d r, v, w;
   for (int i = 0; i < 3; ++i) {
     const double tip = checked(tip_ship_m_[i], rejected_);
@@ -56,7 +61,15 @@ void TipSetPoint::on_step(time_ns, time_ns) {
     w[i] = checked(ship_rate_body_[i], rejected_);
   }
   r.z() = -r.z();  // ship axes (z up) -> body axes (z down)
-  const Eigen::Vector3d induced = v + w.cross(r);
+  Eigen::Vector3d induced = v + w.cross(r);
+  if (washout_time_constant_s_ > 0.0) {
+    // First-order high-pass: subtract the low-passed induced velocity (exact discretization of the lag).
+    const double a = 1.0 - std::exp(-to_seconds(dt) / washout_time_constant_s_);
+    for (int i = 0; i < 3; ++i) {
+      low_pass_[i] += a * (induced[i] - low_pass_[i]);
+      induced[i] -= low_pass_[i];
+    }
+  }
   const double k = cmd_ ? gain_ : 0.0;
   tip_set_point_[0] = -k * induced.x();
   tip_set_point_[1] = -k * induced.y();

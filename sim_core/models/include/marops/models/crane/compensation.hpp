@@ -4,7 +4,8 @@
 // TipSetPoint   desired tip velocity relative to the ship that cancels the vessel-induced tip velocity:
 //                 v_induced (body) = v_cg + omega x r_tip,  tipSetPoint = -gain * v_induced in ship axes (x forward,
 //                 y starboard, z up), so the tip's NED velocity R (v_induced + v_rel) is zero when tracked. cmd = false
-//                 outputs zero. Added inputs: the vessel CG (input_cg_*) to place r_tip.
+//                 outputs zero. Added inputs: the vessel CG (input_cg_*) to place r_tip. With washout_time_constant T > 0
+//                 the induced velocity is high-passed (s T / (1 + s T)) so slow drift (DP) is not followed.
 // TipController actuator speeds from a desired tip velocity (ship axes): weighted damped pseudo-inverse
 //                 u = J_w^T (J_w J_w^T + mu^2 I)^-1 v, J_w = J W, W = diag(speed limits), qdot = W u, over the actuators
 //                 (slew, three cylinders) with J the tip Jacobian in cylinder coordinates; an actuator at its stroke that
@@ -32,6 +33,8 @@ class TipSetPoint : public NativeComponent {
 
  private:
   double gain_ = 1.0;
+  double washout_time_constant_s_ = 0.0;
+  std::array<double, 3> low_pass_{};  // low-passed induced velocity (washout)
   std::array<double, 3> tip_ship_m_{};
   std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
   std::array<double, 3> ship_speed_body_{};  // surge, sway, heave
