@@ -108,6 +108,10 @@ TEST(Allocator, AzimuthTurningRateIsLimited) {
   EXPECT_NEAR(max_step, rate * dt, 1e-9);  // the limit was reached, so the test could fail
   EXPECT_GT(steps_turning, 100);           // the turn took more than 1 s (it is ~ 1 rad or more at 0.4 rad/s)
   EXPECT_NEAR(a.get("alloc.force.east"), 60e3, 600.0);
+  // Feasible only by redistribution: the least-norm solution puts 29.5 kN on the 28 kN tunnel, and scaling the whole
+  // vector would have given 95 % of the demand.
+  EXPECT_EQ(a.get("saturation_scale"), 1.0);
+  EXPECT_NEAR(std::fabs(a.get("tunnel.force")), 28e3, 1e-6);
 }
 
 TEST(Allocator, DisabledGivesZeroForce) {
