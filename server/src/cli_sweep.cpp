@@ -44,7 +44,8 @@ struct Sweep {
 
 struct Case {
   std::vector<std::size_t> level_index;  // per factor
-  std::string label;
+  std::string label;        // "sea_state=slight direction_deg=45"
+  std::string short_label;  // "slight/45", under the boxes
 };
 
 struct Stats {
@@ -143,6 +144,7 @@ std::vector<Case> enumerate(const Sweep& s) {
         Case n = c;
         n.level_index.push_back(l);
         n.label += (n.label.empty() ? "" : " ") + s.factors[f].name + "=" + s.factors[f].levels[l].first;
+        n.short_label += (n.short_label.empty() ? "" : "/") + s.factors[f].levels[l].first;
         next.push_back(n);
       }
     }
@@ -202,9 +204,9 @@ Stats statistics_of(std::vector<double> v) {
   return s;
 }
 
-void write_boxplot(const std::string& path, const std::string& title, const std::vector<Case>& cases,
+void write_boxplot(const std::string& path, const std::string& title, const std::string& factor_names, const std::vector<Case>& cases,
                    const std::vector<std::string>& names, const std::vector<std::vector<Stats>>& stats) {
-  const double box_w = 26, gap = 14, left = 80, top = 40, panel_h = 260, bottom = 140;
+  const double box_w = 26, gap = 14, left = 80, top = 40, panel_h = 260, bottom = 100;
   const double width = left + cases.size() * (box_w + gap) + 40;
   const double height = top + names.size() * (panel_h + bottom);
   std::ofstream out(path);
@@ -224,7 +226,7 @@ void write_boxplot(const std::string& path, const std::string& title, const std:
     }
     const double y0 = top + v * (panel_h + bottom) + 14;
     auto Y = [&](double x) { return y0 + panel_h - (x - lo) / (hi - lo) * panel_h; };
-    out << "<text x='" << left << "' y='" << y0 - 4 << "' font-weight='bold'>" << names[v] << " (whiskers min/max, box p25-p75, line median)</text>\n";
+    out << "<text x='" << left << "' y='" << y0 - 4 << "' font-weight='bold'>" << names[v] << " (whiskers min/max, box p25-p75, line median; cases " << factor_names << ")</text>\n";
     out << "<rect x='" << left << "' y='" << y0 << "' width='" << width - left - 20 << "' height='" << panel_h << "' fill='none' stroke='#888'/>\n";
     for (int k = 0; k <= 4; ++k) {
       const double x = lo + (hi - lo) * k / 4.0;
@@ -237,7 +239,7 @@ void write_boxplot(const std::string& path, const std::string& title, const std:
           << "<rect x='" << x << "' y='" << Y(s.p75) << "' width='" << box_w << "' height='" << std::max(1.0, Y(s.p25) - Y(s.p75))
           << "' fill='#9cc3e6' stroke='#1f5fa8'/>\n"
           << "<line x1='" << x << "' x2='" << x + box_w << "' y1='" << Y(s.median) << "' y2='" << Y(s.median) << "' stroke='#c0392b' stroke-width='2'/>\n"
-          << "<text transform='translate(" << xm + 4 << "," << y0 + panel_h + 8 << ") rotate(60)'>" << cases[c].label << "</text>\n";
+          << "<text transform='translate(" << xm - 3 << "," << y0 + panel_h + 8 << ") rotate(60)'>" << cases[c].short_label << "</text>\n";
     }
   }
   out << "</svg>\n";
@@ -329,7 +331,10 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
     }
   }
   if (failed == 0) {
-    write_boxplot((fs::path(out_dir) / "boxplot.svg").string(), fs::path(path).filename().string(), cases, names, results);
+    std::string factor_names;
+    for (const auto& f : sweep.factors) factor_names += (factor_names.empty() ? "" : "/") + f.name;
+    write_boxplot((fs::path(out_dir) / "boxplot.svg").string(), fs::path(path).filename().string(), factor_names, cases,
+                  names, results);
   }
   if (!quiet) {
     std::cout << "sweep: " << cases.size() << " cases, " << failed << " failed\n"
