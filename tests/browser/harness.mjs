@@ -19,10 +19,10 @@ const require = createRequire(path.join(WEB_DIR, 'package.json'));
 const { chromium } = require('playwright-core');
 
 export function marops_bin() {
-  const candidates = [process.env.MAROPS_BIN, path.join(SOURCE_DIR, 'build', 'server', 'marops'),
+  const candidates = [process.env.MAROPS_BIN && path.resolve(process.env.MAROPS_BIN), path.join(SOURCE_DIR, 'build', 'server', 'marops'),
     path.join(SOURCE_DIR, 'build-web', 'server', 'marops')].filter(Boolean);
   const found = candidates.find((p) => fs.existsSync(p));
-  if (!found) throw new Error(`marops binary not found (set MAROPS_BIN); tried ${candidates.join(', ')}`);
+  if (!found || (process.env.MAROPS_BIN && found !== candidates[0])) throw new Error(`marops binary not found (set MAROPS_BIN); tried ${candidates.join(', ')}`);
   return found;
 }
 
@@ -53,6 +53,7 @@ export async function start_server({ scenario, extra_args = [] } = {}) {
   child.stderr.on('data', (d) => { output += d; });
   let exited = null;
   child.on('exit', (code, signal) => { exited = { code, signal }; });
+  child.on('error', (e) => { exited = { error: e.message }; });
   const url = `http://127.0.0.1:${port}`;
   const deadline = Date.now() + 30000;
   for (;;) {

@@ -164,6 +164,17 @@ export class Controls {
     return entry;
   }
 
+  // Shows the values in force in the other operator inputs' controls (once per scenario, before any edit).
+  show_values(read) {
+    for (const e of this.extra) {
+      const x = read(e.name);
+      if (x === undefined || this.held.has(e.name)) continue;
+      e.value = x;
+      if (e.input.type === 'checkbox') e.input.checked = !!x;
+      else { e.input.value = String(x); e.out.textContent = fmt(x, 2); }
+    }
+  }
+
   slider_value(entry) {
     const x = Number(entry.input.value);
     if (entry.type === 'boolean') return x >= 0.5;

@@ -309,6 +309,7 @@ const READOUT = [
 function fill_fields() {
   if (app.fields_filled || !app.frame) return;
   app.fields_filled = true;
+  controls.show_values(value);
   for (const [key, id] of Object.entries(ENV_INPUTS)) {
     const x = value(ENVIRONMENT_VARIABLES[key]);
     if (x !== undefined) $(id).value = String(+(DIRECTION_KEYS.has(key) ? x / DEG : x).toFixed(3));
