@@ -80,7 +80,7 @@ export async function start_server({ scenario, extra_args = [] } = {}) {
 }
 
 // Headless chromium with a fresh profile. SwiftShader gives WebGL without a GPU.
-export async function launch_browser() {
+export async function launch_browser({ extra_args = [] } = {}) {
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'marops-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
@@ -89,7 +89,7 @@ export async function launch_browser() {
     acceptDownloads: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
       '--disable-background-networking', '--disable-component-update', '--disable-sync',
-      '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+      '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', ...extra_args],
   });
   return {
     context,

@@ -34,6 +34,21 @@ describe('panel with the mass-spring-damper example', () => {
     assert.deepEqual(p.errors, []);
   });
 
+  test('without WebGL the 3-D view says so and nothing logs an error', async () => {
+    const bare = await launch_browser({ extra_args: ['--disable-webgl', '--disable-webgl2', '--disable-3d-apis'] });
+    try {
+      const q = await open_page(bare.context, `${server.url}/`);
+      await q.page.waitForFunction(() => (window.marops.frames || 0) > 3, null, { timeout: 15000 });
+      assert.equal(await q.page.evaluate(() => window.marops.scene_ok), false);
+      assert.equal(await q.page.isVisible('#scene-fallback'), true);
+      await until(() => q.page.evaluate(() => document.querySelectorAll('.plot-card .u-wrap').length > 0), 'the plots without WebGL');
+      await screenshot(q.page, 'panel_without_webgl');
+      assert.deepEqual(q.errors, []);
+    } finally {
+      await bare.close();
+    }
+  });
+
   test('an operator input of another scenario is driven through its slider', async () => {
     await p.page.click('#take-control');
     await p.page.waitForFunction(() => document.getElementById('lease-state').textContent === 'you', null, { timeout: 5000 });
