@@ -121,7 +121,6 @@ class Environment {
   double wave_ramp_start_ = 0.0;
   // current and wind: NED vectors from / to and ramp start
   double current_from_[2] = {0, 0}, current_to_[2] = {0, 0}, current_ramp_start_ = -1e300;
-  double wind_from_speed_ = 0, wind_to_speed_ = 0;
   double wind_from_[2] = {0, 0}, wind_to_[2] = {0, 0}, wind_ramp_start_ = -1e300;
   std::vector<double> gust_from_, gust_to_;
 };
