@@ -12,4 +12,4 @@ marops_add_test(test_core
   LABELS core)
 
 # The allocation test replaces the global operator new, so it gets an executable of its own.
-marops_add_test(test_core_allocation SOURCES allocation_test.cpp LIBS marops_models LABELS core)
+marops_add_test(test_core_allocation SOURCES allocation_test.cpp LIBS marops_models marops_allocation_counter LABELS core)

@@ -7,4 +7,4 @@ marops_add_test(test_ship
   LABELS ship)
 
 # The allocation test replaces the global operator new, so it gets an executable of its own.
-marops_add_test(test_ship_allocation SOURCES allocation_test.cpp LIBS marops_models LABELS ship)
+marops_add_test(test_ship_allocation SOURCES allocation_test.cpp LIBS marops_models marops_allocation_counter LABELS ship)
