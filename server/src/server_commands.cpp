@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <csignal>
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -59,6 +61,10 @@ struct ServeArgs {
 };
 
 int run_serve(const ServeArgs& a) {
+  // A shell that starts us in the background ignores SIGINT; take the default dispositions back so the server's
+  // signal handling (stop, flush, exit 0) sees SIGINT and SIGTERM however it was started.
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   const fs::path scenarios = a.scenarios_dir.empty() ? default_scenarios_dir() : fs::path(a.scenarios_dir);
   std::string scenario = a.scenario;
   if (scenario.empty()) {

@@ -140,6 +140,11 @@ class WsServer::Impl {
     endpoint_.set_close_handler([this](Hdl h) { on_close(h); });
     endpoint_.set_fail_handler([this](Hdl h) { on_close(h); });
     endpoint_.set_http_handler([this](Hdl h) { on_http(h); });
+    // Small frames both ways (set-points in, telemetry out): no Nagle delay.
+    endpoint_.set_socket_init_handler([](Hdl, boost::asio::ip::tcp::socket& socket) {
+      boost::system::error_code ec;
+      socket.set_option(boost::asio::ip::tcp::no_delay(true), ec);
+    });
     endpoint_.set_message_handler([this](Hdl h, Endpoint::message_ptr m) { on_message(h, m); });
 
     host_.set_frame_listener([this](std::shared_ptr<const Frame> f) {
