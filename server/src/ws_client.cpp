@@ -19,10 +19,13 @@ class Client::Impl {
     endpoint_.clear_access_channels(websocketpp::log::alevel::all);
     endpoint_.clear_error_channels(websocketpp::log::elevel::all);
     endpoint_.init_asio(&io_);
-    // Set-points are small frames sent at a fixed rate: no Nagle delay.
-    endpoint_.set_socket_init_handler([](websocketpp::connection_hdl, boost::asio::ip::tcp::socket& socket) {
-      boost::system::error_code ec;
-      socket.set_option(boost::asio::ip::tcp::no_delay(true), ec);
+    // Set-points are small frames sent at a fixed rate: no Nagle delay (set once the TCP connection exists).
+    endpoint_.set_tcp_post_init_handler([this](websocketpp::connection_hdl h) {
+      websocketpp::lib::error_code ec;
+      auto con = endpoint_.get_con_from_hdl(h, ec);
+      if (ec || !con) return;
+      boost::system::error_code option_ec;
+      con->get_socket().set_option(boost::asio::ip::tcp::no_delay(true), option_ec);
     });
     endpoint_.set_open_handler([this](websocketpp::connection_hdl h) {
       auto con = endpoint_.get_con_from_hdl(h);

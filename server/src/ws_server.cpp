@@ -140,10 +140,14 @@ class WsServer::Impl {
     endpoint_.set_close_handler([this](Hdl h) { on_close(h); });
     endpoint_.set_fail_handler([this](Hdl h) { on_close(h); });
     endpoint_.set_http_handler([this](Hdl h) { on_http(h); });
-    // Small frames both ways (set-points in, telemetry out): no Nagle delay.
-    endpoint_.set_socket_init_handler([](Hdl, boost::asio::ip::tcp::socket& socket) {
-      boost::system::error_code ec;
-      socket.set_option(boost::asio::ip::tcp::no_delay(true), ec);
+    // Small frames both ways (set-points in, telemetry out): no Nagle delay. Set once the TCP connection exists (the
+    // socket-init handler runs before the socket is open).
+    endpoint_.set_tcp_post_init_handler([this](Hdl h) {
+      websocketpp::lib::error_code ec;
+      auto con = endpoint_.get_con_from_hdl(h, ec);
+      if (ec || !con) return;
+      boost::system::error_code option_ec;
+      con->get_socket().set_option(boost::asio::ip::tcp::no_delay(true), option_ec);
     });
     endpoint_.set_message_handler([this](Hdl h, Endpoint::message_ptr m) { on_message(h, m); });
 
