@@ -245,7 +245,7 @@ namespace {
 //  - top-level scalars (name, description, steps, duration, seed, tolerance) replace the base's;
 //  - components with a base instance's name merge into it ("parameters" key by key, other keys replace);
 //    other components are appended;
-//  - connections, events and operator_inputs are appended; recording replaces the base's.
+//  - connections and events are appended; recording and operator_inputs replace the base's.
 // The base's parameter_set paths are rewritten relative to the extending file. Chains are allowed, cycles are errors.
 json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain) {
   if (!document.is_object() || !document.contains("extends")) return document;
@@ -293,7 +293,7 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
         }
         if (!found) merged["components"].push_back(value[i]);
       }
-    } else if (key == "connections" || key == "events" || key == "operator_inputs") {
+    } else if (key == "connections" || key == "events") {
       root.at(key.c_str()).require_array();
       if (!merged.contains(key)) merged[key] = json::array();
       for (const auto& v : value) merged[key].push_back(v);
@@ -305,6 +305,11 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
 }
 
 }  // namespace
+
+nlohmann::json read_scenario_document(const std::string& path) {
+  std::vector<std::string> chain{fs::path(path).lexically_normal().string()};
+  return resolve_extends(read_json_file(path, ""), path, chain);
+}
 
 Scenario load_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
   return load_scenario_json(read_json_file(path, ""), path, registry, overrides);
@@ -344,7 +349,9 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   if (components.value().empty()) components.fail("expected at least one component");
   for (std::size_t i = 0; i < components.value().size(); ++i) {
     const Node c = components.at(i);
-    c.allow_keys({"name", "type", "parameter_set", "parameters", "step_s", "integrator", "description"});
+    // parameter_set_resolved_from: informational, in resolved scenarios written by marops run and serve.
+    c.allow_keys({"name", "type", "parameter_set", "parameters", "step_s", "integrator", "description",
+                  "parameter_set_resolved_from"});
     const std::string name = c.at("name").string();
     if (system->has_instance(name)) c.at("name").fail("instance '" + name + "' is defined twice");
     const std::string type = c.at("type").string();
@@ -543,6 +550,11 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
         const bool settable = h.causality == Causality::input ||
                               (h.causality == Causality::parameter && v.variability == Variability::tunable);
         if (!settable) ops.at(i).fail("operator input '" + n + "' is " + to_string(h.causality) + ", expected an input");
+        for (const auto& c : execution->system().resolved_connections()) {
+          if (c.to.instance == h.instance && c.to.type == h.type && c.to.reference == h.reference) {
+            ops.at(i).fail("operator input '" + n + "' is driven by a connection; an operator cannot set it");
+          }
+        }
       }
     }
   }

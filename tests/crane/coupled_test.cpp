@@ -20,8 +20,8 @@ constexpr double pi = 3.14159265358979323846;
 const std::string scenario_path = std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_crane.json";
 
 nlohmann::json read_scenario() {
-  std::ifstream in(scenario_path);
-  return nlohmann::json::parse(in);
+  // gunnerus_crane.json extends gunnerus_dp.json: read it with the extension resolved.
+  return marops::read_scenario_document(scenario_path);
 }
 
 std::string instance_of(const std::string& full) { return full.substr(0, full.find('.')); }

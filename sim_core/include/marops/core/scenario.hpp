@@ -49,6 +49,10 @@ Scenario load_scenario(const std::string& path, const ComponentRegistry& registr
 Scenario load_scenario_json(const nlohmann::json& document, const std::string& file,
                             const ComponentRegistry& registry, const ScenarioOverrides& overrides = {});
 
+// Reads a scenario file and resolves "extends" (docs/scenarios.md): the returned document stands alone and can be
+// edited and passed to load_scenario_json with the same file name. Throws like load_scenario.
+nlohmann::json read_scenario_document(const std::string& path);
+
 // Parses a value text for a variable of the given type ("1.5", "true", "3", "text"). Throws Error(config).
 double parse_value_text(const std::string& text, VariableType type, const std::string& what);
 
