@@ -3,4 +3,4 @@ marops_add_test(test_crane
   LIBS marops_models
   LABELS crane)
 # Counts the global operator new, so in an executable of its own.
-marops_add_test(test_crane_allocation SOURCES crane_allocation_test.cpp LIBS marops_models LABELS crane)
+marops_add_test(test_crane_allocation SOURCES crane_allocation_test.cpp LIBS marops_models marops_allocation_counter LABELS crane)

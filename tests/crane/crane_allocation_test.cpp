@@ -1,33 +1,10 @@
 // A step of the Crane and of the compensation components allocates no heap memory once initialized. Counts calls of
-// the global operator new in this executable (its own, so the replacement touches no other test).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+// the global operator new (tests/common/allocation_counter) in an executable of its own.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "crane_harness.hpp"
 #include "marops/models/crane/compensation.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace mc = marops::models::crane;
 using crane_test::Harness;
@@ -52,7 +29,7 @@ TEST(CraneAllocation, StepsDoNotAllocate) {
   const marops::value_ref roll_rate_tsp = tip_set_point.var("shipMotionRollSpeed").reference;
   const double values[4] = {0.05, 0.3, 0.02, std::numeric_limits<double>::quiet_NaN()};
   for (int i = 0; i < 10; ++i) crane.step();
-  const long before = allocations.load();
+  const long before = marops::testing::heap_allocations();
   crane.component().set_real(&slew, 1, &values[0]);
   crane.component().set_real(&winch, 1, &values[1]);
   crane.component().set_real(&roll_rate, 1, &values[2]);
@@ -65,6 +42,6 @@ TEST(CraneAllocation, StepsDoNotAllocate) {
   }
   crane.component().set_real(&bad, 1, &values[3]);  // a rejected set-point
   for (int i = 0; i < 100; ++i) crane.step();
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(marops::testing::heap_allocations() - before, 0);
   EXPECT_GT(crane.get("rejectedSetPoints"), 0.0);
 }
