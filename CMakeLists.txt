@@ -27,7 +27,9 @@ if(MAROPS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(MAROPS_TSAN)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # GCC warns that atomic_thread_fence (used inside Boost.Asio's handler allocator) is not modelled by TSan; it is a
+  # note about coverage, not a defect in our code, so it must not fail a -Werror build.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()
 
