@@ -31,6 +31,7 @@ class Client::Impl {
       auto con = endpoint_.get_con_from_hdl(h);
       std::lock_guard<std::mutex> lock(mutex_);
       open_ = true;
+      opened_ = true;
       subprotocol_ = con->get_response_header("Sec-WebSocket-Protocol");
       cv_.notify_all();
     });
@@ -85,7 +86,9 @@ class Client::Impl {
     if (!cv_.wait_for(lock, timeout, [this] { return open_ || closed_; })) {
       throw std::runtime_error("timeout connecting to " + url);
     }
-    if (!open_) throw std::runtime_error("connection to " + url + " failed: " + failed_reason_);
+    // A connection that opened and was closed at once by the server (e.g. too many clients: an error message, then a
+    // close) did connect: its messages are queued for wait_*; only a handshake that never opened is a failure.
+    if (!opened_) throw std::runtime_error("connection to " + url + " failed: " + failed_reason_);
   }
 
   void send(const std::string& text, websocketpp::frame::opcode::value op) {
@@ -134,6 +137,7 @@ class Client::Impl {
   std::map<std::string, std::uint64_t> counts_;
   std::function<bool(const Received&)> observer_;
   bool open_ = false, closed_ = false;
+  bool opened_ = false;  // the handshake completed at some point (open_ goes false again on close)
   int close_code_ = 0;
   std::string subprotocol_, failed_reason_;
 };

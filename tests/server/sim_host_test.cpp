@@ -85,9 +85,10 @@ TEST(SimHost, ModelFaultGoesToFailedAndResetRecovers) {
   expect_alive(c);
   // Reset rebuilds from the scenario: running again, from the start.
   ASSERT_EQ(request(c, json{{"type", "sim"}, {"command", "reset"}}, "reset")["type"], "ack");
-  const json st = request(c, json{{"type", "status"}}, "st");
-  EXPECT_EQ(st["state"], "running");
-  EXPECT_TRUE(st["failure"].is_null());
+  // The ack means the reset is queued; the simulation thread rebuilds at its next boundary and pushes a status.
+  const auto running = c.wait_for([](const json& m) { return m["type"] == "status" && m["state"] == "running"; }, 10s);
+  ASSERT_TRUE(running);
+  EXPECT_TRUE(running->message["failure"].is_null());
   // The failed run's record says so.
   bool found_failed_run = false;
   for (const auto& entry : std::filesystem::directory_iterator(s.runs)) {
