@@ -1,15 +1,26 @@
-# The `marops` executable: the CLI (run, inspect: server/src/cli_*.cpp) and the server, console and replay commands
-# (registered through add_server_commands in server/src/server_commands.hpp).
-# All .cpp files in server/src/ except main.cpp form marops_app, so tests can link the same code.
-file(GLOB marops_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM marops_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+# server/ holds three layers, each pointing down only:
+#   src/     marops_server  the real-time server library: simulation host, session rules, transport, HTTP, telemetry,
+#                           alarms (no CLI, no model by name)
+#   client/  marops_client  the C++ WebSocket client library for marops.v1 (scripts, the console, tests)
+#   apps/    marops         the command-line applications (run, inspect, sweep, plot, replay, console, serve);
+#                           marops_app is every application but main.cpp, so tests link the same code
+file(GLOB marops_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(marops_server STATIC ${marops_server_sources})
+target_include_directories(marops_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(marops_server PUBLIC marops_protocol marops_models Boost::headers websocketpp::websocketpp
+  Threads::Threads)
+
+file(GLOB marops_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/client/*.cpp)
+add_library(marops_client STATIC ${marops_client_sources})
+target_include_directories(marops_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/client)
+target_link_libraries(marops_client PUBLIC marops_protocol Boost::headers websocketpp::websocketpp Threads::Threads)
+
+file(GLOB marops_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+list(REMOVE_ITEM marops_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp)
 add_library(marops_app STATIC ${marops_app_sources})
-target_include_directories(marops_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(marops_app PUBLIC marops_models CLI11::CLI11 Boost::headers websocketpp::websocketpp Threads::Threads)
-if(TARGET marops_protocol)
-  target_link_libraries(marops_app PUBLIC marops_protocol)
-endif()
+target_include_directories(marops_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(marops_app PUBLIC marops_server marops_client marops_models CLI11::CLI11)
 target_compile_definitions(marops_app PUBLIC MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(marops src/main.cpp)
+add_executable(marops apps/main.cpp)
 target_link_libraries(marops PRIVATE marops_app)
