@@ -4,3 +4,11 @@ if(TARGET marops)
   target_compile_definitions(test_cli PRIVATE MAROPS_BIN="$<TARGET_FILE:marops>")
   add_dependencies(test_cli marops)
 endif()
+
+# Simulation results pinned by hash (tests/cli/pinned_results.cmake says which and why).
+if(TARGET marops)
+  add_test(NAME cli.pinned_results
+           COMMAND ${CMAKE_COMMAND} -DMAROPS_BIN=$<TARGET_FILE:marops> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/pinned_results.cmake)
+  set_tests_properties(cli.pinned_results PROPERTIES LABELS cli)
+endif()

@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+# Pins the results of the default crane scenario (120 s) and the seed's case study 2 (450 s) by the SHA-256 of
+# results.csv with every output of every instance recorded (the list in data/pinned_outputs.txt, explicit names so that
+# adding or removing an unrelated variable does not move the pin). The hashes were taken with the code before the
+# refactoring of issue 9 (commit ea5ab3d); a change that alters the physics on purpose re-pins them and says why in its
+# commit message and docs/models/.
+# Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
+file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
+list(JOIN outputs "," record)
+set(cases
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|8a6283192aabcaeed93c94d25c20dca1d476c4efcaa7669ffba6d73f9a8f323e"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||bc72ccae7ec64b80c671ae15433ec0ea5706a62ecf38e3a1a92c8ac2546df4c0")
+set(failed 0)
+foreach(case IN LISTS cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 scenario)
+  list(GET parts 2 extra)
+  string(REPLACE "," ";" extra "${extra}")
+  list(GET parts 3 expected)
+  string(REPLACE ";" " " extra_text "${extra}")
+  set(out ${WORK_DIR}/pinned_${name})
+  file(REMOVE_RECURSE ${out})
+  execute_process(COMMAND ${MAROPS_BIN} run ${SOURCE_DIR}/${scenario} ${extra} --record ${record} --out ${out} --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(SEND_ERROR "${name}: marops run failed (exit ${rc}): ${err}")
+    set(failed 1)
+    continue()
+  endif()
+  file(SHA256 ${out}/results.csv actual)
+  if(actual STREQUAL expected)
+    message(STATUS "${name}: results.csv SHA-256 ${actual} as pinned")
+  else()
+    message(SEND_ERROR "${name}: results.csv SHA-256 ${actual}, pinned ${expected} (marops run ${scenario} ${extra_text}): "
+                       "the simulation results changed")
+    set(failed 1)
+  endif()
+endforeach()
+if(failed)
+  message(FATAL_ERROR "pinned results differ")
+endif()
