@@ -8,6 +8,9 @@ marops_add_test(test_core
     observer_test.cpp
     pacer_test.cpp
     scenario_test.cpp
+    math_constants_test.cpp
+    math_angles_test.cpp
+    math_frames_test.cpp
   LIBS marops_models
   LABELS core)
 
