@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "marops/core/math/angles.hpp"
+
 namespace marops::protocol {
 
 using nlohmann::json;
 
 namespace {
-
-constexpr double two_pi = 6.283185307179586476925;
 
 const char* json_kind(const json& v) {
   if (v.is_null()) return "null";
@@ -66,11 +66,7 @@ std::optional<double> direction(const json& object, const std::string& base) {
   auto deg = optional_number(object, deg_key.c_str());
   if (rad && deg) fail(ErrorCode::bad_message, "give either '" + rad_key + "' or '" + deg_key + "', not both", deg_key);
   if (!rad && !deg) return std::nullopt;
-  double r = rad ? *rad : *deg * (two_pi / 360.0);
-  r = std::fmod(r, two_pi);
-  if (r < 0) r += two_pi;
-  if (r >= two_pi) r = 0.0;
-  return r;
+  return math::wrap_to_two_pi(rad ? *rad : math::deg_to_rad(*deg));
 }
 
 Hello decode_hello(const json& m) {

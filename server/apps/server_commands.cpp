@@ -11,6 +11,7 @@
 
 #include "console.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 #include "replay.hpp"
 #include "sim_host.hpp"
 #include "ws_server.hpp"
@@ -101,7 +102,7 @@ int run_serve(const ServeArgs& a) {
   options.limits.max_message_bytes = a.max_message_bytes;
   options.limits.max_messages_per_s = a.max_rate;
   options.limits.message_burst = 2 * a.max_rate;
-  options.roll_limit_rad = a.roll_limit_deg * M_PI / 180.0;
+  options.roll_limit_rad = math::deg_to_rad(a.roll_limit_deg);
   try {
     server::WsServer server(host, options);
     server.start();

@@ -6,13 +6,12 @@
 
 #include <Eigen/Dense>
 
-#include "marops/models/dp/angles.hpp"
+#include "marops/core/math/angles.hpp"
 
 namespace marops::models {
 
-namespace {
-constexpr double pi = 3.14159265358979323846;
-}  // namespace
+using math::pi;
+using math::wrap_to_pi;
 
 Allocator::Allocator() : NativeComponent("Allocator", "thrust allocation: weighted pseudo-inverse, saturation, azimuth rate limits") {
   for (std::size_t i = 0; i < 2; ++i) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "marops/models/dp/angles.hpp"
+#include "marops/core/math/angles.hpp"
 
 namespace marops::models {
+
+using math::wrap_to_pi;
 
 DPController::DPController()
     : NativeComponent("DPController", "nonlinear PID DP controller with a third-order reference model") {

@@ -2,9 +2,11 @@
 
 #include <cmath>
 
-#include "marops/models/dp/angles.hpp"
+#include "marops/core/math/angles.hpp"
 
 namespace marops::models {
+
+using math::wrap_to_pi;
 
 namespace {
 // State layout.

@@ -2,9 +2,11 @@
 
 #include <cmath>
 
-#include "marops/models/dp/angles.hpp"
+#include "marops/core/math/angles.hpp"
 
 namespace marops::models {
+
+using math::wrap_to_pi;
 
 WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP set-point: station keeping or waypoints") {
   integer("mode", &mode_, Causality::parameter, "0 station keeping at targetWP, 1 waypoint list").range(0, 1);

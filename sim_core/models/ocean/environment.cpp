@@ -5,11 +5,12 @@
 #include <random>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 
 namespace marops::models::ocean {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using math::pi;
 constexpr double gust_f_min_hz = 0.001, gust_f_max_hz = 0.5;
 
 // Uniform in [0, 1) from the top 53 bits: the same on every platform (std::uniform_real_distribution is not).

@@ -7,12 +7,11 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 
 namespace marops::models::ocean {
 
-namespace {
-constexpr double pi = 3.14159265358979323846;
-}
+using math::pi;
 
 double pierson_moskowitz_density(double w, double hs, double tp) {
   if (w <= 0.0 || hs <= 0.0 || tp <= 0.0) return 0.0;

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "marops/core/math/constants.hpp"
+
 namespace marops::models {
 
-namespace {
-constexpr double two_pi = 6.283185307179586;
-}
+using math::two_pi;
 
 ThrusterDrive::ThrusterDrive()
     : NativeComponent("ThrusterDrive", "thruster drive: shaft-speed first order with rate limit, electrical power") {

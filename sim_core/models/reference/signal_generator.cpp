@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "marops/core/math/constants.hpp"
+
 namespace marops::models {
 
 SignalGenerator::SignalGenerator() : NativeComponent("SignalGenerator", "constant, step, ramp or sine source") {
@@ -17,7 +19,7 @@ SignalGenerator::SignalGenerator() : NativeComponent("SignalGenerator", "constan
 }
 
 double SignalGenerator::value_at(double t) const {
-  constexpr double two_pi = 6.283185307179586;
+  using math::two_pi;
   switch (kind_) {
     case step: return offset_ + (t >= start_time_s_ ? amplitude_ : 0.0);
     case ramp: return offset_ + amplitude_ * std::clamp((t - start_time_s_) / duration_s_, 0.0, 1.0);
