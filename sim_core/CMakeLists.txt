@@ -12,6 +12,8 @@ add_library(marops_core
   src/execution.cpp
   src/registry.cpp
   src/scenario.cpp
+  src/math/percentile.cpp
+  src/numeric_table.cpp
 )
 target_include_directories(marops_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

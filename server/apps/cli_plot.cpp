@@ -11,6 +11,7 @@
 
 #include "cli_common.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/numeric_table.hpp"
 #include "marops/core/system.hpp"
 
 namespace marops::app {
@@ -23,21 +24,13 @@ struct Table {
   std::vector<std::vector<double>> values;  // [column][row]
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream s(line);
-  while (std::getline(s, item, ',')) out.push_back(item);
-  return out;
-}
-
 Table read_csv(const std::string& path, const std::vector<std::string>& patterns) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, "cannot open '" + path + "'");
-  std::string line;
-  if (!std::getline(in, line)) throw_config(path + ": empty file");
-  const auto header = split(line);
-  if (header.empty() || header[0] != "time") throw_config(path + ": the first column must be 'time'");
+  NumericTableRules rules;
+  rules.header = NumericTableRules::Header::required;
+  rules.allow_non_finite = true;  // the recorder writes nan and inf as they are
+  const NumericTable table = read_numeric_table(path, rules);
+  const auto& header = table.names;
+  if (header[0] != "time") throw_config(path + ": the first column must be 'time'");
   std::vector<std::size_t> chosen;
   for (std::size_t c = 1; c < header.size(); ++c) {
     bool take = patterns.empty();
@@ -51,15 +44,10 @@ Table read_csv(const std::string& path, const std::vector<std::string>& patterns
     throw_config(path + ": no column matches the requested patterns" + (hint.empty() ? "" : " (close: " + hint + ")"));
   }
   Table t;
-  for (auto c : chosen) t.columns.push_back(header[c]);
-  t.values.resize(chosen.size());
-  std::size_t row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    const auto cells = split(line);
-    if (cells.size() != header.size()) throw_config(path + ":" + std::to_string(row) + ": expected " + std::to_string(header.size()) + " cells");
-    t.time.push_back(std::strtod(cells[0].c_str(), nullptr));
-    for (std::size_t k = 0; k < chosen.size(); ++k) t.values[k].push_back(std::strtod(cells[chosen[k]].c_str(), nullptr));
+  t.time = table.column(0);
+  for (auto c : chosen) {
+    t.columns.push_back(header[c]);
+    t.values.push_back(table.column(c));
   }
   return t;
 }
@@ -95,7 +83,6 @@ std::string escape(const std::string& text) {
 int write_svg_plot(const std::string& csv_path, const std::vector<std::string>& patterns, const std::string& svg_path,
                    const std::string& title, int max_panels) {
   const Table t = read_csv(csv_path, patterns);
-  if (t.time.empty()) throw_config(csv_path + ": no data rows");
   const int panels = std::min<int>(static_cast<int>(t.columns.size()), max_panels);
   const double width = 960, panel_h = 150, left = 90, right = 20, top = 40, gap = 36;
   const double height = top + panels * (panel_h + gap) + 20;

@@ -15,6 +15,7 @@
 
 #include "cli_common.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/math/percentile.hpp"
 #include "marops/core/scenario.hpp"
 #include "marops/models/register.hpp"
 
@@ -190,16 +191,10 @@ Stats statistics_of(std::vector<double> v) {
   for (double x : v) var += (x - s.mean) * (x - s.mean);
   s.stddev = std::sqrt(var / double(v.size()));
   std::sort(v.begin(), v.end());
-  auto q = [&](double p) {  // linear interpolation between order statistics
-    const double pos = p * double(v.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(pos);
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
-  };
   s.min = v.front();
-  s.p25 = q(0.25);
-  s.median = q(0.5);
-  s.p75 = q(0.75);
+  s.p25 = math::percentile_of_sorted(v, 0.25);
+  s.median = math::percentile_of_sorted(v, 0.5);
+  s.p75 = math::percentile_of_sorted(v, 0.75);
   s.max = v.back();
   return s;
 }

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/percentile.hpp"
 #include "ws_client.hpp"
 
 namespace marops::app {
@@ -94,13 +95,6 @@ ConsoleProfile load_console_profile(const std::string& path, const std::string& 
 }
 
 namespace {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - (q > 0 ? 1 : 0));
-  return v[i];
-}
 
 // Raw, non-blocking terminal input for --keys; restores the terminal on destruction.
 class RawTerminal {
@@ -325,9 +319,12 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
 
   std::lock_guard<std::mutex> lock(mutex);
   report.latency_samples = static_cast<std::int64_t>(latencies.size());
-  report.latency_p50_s = percentile(latencies, 0.50);
-  report.latency_p99_s = percentile(latencies, 0.99);
-  report.latency_max_s = latencies.empty() ? 0.0 : *std::max_element(latencies.begin(), latencies.end());
+  if (!latencies.empty()) {
+    std::sort(latencies.begin(), latencies.end());
+    report.latency_p50_s = math::percentile_of_sorted(latencies, 0.50);
+    report.latency_p99_s = math::percentile_of_sorted(latencies, 0.99);
+    report.latency_max_s = latencies.back();
+  }
   return report;
 }
 

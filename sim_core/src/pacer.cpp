@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/percentile.hpp"
 
 namespace marops {
 
@@ -123,11 +124,10 @@ PacerStatistics RealTimePacer::statistics() const {
     s.rolling_factor = dw > 0 ? ds / dw : 0.0;
   }
   if (lateness_count_ > 0) {
-    std::vector<float> sorted(lateness_.begin(), lateness_.begin() + static_cast<long>(lateness_count_));
+    std::vector<double> sorted(lateness_.begin(), lateness_.begin() + static_cast<long>(lateness_count_));
     std::sort(sorted.begin(), sorted.end());
-    auto pct = [&](double p) { return double(sorted[std::min(sorted.size() - 1, std::size_t(p * double(sorted.size() - 1) + 0.5))]); };
-    s.lateness_p50_s = pct(0.50);
-    s.lateness_p99_s = pct(0.99);
+    s.lateness_p50_s = math::percentile_of_sorted(sorted, 0.50);
+    s.lateness_p99_s = math::percentile_of_sorted(sorted, 0.99);
   }
   s.lateness_max_s = lateness_max_s_;
   s.overruns = overruns_;

@@ -11,6 +11,8 @@ marops_add_test(test_core
     math_constants_test.cpp
     math_angles_test.cpp
     math_frames_test.cpp
+    math_percentile_test.cpp
+    numeric_table_test.cpp
   LIBS marops_models
   LABELS core)
 

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "marops/core/error.hpp"
 #include "marops/core/math/constants.hpp"
+#include "marops/core/numeric_table.hpp"
 
 namespace marops::models::ocean {
 
@@ -51,56 +49,14 @@ double SpectrumTable::zeroth_moment() const {
   return m0;
 }
 
-namespace {
-// Splits a line into numbers; false when a field is not a number.
-bool parse_numbers(const std::string& line, std::vector<double>& out) {
-  out.clear();
-  std::string field;
-  auto flush = [&]() -> bool {
-    if (field.empty()) return true;
-    char* end = nullptr;
-    const double v = std::strtod(field.c_str(), &end);
-    if (end == field.c_str() || *end != '\0') return false;
-    out.push_back(v);
-    field.clear();
-    return true;
-  };
-  for (char c : line) {
-    if (c == ',' || c == ';' || c == ' ' || c == '\t' || c == '\r') {
-      if (!flush()) return false;
-    } else {
-      field.push_back(c);
-    }
-  }
-  return flush();
-}
-}  // namespace
-
 std::vector<std::pair<double, double>> read_two_column_csv(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, what + ": cannot open '" + path + "'");
+  NumericTableRules rules;
+  rules.min_columns = 2;
+  rules.min_rows = 2;
+  rules.what = what;
+  const NumericTable table = read_numeric_table(path, rules);
   std::vector<std::pair<double, double>> rows;
-  std::string line;
-  std::vector<double> numbers;
-  int line_no = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (!parse_numbers(line, numbers) || numbers.size() < 2) {
-      if (!header_seen && rows.empty()) {
-        header_seen = true;
-        continue;
-      }
-      throw_config(what + ": " + path + ":" + std::to_string(line_no) + ": expected two numbers");
-    }
-    if (!std::isfinite(numbers[0]) || !std::isfinite(numbers[1])) {
-      throw_config(what + ": " + path + ":" + std::to_string(line_no) + ": non-finite value");
-    }
-    rows.emplace_back(numbers[0], numbers[1]);
-  }
-  if (rows.size() < 2) throw_config(what + ": " + path + ": needs at least two data rows");
+  for (std::size_t r = 0; r < table.rows(); ++r) rows.emplace_back(table.at(r, 0), table.at(r, 1));
   return rows;
 }
 

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "marops/core/error.hpp"
+#include "marops/core/numeric_table.hpp"
 
 namespace marops::models {
 
@@ -75,50 +76,14 @@ void ForceRaoTable::interpolate(double omega, double beta, double* out) const {
   }
 }
 
-namespace {
-bool parse_row(const std::string& line, std::vector<double>& out) {
-  out.clear();
-  const char* p = line.c_str();
-  while (*p) {
-    while (*p == ' ' || *p == ',' || *p == ';' || *p == '\t' || *p == '\r') ++p;
-    if (!*p) break;
-    char* end = nullptr;
-    const double v = std::strtod(p, &end);
-    if (end == p) return false;
-    out.push_back(v);
-    p = end;
-  }
-  return true;
-}
-}  // namespace
-
 ForceRaoTable load_force_rao_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, "force RAO table: cannot open '" + path + "'");
+  NumericTableRules rules;
+  rules.columns = 14;
+  rules.what = "force RAO table";
+  const NumericTable table = read_numeric_table(path, rules);
   std::vector<std::vector<double>> rows;
-  std::string line;
-  std::vector<double> numbers;
-  int line_no = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (!parse_row(line, numbers)) {
-      if (!header_seen && rows.empty()) {
-        header_seen = true;
-        continue;
-      }
-      throw_config("force RAO table: " + path + ":" + std::to_string(line_no) + ": not a row of numbers");
-    }
-    if (numbers.size() != 14) {
-      throw_config("force RAO table: " + path + ":" + std::to_string(line_no) + ": expected 14 columns, got " +
-                   std::to_string(numbers.size()));
-    }
-    for (double v : numbers) {
-      if (!std::isfinite(v)) throw_config("force RAO table: " + path + ":" + std::to_string(line_no) + ": non-finite value");
-    }
-    rows.push_back(numbers);
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    rows.emplace_back(table.values.begin() + static_cast<long>(r * 14), table.values.begin() + static_cast<long>(r * 14 + 14));
   }
   ForceRaoTable t;
   for (const auto& r : rows) {

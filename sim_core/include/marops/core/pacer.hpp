@@ -3,7 +3,7 @@
 // seconds per wall second; 0 = as fast as possible). It sleeps until wall0 + (t - t0) / rtf against an absolute anchor
 // (no drift), re-anchors on a change of factor or a pause, and measures lateness (how far behind its due time a step
 // boundary was reached), overruns (steps reached late by more than one base step... counted when lateness > 0),
-// and the total and rolling real-time factor.
+// and the total and rolling real-time factor. Lateness percentiles follow marops/core/math/percentile.hpp.
 #include <array>
 #include <chrono>
 #include <cstdint>

@@ -30,11 +30,13 @@ struct SpectrumTable {
   bool empty() const { return omega.empty(); }
 };
 
-// Reads a CSV file (lines starting with '#' and a non-numeric header line are skipped; separators ',' ';' or blanks).
-// Throws Error(io) when unreadable, Error(config) naming the file and line for a malformed table.
+// Reads a table of frequency (rad/s) and density (m^2 s/rad) by the rules of marops/core/numeric_table.hpp (comments,
+// an optional header, CRLF); frequencies must increase, values be >= 0. Throws Error(io) when unreadable,
+// Error(config) naming the file, line and column for a malformed table.
 SpectrumTable load_spectrum_table(const std::string& path);
 
-// Reads two numeric columns (lines starting with '#' and a non-numeric header skipped). Used for both CSV inputs.
+// Reads a numeric table of at least two columns and two rows (marops/core/numeric_table.hpp) and returns its first two
+// columns; `what` leads the error messages. Used for the spectrum table and the measured wave record.
 std::vector<std::pair<double, double>> read_two_column_csv(const std::string& path, const std::string& what);
 
 // Directional spreading, angle offsets from the mean direction in [-pi/2, pi/2] (cos^2) or [-pi, pi] (cos-2s).
