@@ -12,6 +12,7 @@ add_library(marops_core
   src/execution.cpp
   src/registry.cpp
   src/scenario.cpp
+  src/math/dft.cpp
   src/math/percentile.cpp
   src/numeric_table.cpp
 )

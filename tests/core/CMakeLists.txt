@@ -9,6 +9,7 @@ marops_add_test(test_core
     pacer_test.cpp
     scenario_test.cpp
     math_constants_test.cpp
+    math_dft_test.cpp
     math_angles_test.cpp
     math_frames_test.cpp
     math_percentile_test.cpp

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "marops/core/math/dft.hpp"
+
 using namespace marops::models::ocean;
 
 namespace {
@@ -65,7 +67,7 @@ TEST(Waves, SpectralPeakAtTp) {
   for (std::size_t s = 0; s < nseg; ++s) {
     std::vector<double> x(eta.begin() + s * seg, eta.begin() + (s + 1) * seg);
     for (std::size_t i = 0; i < seg; ++i) x[i] *= 0.5 - 0.5 * std::cos(2.0 * pi * i / seg);  // Hann
-    const auto X = real_dft(x);
+    const auto X = marops::math::real_dft(x);
     for (std::size_t k = 0; k < X.size(); ++k) power[k] += std::norm(X[k]);
   }
   const double dw = 2.0 * pi / (seg * dt);

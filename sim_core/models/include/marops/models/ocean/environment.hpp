@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "marops/models/ocean/fft.hpp"
+#include "marops/models/ocean/measured_waves.hpp"
 #include "marops/models/ocean/spectrum.hpp"
 
 namespace marops::models::ocean {
