@@ -3,7 +3,8 @@
 #                           alarms (no CLI, no model by name)
 #   client/  marops_client  the C++ WebSocket client library for marops.v1 (scripts, the console, tests)
 #   apps/    marops         the command-line applications (run, inspect, sweep, plot, replay, console, serve);
-#                           marops_app is every application but main.cpp, so tests link the same code
+#                           marops_app is every application but main.cpp, so tests link the same code; apps/plot/
+#                           is the one SVG writer and the figures (time plots, box plots)
 file(GLOB marops_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(marops_server STATIC ${marops_server_sources})
 target_include_directories(marops_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -15,7 +16,7 @@ add_library(marops_client STATIC ${marops_client_sources})
 target_include_directories(marops_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/client)
 target_link_libraries(marops_client PUBLIC marops_protocol Boost::headers websocketpp::websocketpp Threads::Threads)
 
-file(GLOB marops_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+file(GLOB marops_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot/*.cpp)
 list(REMOVE_ITEM marops_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp)
 add_library(marops_app STATIC ${marops_app_sources})
 target_include_directories(marops_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)

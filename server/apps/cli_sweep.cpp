@@ -18,6 +18,7 @@
 #include "marops/core/math/percentile.hpp"
 #include "marops/core/scenario.hpp"
 #include "marops/models/register.hpp"
+#include "plot/box_plot.hpp"
 
 namespace marops::app {
 
@@ -199,47 +200,6 @@ Stats statistics_of(std::vector<double> v) {
   return s;
 }
 
-void write_boxplot(const std::string& path, const std::string& title, const std::string& factor_names, const std::vector<Case>& cases,
-                   const std::vector<std::string>& names, const std::vector<std::vector<Stats>>& stats) {
-  const double box_w = 26, gap = 14, left = 80, top = 40, panel_h = 260, bottom = 100;
-  const double width = left + cases.size() * (box_w + gap) + 40;
-  const double height = top + names.size() * (panel_h + bottom);
-  std::ofstream out(path);
-  if (!out) throw Error(ErrorCategory::io, "cannot write '" + path + "'");
-  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
-      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
-      << "<text x='" << left << "' y='22' font-size='15'>" << title << "</text>\n";
-  for (std::size_t v = 0; v < names.size(); ++v) {
-    double lo = 1e300, hi = -1e300;
-    for (const auto& c : stats) {
-      lo = std::min(lo, c[v].min);
-      hi = std::max(hi, c[v].max);
-    }
-    if (!(hi > lo)) {
-      lo -= 1;
-      hi += 1;
-    }
-    const double y0 = top + v * (panel_h + bottom) + 14;
-    auto Y = [&](double x) { return y0 + panel_h - (x - lo) / (hi - lo) * panel_h; };
-    out << "<text x='" << left << "' y='" << y0 - 4 << "' font-weight='bold'>" << names[v] << " (whiskers min/max, box p25-p75, line median; cases " << factor_names << ")</text>\n";
-    out << "<rect x='" << left << "' y='" << y0 << "' width='" << width - left - 20 << "' height='" << panel_h << "' fill='none' stroke='#888'/>\n";
-    for (int k = 0; k <= 4; ++k) {
-      const double x = lo + (hi - lo) * k / 4.0;
-      out << "<text x='" << left - 6 << "' y='" << Y(x) + 4 << "' text-anchor='end'>" << std::setprecision(3) << x << "</text>\n";
-    }
-    for (std::size_t c = 0; c < cases.size(); ++c) {
-      const Stats& s = stats[c][v];
-      const double x = left + 10 + c * (box_w + gap), xm = x + box_w / 2;
-      out << "<line x1='" << xm << "' x2='" << xm << "' y1='" << Y(s.min) << "' y2='" << Y(s.max) << "' stroke='#444'/>\n"
-          << "<rect x='" << x << "' y='" << Y(s.p75) << "' width='" << box_w << "' height='" << std::max(1.0, Y(s.p25) - Y(s.p75))
-          << "' fill='#9cc3e6' stroke='#1f5fa8'/>\n"
-          << "<line x1='" << x << "' x2='" << x + box_w << "' y1='" << Y(s.median) << "' y2='" << Y(s.median) << "' stroke='#c0392b' stroke-width='2'/>\n"
-          << "<text transform='translate(" << xm - 3 << "," << y0 + panel_h + 8 << ") rotate(60)'>" << cases[c].short_label << "</text>\n";
-    }
-  }
-  out << "</svg>\n";
-}
-
 int run_sweep(const std::string& path, const std::string& out_dir, int jobs, bool quiet) {
   const Sweep sweep = read_sweep(path);
   const auto cases = enumerate(sweep);
@@ -328,8 +288,14 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
   if (failed == 0) {
     std::string factor_names;
     for (const auto& f : sweep.factors) factor_names += (factor_names.empty() ? "" : "/") + f.name;
-    write_boxplot((fs::path(out_dir) / "boxplot.svg").string(), fs::path(path).filename().string(), factor_names, cases,
-                  names, results);
+    std::vector<std::string> labels;
+    for (const auto& c : cases) labels.push_back(c.short_label);
+    std::vector<std::vector<plot::BoxSummary>> boxes(cases.size());
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      for (const Stats& st : results[c]) boxes[c].push_back({st.min, st.p25, st.median, st.p75, st.max});
+    }
+    plot::write_box_plot((fs::path(out_dir) / "boxplot.svg").string(), fs::path(path).filename().string(), factor_names,
+                         labels, names, boxes);
   }
   if (!quiet) {
     std::cout << "sweep: " << cases.size() << " cases, " << failed << " failed\n"
