@@ -12,3 +12,7 @@ if(TARGET marops)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/pinned_results.cmake)
   set_tests_properties(cli.pinned_results PROPERTIES LABELS cli)
 endif()
+
+# The SVG plot module of the applications (server/apps/plot), on its own; its output is parsed with pugixml.
+find_package(pugixml REQUIRED)
+marops_add_test(test_plot SOURCES plot_svg_test.cpp LIBS marops_app pugixml::pugixml LABELS cli)

@@ -8,6 +8,12 @@ marops_add_test(test_core
     observer_test.cpp
     pacer_test.cpp
     scenario_test.cpp
+    math_constants_test.cpp
+    math_dft_test.cpp
+    math_angles_test.cpp
+    math_frames_test.cpp
+    math_percentile_test.cpp
+    numeric_table_test.cpp
   LIBS marops_models
   LABELS core)
 
