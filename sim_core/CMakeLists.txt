@@ -2,6 +2,7 @@
 add_library(marops_core
   src/error.cpp
   src/variable.cpp
+  src/declared_state.cpp
   src/native_component.cpp
   src/cvode_integrator.cpp
   src/continuous_component.cpp

@@ -10,6 +10,19 @@ ContinuousComponent::ContinuousComponent(std::string type_name, std::string desc
                                          IntegratorOptions::Method default_method)
     : NativeComponent(std::move(type_name), std::move(description)) {
   options_.method = default_method;
+  state_members_.add(DeclaredState::Member{
+      "continuous_state", StateKind::real, [this] { return integrator_ ? integrator_->size() + 1 : 0; },
+      [this](ComponentState& s) {
+        if (!integrator_) return;
+        s.reals.push_back(integrator_->time());
+        for (std::size_t i = 0; i < integrator_->size(); ++i) s.reals.push_back(integrator_->state()[i]);
+      },
+      [this](const ComponentState& s, std::size_t offset) {
+        if (!integrator_) return;
+        double* y = integrator_->mutable_state();
+        for (std::size_t i = 0; i < integrator_->size(); ++i) y[i] = s.reals[offset + 1 + i];
+        integrator_->reset(s.reals[offset], y);
+      }});
 }
 
 void ContinuousComponent::on_setup(const SetupContext& context) {
@@ -66,27 +79,6 @@ std::vector<std::pair<std::string, double>> ContinuousComponent::statistics() co
           {"nonlinear_convergence_failures", double(s.nonlinear_convergence_failures)},
           {"last_step_s", s.last_step_s},
           {"last_order", double(s.last_order)}};
-}
-
-ComponentState ContinuousComponent::save_state() const {
-  ComponentState s = NativeComponent::save_state();
-  if (integrator_) {
-    s.reals.push_back(integrator_->time());
-    for (std::size_t i = 0; i < integrator_->size(); ++i) s.reals.push_back(integrator_->state()[i]);
-  }
-  return s;
-}
-
-void ContinuousComponent::restore_state(const ComponentState& s) {
-  NativeComponent::restore_state(s);
-  if (!integrator_) return;
-  // The continuous state is the last size()+1 reals.
-  const std::size_t n = integrator_->size();
-  if (s.reals.size() < n + 1) throw_usage(instance_name() + ": restore_state without continuous state");
-  const std::size_t base = s.reals.size() - n - 1;
-  double* y = integrator_->mutable_state();
-  for (std::size_t i = 0; i < n; ++i) y[i] = s.reals[base + 1 + i];
-  integrator_->reset(s.reals[base], y);
 }
 
 }  // namespace marops

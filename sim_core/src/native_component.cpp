@@ -27,9 +27,45 @@ std::string format_number(double v) {
 }
 }  // namespace
 
-NativeComponent::NativeComponent(std::string type_name, std::string description) {
+NativeComponent::NativeComponent(std::string type_name, std::string description)
+    : state_members_([this] { return context_.instance_name + " (" + description_.type_name + ")"; }) {
   description_.type_name = std::move(type_name);
   description_.description = std::move(description);
+  // The bound variables and the lifecycle state come first in every saved state.
+  auto values = [](const std::vector<Binding>* list, StateKind kind, auto store, auto load) {
+    return DeclaredState::Member{
+        "", kind, [list] { return list->size(); },
+        [list, store](ComponentState& s) {
+          for (const auto& b : *list) store(s, b.member);
+        },
+        [list, load](const ComponentState& s, std::size_t offset) {
+          for (std::size_t i = 0; i < list->size(); ++i) load(s, offset + i, (*list)[i].member);
+        }};
+  };
+  auto member = values(&reals_, StateKind::real,
+                       [](ComponentState& s, const void* m) { s.reals.push_back(*static_cast<const double*>(m)); },
+                       [](const ComponentState& s, std::size_t i, void* m) { *static_cast<double*>(m) = s.reals[i]; });
+  member.name = "real variables";
+  state_members_.add(std::move(member));
+  member = values(
+      &integers_, StateKind::integer,
+      [](ComponentState& s, const void* m) { s.integers.push_back(*static_cast<const std::int64_t*>(m)); },
+      [](const ComponentState& s, std::size_t i, void* m) { *static_cast<std::int64_t*>(m) = s.integers[i]; });
+  member.name = "integer variables";
+  state_members_.add(std::move(member));
+  member = values(
+      &booleans_, StateKind::integer,
+      [](ComponentState& s, const void* m) { s.integers.push_back(*static_cast<const bool*>(m) ? 1 : 0); },
+      [](const ComponentState& s, std::size_t i, void* m) { *static_cast<bool*>(m) = s.integers[i] != 0; });
+  member.name = "boolean variables";
+  state_members_.add(std::move(member));
+  member = values(
+      &strings_, StateKind::text,
+      [](ComponentState& s, const void* m) { s.strings.push_back(*static_cast<const std::string*>(m)); },
+      [](const ComponentState& s, std::size_t i, void* m) { *static_cast<std::string*>(m) = s.strings[i]; });
+  member.name = "string variables";
+  state_members_.add(std::move(member));
+  state_members_.add("lifecycle state", &state_, 1);
 }
 
 // ---- variable declaration ----
@@ -223,28 +259,18 @@ void NativeComponent::set_string(const value_ref* refs, std::size_t n, const std
 
 ComponentState NativeComponent::save_state() const {
   ComponentState s;
-  s.reals.reserve(reals_.size());
-  for (const auto& b : reals_) s.reals.push_back(*static_cast<const double*>(b.member));
-  for (const auto& b : integers_) s.integers.push_back(*static_cast<const std::int64_t*>(b.member));
-  for (const auto& b : booleans_) s.integers.push_back(*static_cast<const bool*>(b.member) ? 1 : 0);
-  for (const auto& b : strings_) s.strings.push_back(*static_cast<const std::string*>(b.member));
-  s.integers.push_back(static_cast<std::int64_t>(state_));
-  save_internal(s);
+  s.type_name = description_.type_name;
+  state_members_.save(s);
   return s;
 }
 
 void NativeComponent::restore_state(const ComponentState& s) {
-  const std::size_t n_int = integers_.size() + booleans_.size() + 1;
-  if (s.reals.size() < reals_.size() || s.integers.size() < n_int || s.strings.size() != strings_.size()) {
-    throw_usage(context_.instance_name + ": restore_state with a state of another component");
+  if (s.type_name != description_.type_name) {
+    throw_usage(context_.instance_name + " (" + description_.type_name + "): restore_state with the state of a " +
+                (s.type_name.empty() ? std::string("component of no type") : s.type_name));
   }
-  std::size_t r = 0, k = 0;
-  for (const auto& b : reals_) *static_cast<double*>(b.member) = s.reals[r++];
-  for (const auto& b : integers_) *static_cast<std::int64_t*>(b.member) = s.integers[k++];
-  for (const auto& b : booleans_) *static_cast<bool*>(b.member) = s.integers[k++] != 0;
-  for (std::size_t i = 0; i < strings_.size(); ++i) *static_cast<std::string*>(strings_[i].member) = s.strings[i];
-  state_ = static_cast<LifecycleState>(s.integers[k++]);
-  restore_internal(s, r, k);
+  state_members_.restore(s);
+  on_restore();
 }
 
 }  // namespace marops

@@ -13,7 +13,14 @@ const PORT = Number(process.argv[2] || 8090);
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png' };
 
 const VM = 'vesselModel.cgShipMotion';
+// The crane's geometry and mount as the real crane's catalogue gives them: parameters and inputs with start values
+// from its parameter set (the panel draws the crane from these).
+const CRANE_SET = JSON.parse(fs.readFileSync(path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..',
+  'scenarios', 'parameters', 'palfinger_pk65002.json'), 'utf8')).parameters;
+const crane_geometry = ['a', 'b', 'c', 'l0', 'l1', 'l2', 'l3'].map((k) => ({ name: `crane.${k}`, causality: 'parameter', unit: 'm', start: CRANE_SET[k] }));
+const crane_mount = ['input_x_rel_ap', 'input_y_rel_cl', 'input_z_rel_bl'].map((k) => ({ name: `crane.${k}`, causality: 'input', unit: 'm', start: CRANE_SET[k] }));
 const vars = [
+  ...crane_geometry, ...crane_mount,
   ...['north', 'east', 'down'].map((a) => ({ name: `${VM}.ned.${a}`, causality: 'output', unit: 'm' })),
   ...['roll', 'pitch', 'yaw'].map((a) => ({ name: `${VM}.angularDisplacement.${a}`, causality: 'output', unit: 'rad' })),
   { name: 'vesselModel.wave_elevation', causality: 'output' },

@@ -2,6 +2,7 @@
 // variance, crane kinematics, the protocol module's catalogue and frame.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { radial_dead_zone, DEAD_ZONE } from '../../web_client/src/gamepad.js';
 import { scale_command } from '../../web_client/src/controls.js';
 import { sea_components, elevation } from '../../web_client/src/sea.js';
@@ -55,12 +56,15 @@ test('crane kinematics: joint ranges of physics.md and a tip of the right reach'
   const t3 = [theta3_from_cl2(1.2), theta3_from_cl2(1.9)].map(deg).sort((p, q) => p - q);
   assert.ok(Math.abs(t2[0] + 37.6) < 1.5 && Math.abs(t2[1] - 51.3) < 1.5, `theta2 ${t2}`);
   assert.ok(Math.abs(t3[0] + 23.0) < 1.5 && Math.abs(t3[1] - 67.7) < 1.5, `theta3 ${t3}`);
-  // The tip stays within the model's reach (about 15 m with the telescope out) and slewing turns it about z.
+  // The link dimensions are the crane model's parameters (its parameter set; the panel reads them from the
+  // catalogue). The tip stays within the published outreach of 20.3 m and slewing turns it about z.
+  const set = JSON.parse(readFileSync(new URL('../../scenarios/parameters/palfinger_pk65002_geometry.json', import.meta.url), 'utf8')).parameters;
+  const g = { a: set.a, b: set.b, c: set.c, l0: set.l0, l1: set.l1, l2: set.l2, l3: set.l3 };
   const q = joints_from_state(0, 1.5, 1.5, 11.5);
-  const tip = tip_crane_frame(q);
+  const tip = tip_crane_frame(q, g);
   const reach = Math.hypot(tip.x, tip.y);
-  assert.ok(reach > 5 && reach < 16, `reach ${reach}`);
-  const turned = tip_crane_frame({ ...q, theta1: Math.PI / 2 });
+  assert.ok(reach > 5 && reach < 20.3, `reach ${reach}`);
+  const turned = tip_crane_frame({ ...q, theta1: Math.PI / 2 }, g);
   assert.ok(Math.abs(Math.hypot(turned.x, turned.y) - reach) < 1e-9 && Math.abs(turned.z - tip.z) < 1e-12);
 });
 

@@ -27,14 +27,16 @@ Eigen::Vector3d vec(const Harness& h, const std::string& name) {
 // Level ship, heading north: NED force -> ship axes (x forward, y starboard, z up).
 Eigen::Vector3d ned_to_ship(const Eigen::Vector3d& f) { return {f.x(), f.y(), -f.z()}; }
 
-// Sets the payload's continuous state (NED position, velocity) through save/restore: the continuous state is the last
-// six reals of the saved state.
+// Sets the payload's continuous state (NED position, velocity) through save/restore: the entry "continuous_state"
+// holds the integrator's time and then the state (position, velocity).
 void set_payload(Harness& h, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
   marops::ComponentState s = h.component().save_state();
-  const std::size_t n = s.reals.size();
-  for (int i = 0; i < 3; ++i) {
-    s.reals[n - 6 + i] = p[i];
-    s.reals[n - 3 + i] = v[i];
+  const marops::StateEntry* e = s.find("continuous_state");
+  ASSERT_NE(e, nullptr);
+  ASSERT_EQ(e->count, 7u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    s.reals[e->offset + 1 + i] = p[static_cast<Eigen::Index>(i)];
+    s.reals[e->offset + 4 + i] = v[static_cast<Eigen::Index>(i)];
   }
   h.component().restore_state(s);
 }

@@ -1,9 +1,8 @@
-// Forward kinematics of the knuckle-boom crane of the public Gunnerus co-simulation model
-// (/work/shared/design/physics.md, "Palfinger PK 65002 M"): joint angles from cylinder lengths by the law of cosines
-// and the tip in the crane frame (x along the slew zero, z up). Used to pose the booms in the 3-D view from the crane's
-// state[1..4] = theta1, cl1, cl2, cl3.
-
-export const DEFAULT_GEOMETRY = { a: 0.38, b: -0.6, c: -0.5, l0: 0, l1: 2.0, l2: 1.85, l3: 2.0 };
+// Forward kinematics of the knuckle-boom crane of the public Gunnerus co-simulation model ("Palfinger PK 65002 M",
+// docs/models/crane.md): joint angles from cylinder lengths by the law of cosines (the cylinders' fixed mounting) and
+// the tip in the crane frame (x along the slew zero, z up). Used to pose the booms in the 3-D view from the crane's
+// state[1..4] = theta1, cl1, cl2, cl3 when the scenario's crane has no joint-angle outputs. The link dimensions
+// {a, b, c, l0, l1, l2, l3} are the crane model's geometry parameters, read from the catalogue (main.js): no copy here.
 
 const A1 = Math.hypot(1.4, 0.5);
 const ALPHA = Math.atan(0.5 / 1.4);
@@ -23,8 +22,8 @@ export function theta3_from_cl2(cl2) {
   return acos_clamped((1.55 * 1.55 + B2 * B2 - cl2 * cl2) / (2 * 1.55 * B2)) - BETA - GAMMA;
 }
 
-// Tip position in the crane frame for joints {theta1, theta2, theta3, d4}.
-export function tip_crane_frame(q, g = DEFAULT_GEOMETRY) {
+// Tip position in the crane frame for joints {theta1, theta2, theta3, d4} and link dimensions g.
+export function tip_crane_frame(q, g) {
   const s = q.theta2 + q.theta3;
   const rho = -g.a + g.l2 * Math.cos(q.theta2) + g.c * Math.cos(s) + (g.l3 + q.d4) * Math.sin(s);
   return {

@@ -20,7 +20,8 @@ const VESSEL_VARS = [`${VM}.ned.north`, `${VM}.ned.east`, `${VM}.ned.down`,
 const CRANE_STATE = [1, 2, 3, 4].map((i) => `crane.state[${i}]`);
 const CRANE_JOINTS = ['crane.slewAngle', 'crane.mainBoomAngle', 'crane.outerBoomAngle', 'crane.telescopeExtension'];
 // Geometry parameters and mount inputs of the crane model: read from telemetry (the values in force), else the
-// catalogue's start values.
+// catalogue's start values (the welcome message lists every variable with its start value, parameters included). The
+// crane is drawn only when all of them are known: the panel keeps no copy of the geometry.
 const CRANE_GEOMETRY = { a: 'crane.a', b: 'crane.b', c: 'crane.c', l0: 'crane.l0', l1: 'crane.l1', l2: 'crane.l2', l3: 'crane.l3' };
 const CRANE_MOUNT_VARS = { from_ap_m: 'crane.input_x_rel_ap', starboard_m: 'crane.input_y_rel_cl', above_base_m: 'crane.input_z_rel_bl' };
 const CRANE_PARAMETERS = [...Object.values(CRANE_GEOMETRY), ...Object.values(CRANE_MOUNT_VARS)];
@@ -268,7 +269,10 @@ function update_crane_geometry() {
     for (const [k, n] of Object.entries(table)) { const x = value(n) ?? app.catalogue?.start(n); if (x !== undefined) out[k] = x; }
     return out;
   };
-  const geometry = pick(CRANE_GEOMETRY), mount = pick(CRANE_MOUNT_VARS);
+  const complete = (table, out) => Object.keys(out).length === Object.keys(table).length;
+  const picked_geometry = pick(CRANE_GEOMETRY), picked_mount = pick(CRANE_MOUNT_VARS);
+  const geometry = complete(CRANE_GEOMETRY, picked_geometry) ? picked_geometry : null;
+  const mount = complete(CRANE_MOUNT_VARS, picked_mount) ? picked_mount : null;
   const key = JSON.stringify([geometry, mount]);
   if (key === app.crane_geometry_key) return;
   app.crane_geometry_key = key;

@@ -4,13 +4,11 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { SeaSurface } from './sea.js';
-import { DEFAULT_GEOMETRY, joints_from_state } from './crane_kinematics.js';
+import { joints_from_state } from './crane_kinematics.js';
 
 // Gunnerus after the 2019 lengthening (physics.md): 36.25 m overall, 33.9 m between perpendiculars, beam 9.6 m,
 // draught 2.786 m; centre of gravity 1.39 m aft of midship, KG about 2.79 m. The body origin is the CG.
 export const HULL = { loa_m: 36.25, lpp_m: 33.9, beam_m: 9.6, draught_m: 2.786, depth_m: 4.6, kg_m: 2.79, cg_from_ap_m: 33.9 / 2 - 1.39 };
-// Crane mount of the digital twin: 5.517 m forward of AP, 3 m to starboard, 6.624 m above the baseline.
-export const CRANE_MOUNT = { from_ap_m: 5.517, starboard_m: 3.0, above_base_m: 6.624 };
 
 export function webgl_available() {
   try {
@@ -191,8 +189,8 @@ export class Scene3D {
     this.vessel.rotation.order = 'ZYX';
     this.ned.add(this.vessel);
     this.crane = null;
-    this.crane_geometry = { ...DEFAULT_GEOMETRY };
-    this.crane_mount = { ...CRANE_MOUNT };
+    this.crane_geometry = null;  // from the catalogue: set_crane_geometry
+    this.crane_mount = null;
 
     this.wire = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
       new THREE.LineBasicMaterial({ color: 0x111111 }));
@@ -223,10 +221,11 @@ export class Scene3D {
     this.resize_observer.observe(container);
   }
 
-  // geometry: {a, b, c, l0..l3} (m) of the crane model; mount: {from_ap_m, starboard_m, above_base_m}.
+  // geometry: {a, b, c, l0..l3} (m) of the crane model; mount: {from_ap_m, starboard_m, above_base_m}; both complete, or
+  // null when the scenario does not give them (then no crane is drawn).
   set_crane_geometry(geometry, mount) {
-    this.crane_geometry = { ...DEFAULT_GEOMETRY, ...geometry };
-    this.crane_mount = { ...CRANE_MOUNT, ...mount };
+    this.crane_geometry = geometry;
+    this.crane_mount = mount;
     if (this.crane) { this.vessel.remove(this.crane.mount); this.crane = null; }
   }
 
@@ -250,7 +249,7 @@ export class Scene3D {
       this.vessel.position.set(v.north, v.east, v.down);
       this.vessel.rotation.set(v.roll, v.pitch, v.yaw, 'ZYX');
     }
-    if (pose.crane && v) {
+    if (pose.crane && v && this.crane_geometry && this.crane_mount) {
       if (!this.crane) { this.crane = build_crane(this.crane_geometry, this.crane_mount); this.vessel.add(this.crane.mount); }
       const k = pose.crane;
       const q = k.theta2 !== undefined ? k : joints_from_state(k.theta1, k.cl1, k.cl2, k.cl3);

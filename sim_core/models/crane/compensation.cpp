@@ -43,7 +43,7 @@ TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that c
                      "input_cg_z_rel_bl", "cmd"});
   }
   integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
-  real_array("washoutState", low_pass_.data(), 3, Causality::local, "m/s", "low-passed induced velocity");
+  state("washout", low_pass_.data(), low_pass_.size());
 }
 
 void TipSetPoint::on_initialize() {
@@ -79,22 +79,10 @@ void TipSetPoint::on_step(time_ns, time_ns dt) {
 // ---------------------------------------------------------------- TipController
 
 TipController::TipController() : NativeComponent("TipController", "actuator speeds for a desired tip velocity") {
-  real("a", &geometry_.a_m, Causality::parameter, "m", "crane geometry (as the Crane)");
-  real("b", &geometry_.b_m, Causality::parameter, "m", "crane geometry");
-  real("c", &geometry_.c_m, Causality::parameter, "m", "crane geometry");
-  real("l0", &geometry_.l0_m, Causality::parameter, "m", "crane geometry").min(0.0);
-  real("l1", &geometry_.l1_m, Causality::parameter, "m", "crane geometry").min(0.0);
-  real("l2", &geometry_.l2_m, Causality::parameter, "m", "crane geometry").min(0.1);
-  real("l3", &geometry_.l3_m, Causality::parameter, "m", "crane geometry").min(0.1);
-  real("cl1_min", &stroke_min_m_[0], Causality::parameter, "m", "stroke").range(1.0, 1.95);
-  real("cl1_max", &stroke_max_m_[0], Causality::parameter, "m", "stroke").range(1.0, 1.95);
-  real("cl2_min", &stroke_min_m_[1], Causality::parameter, "m", "stroke").range(1.1, 2.0);
-  real("cl2_max", &stroke_max_m_[1], Causality::parameter, "m", "stroke").range(1.1, 2.0);
-  real("cl3_min", &stroke_min_m_[2], Causality::parameter, "m", "stroke").min(0.0);
-  real("cl3_max", &stroke_max_m_[2], Causality::parameter, "m", "stroke").min(0.0);
-  real("slew_speed_max", &slew_speed_max_, Causality::parameter, "rad/s", "slew speed limit").min(1e-6);
-  real_array("cylinder_speed_max", cylinder_speed_max_.data(), 3, Causality::parameter, "m/s", "cylinder speed limits",
-             1e-6);
+  declare_crane_geometry(geometry_, [this](const std::string& name, double* member, const char* unit,
+                                           const char* description) {
+    return real(name, member, Causality::parameter, unit, description);
+  });
   real("damping", &damping_, Causality::parameter, "", "damped least squares mu (weighted units)").range(0.0, 10.0);
   real("stroke_margin", &stroke_margin_m_, Causality::parameter, "m", "distance from a stop treated as at the stop")
       .min(0.0);
@@ -109,20 +97,18 @@ TipController::TipController() : NativeComponent("TipController", "actuator spee
 }
 
 void TipController::on_initialize() {
-  for (int i = 0; i < 3; ++i) {
-    const std::string n = "cl" + std::to_string(i + 1);
-    if (!(stroke_min_m_[i] < stroke_max_m_[i])) fail_parameter(n + "_min", "must be < " + n + "_max");
-  }
+  check_crane_geometry(geometry_, [this](const std::string& name, const std::string& what) { fail_parameter(name, what); });
   on_step(0, 0);
 }
 
 std::array<double, 4> TipController::solve(const std::array<double, 3>& tip_velocity,
                                            const std::array<double, 4>& state) const {
   const JointPosition q = joints_from_actuators(state[0], state[1], state[2], state[3]);
-  Eigen::Matrix<double, 3, 4> j = tip_jacobian(geometry_, q);
+  Eigen::Matrix<double, 3, 4> j = tip_jacobian(geometry_.links, q);
   j.row(1) *= -1.0;  // crane y (port) -> ship y (starboard)
   // Joint angles -> actuator coordinates, then weighted by the speed limits.
-  const double limit[4] = {slew_speed_max_, cylinder_speed_max_[0], cylinder_speed_max_[1], cylinder_speed_max_[2]};
+  const double limit[4] = {geometry_.slew_speed_max, geometry_.cylinder_speed_max[0], geometry_.cylinder_speed_max[1],
+                           geometry_.cylinder_speed_max[2]};
   j.col(1) *= main_boom_angle_rate_per_length(state[1]);
   j.col(2) *= outer_boom_angle_rate_per_length(state[2]);
   for (int k = 0; k < 4; ++k) j.col(k) *= limit[k];
@@ -139,8 +125,8 @@ std::array<double, 4> TipController::solve(const std::array<double, 3>& tip_velo
     for (int k = 0; k < 4; ++k) rate[k] = u[k] * limit[k];
     bool changed = false;
     for (int k = 1; k < 4; ++k) {
-      const bool at_max = state[k] >= stroke_max_m_[k - 1] - stroke_margin_m_;
-      const bool at_min = state[k] <= stroke_min_m_[k - 1] + stroke_margin_m_;
+      const bool at_max = state[k] >= geometry_.stroke_max_m[k - 1] - stroke_margin_m_;
+      const bool at_min = state[k] <= geometry_.stroke_min_m[k - 1] + stroke_margin_m_;
       if (!locked[k] && ((at_max && rate[k] > 0.0) || (at_min && rate[k] < 0.0))) {
         locked[k] = true;
         changed = true;
@@ -163,7 +149,7 @@ void TipController::on_step(time_ns, time_ns) {
   std::array<double, 4> s{};
   for (int i = 0; i < 3; ++i) v[i] = checked(tip_set_point_[i], rejected_);
   for (int i = 0; i < 4; ++i) s[i] = checked(state_[i], rejected_);
-  for (int i = 1; i < 4; ++i) s[i] = std::clamp(s[i], stroke_min_m_[i - 1], stroke_max_m_[i - 1]);
+  for (int i = 1; i < 4; ++i) s[i] = std::clamp(s[i], geometry_.stroke_min_m[i - 1], geometry_.stroke_max_m[i - 1]);
   crane_set_point_ = solve(v, s);
 }
 

@@ -1,72 +1,29 @@
 #include "marops/models/crane/crane.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <string>
 
+// The crane's variables and declared state, its initialization and the start of each macro step.
 namespace marops::models::crane {
-
-namespace {
-
-constexpr double finite_difference_s = 1e-3;  // central differences of the tip's motion relative to the CG
-constexpr double rehang_threshold_m = 0.5;    // wire stretched further than this: the payload is re-hung under the tip
-
-// Rotation body (Fossen: x forward, y starboard, z down) -> NED, zyx Euler angles.
-Eigen::Matrix3d rotation_ned_from_body(const double* euler) {
-  const double cf = std::cos(euler[0]), sf = std::sin(euler[0]);
-  const double ct = std::cos(euler[1]), st = std::sin(euler[1]);
-  const double cp = std::cos(euler[2]), sp = std::sin(euler[2]);
-  Eigen::Matrix3d r;
-  r << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,
-       sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,
-       -st, ct * sf, ct * cf;
-  return r;
-}
-
-// Euler-angle rates from body rates: Theta_dot = T(Theta) omega.
-void euler_rates(const double* euler, const double* omega, double* rates) {
-  const double cf = std::cos(euler[0]), sf = std::sin(euler[0]);
-  const double ct = std::cos(euler[1]);
-  const double ct_safe = std::fabs(ct) < 1e-6 ? (ct < 0 ? -1e-6 : 1e-6) : ct;
-  const double tt = std::sin(euler[1]) / ct_safe;
-  rates[0] = omega[0] + sf * tt * omega[1] + cf * tt * omega[2];
-  rates[1] = cf * omega[1] - sf * omega[2];
-  rates[2] = (sf * omega[1] + cf * omega[2]) / ct_safe;
-}
-
-double finite_or(double value, double fallback) { return std::isfinite(value) ? value : fallback; }
-
-}  // namespace
 
 Crane::Crane()
     : ContinuousComponent("Crane", "Palfinger PK 65002 M knuckle-boom crane with winch, wire and payload",
                           IntegratorOptions::Method::adams) {
   // Parameters: geometry (public Gunnerus crane model), strokes, masses, actuators, winch, payload, load chart.
-  real("a", &geometry_.a_m, Causality::parameter, "m", "main-boom pivot behind the slew axis");
-  real("b", &geometry_.b_m, Causality::parameter, "m", "lateral offset of the boom plane");
-  real("c", &geometry_.c_m, Causality::parameter, "m", "outer-boom axis offset from the knuckle");
-  real("l0", &geometry_.l0_m, Causality::parameter, "m", "pedestal height").min(0.0);
-  real("l1", &geometry_.l1_m, Causality::parameter, "m", "column height to the main-boom pivot").min(0.0);
-  real("l2", &geometry_.l2_m, Causality::parameter, "m", "main boom length").min(0.1);
-  real("l3", &geometry_.l3_m, Causality::parameter, "m", "outer boom length to the telescope root").min(0.1);
-  real("cl1_min", &stroke_min_m_[0], Causality::parameter, "m", "main-boom cylinder, shortest").range(1.0, 1.95);
-  real("cl1_max", &stroke_max_m_[0], Causality::parameter, "m", "main-boom cylinder, longest").range(1.0, 1.95);
-  real("cl2_min", &stroke_min_m_[1], Causality::parameter, "m", "outer-boom cylinder, shortest").range(1.1, 2.0);
-  real("cl2_max", &stroke_max_m_[1], Causality::parameter, "m", "outer-boom cylinder, longest").range(1.1, 2.0);
-  real("cl3_min", &stroke_min_m_[2], Causality::parameter, "m", "telescope, shortest").min(0.0);
-  real("cl3_max", &stroke_max_m_[2], Causality::parameter, "m", "telescope, longest").min(0.0);
+  declare_crane_geometry(geometry_, [this](const std::string& name, double* member, const char* unit,
+                                           const char* description) {
+    return real(name, member, Causality::parameter, unit, description);
+  });
   real_array("link_mass", link_mass_kg_.data(), 4, Causality::parameter, "kg",
              "masses of column, main boom, outer boom, telescope", 0.0);
   real("payload_mass", &payload_mass_kg_, Causality::parameter, "kg", "payload mass").range(1.0, 1.0e5);
   real("payload_damping", &payload_damping_ns_per_m_, Causality::parameter, "N.s/m",
        "linear drag of the payload against still air").min(0.0);
   real("slew_time_constant", &slew_time_constant_s_, Causality::parameter, "s", "slew drive lag").min(1e-3);
-  real("slew_speed_max", &slew_speed_max_rad_per_s_, Causality::parameter, "rad/s", "slew speed limit").min(1e-6);
   real("slew_acceleration_max", &slew_acceleration_max_rad_per_s2_, Causality::parameter, "rad/s2",
        "slew acceleration limit").min(1e-6);
   real_array("cylinder_time_constant", cylinder_time_constant_s_.data(), 3, Causality::parameter, "s",
              "lag of cylinders 1..3 (main, outer, telescope)", 1e-3);
-  real_array("cylinder_speed_max", cylinder_speed_max_m_per_s_.data(), 3, Causality::parameter, "m/s",
-             "speed limits of cylinders 1..3", 1e-6);
   real_array("cylinder_acceleration_max", cylinder_acceleration_max_m_per_s2_.data(), 3, Causality::parameter,
              "m/s2", "acceleration limits of cylinders 1..3", 1e-6);
   real("wire_initial_length", &wire_initial_length_m_, Causality::parameter, "m", "wire length tip to payload at start")
@@ -172,12 +129,19 @@ Crane::Crane()
   integer("lastProblem", &last_problem_, Causality::output,
           "0 none, 1 non-finite set-point -> 0, 2 set-point clamped to a limit, 3 non-finite ship input held");
 
-  // Locals: the actuator states (saved and restored with the component).
-  real_array("actuatorPositionState", actuator_position_.data(), 4, Causality::local, "", "theta1, cl1, cl2, cl3");
-  real_array("actuatorSpeedState", actuator_speed_.data(), 4, Causality::local, "", "actuator speeds");
-  real("wireLengthState", &wire_length_m_, Causality::local, "m", "wire length");
-  real("winchSpeedState", &winch_speed_m_per_s_, Causality::local, "m/s", "payout speed");
-  boolean("releasedState", &released_, Causality::local, "load released");
+  // Declared state: the actuators and winch at the end of the last macro step, the release latch, and the last finite
+  // ship-motion inputs (held when an input turns non-finite). The payload is the continuous state.
+  state("actuator_position", actuator_position_.data(), actuator_position_.size());
+  state("actuator_speed", actuator_speed_.data(), actuator_speed_.size());
+  state("wire_length", &wire_length_m_);
+  state("winch_speed", &winch_speed_m_per_s_);
+  state("released", &released_);
+  state("ship_position_held", ship_p0_.data(), 3);
+  state("ship_velocity_held", ship_v0_.data(), 3);
+  state("ship_attitude_held", euler0_.data(), euler0_.size());
+  state("ship_rate_held", last_rate_.data(), last_rate_.size());
+  state("mount_held", last_mount_.data(), last_mount_.size());
+  state("cg_held", last_cg_.data(), last_cg_.size());
 }
 
 double Crane::structure_mass_kg() const {
@@ -185,10 +149,7 @@ double Crane::structure_mass_kg() const {
 }
 
 void Crane::initialize_model() {
-  for (int i = 0; i < 3; ++i) {
-    const std::string n = "cl" + std::to_string(i + 1);
-    if (!(stroke_min_m_[i] < stroke_max_m_[i])) fail_parameter(n + "_min", "must be < " + n + "_max");
-  }
+  check_crane_geometry(geometry_, [this](const std::string& name, const std::string& what) { fail_parameter(name, what); });
   if (!(wire_length_min_m_ < wire_length_max_m_)) fail_parameter("wire_length_min", "must be < wire_length_max");
   if (wire_initial_length_m_ < wire_length_min_m_ || wire_initial_length_m_ > wire_length_max_m_) {
     fail_parameter("wire_initial_length", "must lie within [wire_length_min, wire_length_max]");
@@ -198,7 +159,7 @@ void Crane::initialize_model() {
   const char* init_names[4] = {"input_theta1_init", "input_cl1_init", "input_cl2_init", "input_cl3_init"};
   for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(init[i])) fail_parameter(init_names[i], "must be finite");
-    if (i > 0 && (init[i] < stroke_min_m_[i - 1] - 1e-12 || init[i] > stroke_max_m_[i - 1] + 1e-12)) {
+    if (i > 0 && (init[i] < geometry_.stroke_min_m[i - 1] - 1e-12 || init[i] > geometry_.stroke_max_m[i - 1] + 1e-12)) {
       fail_parameter(init_names[i], "must lie within the cylinder's stroke [cl" + std::to_string(i) + "_min, cl" +
                                         std::to_string(i) + "_max]");
     }
@@ -257,115 +218,6 @@ const char* Crane::problem_text(std::int64_t code) {
   }
 }
 
-void Crane::report(std::int64_t problem) {
-  if (problem == 1) ++rejected_set_points_;
-  last_problem_ = problem;
-}
-
-double Crane::sanitize_set_point(double value) {
-  if (!std::isfinite(value)) {
-    report(1);
-    return 0.0;
-  }
-  return value;
-}
-
-void Crane::snapshot_ship() {
-  // Non-finite inputs hold the last finite value.
-  for (int i = 0; i < 3; ++i) {
-    const double* inputs[8] = {&ship_position_ned_m_[i], &ship_euler_rad_[i], &ship_velocity_ned_m_per_s_[i],
-                               &ship_rate_body_rad_per_s_[i], &ship_acceleration_body_m_per_s2_[i],
-                               &ship_angular_acceleration_body_rad_per_s2_[i], &mount_ship_m_[i], &cg_ship_m_[i]};
-    for (const double* x : inputs) {
-      if (!std::isfinite(*x)) report(3);
-    }
-    ship_position_ned_m_[i] = finite_or(ship_position_ned_m_[i], ship_p0_[i]);
-    ship_euler_rad_[i] = finite_or(ship_euler_rad_[i], euler0_[i]);
-    ship_velocity_ned_m_per_s_[i] = finite_or(ship_velocity_ned_m_per_s_[i], ship_v0_[i]);
-    ship_rate_body_rad_per_s_[i] = finite_or(ship_rate_body_rad_per_s_[i], last_rate_[i]);
-    ship_acceleration_body_m_per_s2_[i] = finite_or(ship_acceleration_body_m_per_s2_[i], 0.0);
-    ship_angular_acceleration_body_rad_per_s2_[i] = finite_or(ship_angular_acceleration_body_rad_per_s2_[i], 0.0);
-    mount_ship_m_[i] = finite_or(mount_ship_m_[i], last_mount_[i]);
-    cg_ship_m_[i] = finite_or(cg_ship_m_[i], last_cg_[i]);
-    last_rate_[i] = ship_rate_body_rad_per_s_[i];
-    last_mount_[i] = mount_ship_m_[i];
-    last_cg_[i] = cg_ship_m_[i];
-  }
-  for (int i = 0; i < 3; ++i) {
-    ship_p0_[i] = ship_position_ned_m_[i];
-    ship_v0_[i] = ship_velocity_ned_m_per_s_[i];
-    euler0_[i] = ship_euler_rad_[i];
-  }
-  const Eigen::Matrix3d r = rotation_ned_from_body(euler0_.data());
-  const Eigen::Vector3d omega(ship_rate_body_rad_per_s_.data());
-  const Eigen::Vector3d nu = r.transpose() * ship_v0_;
-  const Eigen::Vector3d nu_dot(ship_acceleration_body_m_per_s2_.data());
-  // NED acceleration of the CG: R (nu_dot + omega x nu).
-  ship_a0_ = r * (nu_dot + omega.cross(nu));
-  euler_rates(euler0_.data(), ship_rate_body_rad_per_s_.data(), euler_rate0_.data());
-  euler_rates(euler0_.data(), ship_angular_acceleration_body_rad_per_s2_.data(), euler_acc0_.data());
-}
-
-void Crane::advance_actuators(double dt_s) {
-  // References: operator + tip controller, sanitized and clamped to the speed limits.
-  double reference[5];
-  const double limit[5] = {slew_speed_max_rad_per_s_, cylinder_speed_max_m_per_s_[0], cylinder_speed_max_m_per_s_[1],
-                           cylinder_speed_max_m_per_s_[2], winch_speed_max_m_per_s_};
-  const double tau[5] = {slew_time_constant_s_, cylinder_time_constant_s_[0], cylinder_time_constant_s_[1],
-                         cylinder_time_constant_s_[2], winch_time_constant_s_};
-  const double acc_max[5] = {slew_acceleration_max_rad_per_s2_, cylinder_acceleration_max_m_per_s2_[0],
-                             cylinder_acceleration_max_m_per_s2_[1], cylinder_acceleration_max_m_per_s2_[2],
-                             winch_acceleration_max_m_per_s2_};
-  const double lo[5] = {-1e300, stroke_min_m_[0], stroke_min_m_[1], stroke_min_m_[2], wire_length_min_m_};
-  const double hi[5] = {1e300, stroke_max_m_[0], stroke_max_m_[1], stroke_max_m_[2], wire_length_max_m_};
-  for (int i = 0; i < 4; ++i) reference[i] = sanitize_set_point(set_point1_[i]) + sanitize_set_point(set_point2_[i]);
-  reference[4] = sanitize_set_point(winch_set_point_m_per_s_) + sanitize_set_point(load_set_point_m_per_s_);
-  bool clamped = false;
-  for (int i = 0; i < 5; ++i) {
-    if (std::fabs(reference[i]) > limit[i]) {
-      reference[i] = std::clamp(reference[i], -limit[i], limit[i]);
-      clamped = true;
-    }
-  }
-  if (clamped) {
-    ++clamped_set_points_;
-    report(2);
-  }
-
-  double pos[5] = {actuator_position_[0], actuator_position_[1], actuator_position_[2], actuator_position_[3],
-                   wire_length_m_};
-  double vel[5] = {actuator_speed_[0], actuator_speed_[1], actuator_speed_[2], actuator_speed_[3],
-                   winch_speed_m_per_s_};
-  const int n = static_cast<int>(actuator_substeps_);
-  const double h = dt_s / n;
-  for (int i = 0; i < 5; ++i) {
-    const double decay = std::exp(-h / tau[i]);
-    for (int k = 0; k < n; ++k) {
-      // At a stop, a reference pushing into it becomes 0.
-      double target = reference[i];
-      if ((pos[i] >= hi[i] && target > 0.0) || (pos[i] <= lo[i] && target < 0.0)) target = 0.0;
-      double v_new = target + (vel[i] - target) * decay;  // exact first-order lag over h
-      v_new = std::clamp(v_new, vel[i] - acc_max[i] * h, vel[i] + acc_max[i] * h);
-      double p_new = pos[i] + 0.5 * (vel[i] + v_new) * h;
-      if (p_new >= hi[i]) {
-        p_new = hi[i];
-        v_new = std::min(v_new, 0.0);
-      } else if (p_new <= lo[i]) {
-        p_new = lo[i];
-        v_new = std::max(v_new, 0.0);
-      }
-      pos[i] = p_new;
-      vel[i] = v_new;
-    }
-  }
-  for (int i = 0; i < 4; ++i) {
-    actuator_position_[i] = pos[i];
-    actuator_speed_[i] = vel[i];
-  }
-  wire_length_m_ = pos[4];
-  winch_speed_m_per_s_ = vel[4];
-}
-
 void Crane::before_step(time_ns t, time_ns dt) {
   if (release_ && !released_) released_ = true;
   snapshot_ship();
@@ -400,180 +252,6 @@ void Crane::before_step(time_ns t, time_ns dt) {
       set_state(y);
     }
   }
-}
-
-void Crane::interpolate(double tau, double* q, double* qd, double* qdd) const {
-  const double h = step_length_s_;
-  if (h <= 0.0) {
-    for (int i = 0; i < 5; ++i) {
-      q[i] = start_q_[i];
-      qd[i] = start_qd_[i];
-      qdd[i] = 0.0;
-    }
-    return;
-  }
-  // Cubic Hermite between (q0, qd0) at tau = 0 and (q1, qd1) at tau = h.
-  const double s = tau / h;
-  const double s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  const double d00 = (6 * s2 - 6 * s) / h, d10 = 3 * s2 - 4 * s + 1, d01 = (-6 * s2 + 6 * s) / h, d11 = 3 * s2 - 2 * s;
-  const double e00 = (12 * s - 6) / (h * h), e10 = (6 * s - 4) / h, e01 = (-12 * s + 6) / (h * h), e11 = (6 * s - 2) / h;
-  for (int i = 0; i < 5; ++i) {
-    q[i] = h00 * start_q_[i] + h10 * h * start_qd_[i] + h01 * end_q_[i] + h11 * h * end_qd_[i];
-    qd[i] = d00 * start_q_[i] + d10 * start_qd_[i] + d01 * end_q_[i] + d11 * end_qd_[i];
-    qdd[i] = e00 * start_q_[i] + e10 * start_qd_[i] + e01 * end_q_[i] + e11 * end_qd_[i];
-  }
-  // Keep the curve inside the strokes (the Hermite cubic may bulge past a stop reached inside the step).
-  for (int i = 1; i < 4; ++i) q[i] = std::clamp(q[i], stroke_min_m_[i - 1], stroke_max_m_[i - 1]);
-  q[4] = std::clamp(q[4], wire_length_min_m_, wire_length_max_m_);
-}
-
-void Crane::ship_attitude(double tau, double* euler) const {
-  for (int i = 0; i < 3; ++i) euler[i] = euler0_[i] + euler_rate0_[i] * tau + 0.5 * euler_acc0_[i] * tau * tau;
-}
-
-Eigen::Vector3d Crane::tip_relative_ned(double tau) const {
-  double q[5], qd[5], qdd[5];
-  interpolate(tau, q, qd, qdd);
-  const JointPosition joints = joints_from_actuators(q[0], q[1], q[2], q[3]);
-  const Eigen::Vector3d tip_ship = crane_to_ship(tip_in_crane_frame(geometry_, joints), Eigen::Vector3d(mount_ship_m_.data()));
-  // AP/BL ship axes (z up) -> body axes (z down) relative to the CG.
-  const Eigen::Vector3d r_body(tip_ship.x() - cg_ship_m_[0], tip_ship.y() - cg_ship_m_[1], -(tip_ship.z() - cg_ship_m_[2]));
-  double euler[3];
-  ship_attitude(tau, euler);
-  return rotation_ned_from_body(euler) * r_body;
-}
-
-Crane::TipKinematics Crane::tip_kinematics(double tau) const {
-  const double h = finite_difference_s;
-  const Eigen::Vector3d w0 = tip_relative_ned(tau);
-  const Eigen::Vector3d wp = tip_relative_ned(tau + h);
-  const Eigen::Vector3d wm = tip_relative_ned(tau - h);
-  TipKinematics k;
-  k.position = ship_p0_ + ship_v0_ * tau + 0.5 * ship_a0_ * tau * tau + w0;
-  k.velocity = ship_v0_ + ship_a0_ * tau + (wp - wm) / (2.0 * h);
-  k.acceleration = ship_a0_ + (wp - 2.0 * w0 + wm) / (h * h);
-  return k;
-}
-
-void Crane::posture_heights(double tau, double& cg_z, double& tip_z) const {
-  double q[5], qd[5], qdd[5];
-  interpolate(tau, q, qd, qdd);
-  const JointPosition joints = joints_from_actuators(q[0], q[1], q[2], q[3]);
-  const LinkCentres c = link_centres(geometry_, joints);
-  const double m = structure_mass_kg();
-  cg_z = m > 0.0 ? (link_mass_kg_[0] * c.column.z() + link_mass_kg_[1] * c.main_boom.z() +
-                    link_mass_kg_[2] * c.outer_boom.z() + link_mass_kg_[3] * c.telescope.z()) / m
-                 : 0.0;
-  tip_z = tip_in_crane_frame(geometry_, joints).z();
-}
-
-void Crane::derivatives(double t, const double* x, double* xdot) {
-  if (released_) {
-    for (int i = 0; i < 6; ++i) xdot[i] = 0.0;
-    return;
-  }
-  const double tau = t - step_start_s_;
-  const TipKinematics tip = tip_kinematics(tau);
-  double q[5], qd[5], qdd[5];
-  interpolate(tau, q, qd, qdd);
-  const double length = q[4], length_rate = qd[4], length_acc = qdd[4];
-
-  const Eigen::Vector3d p(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
-  const Eigen::Vector3d r = p - tip.position, r_dot = v - tip.velocity;
-  const Eigen::Vector3d free_acc =
-      Eigen::Vector3d(0.0, 0.0, gravity_m_per_s2_) - (payload_damping_ns_per_m_ / payload_mass_kg_) * v;
-  // Constraint C = (r.r - L^2)/2 with C'' = -2 w C' - w^2 C (Baumgarte, critically damped); the tension per unit mass
-  // and length lambda follows from r.r'' with r'' = free_acc - a_tip - lambda r.
-  const double w = constraint_frequency_rad_per_s_;
-  const double c = 0.5 * (r.squaredNorm() - length * length);
-  const double c_dot = r.dot(r_dot) - length * length_rate;
-  const double rr = std::max(r.squaredNorm(), 1e-12);
-  const double numerator = r.dot(free_acc - tip.acceleration) + r_dot.squaredNorm() - length * length_acc -
-                           length_rate * length_rate + 2.0 * w * c_dot + w * w * c;
-  const double lambda = std::max(0.0, numerator / rr);
-  const Eigen::Vector3d a = free_acc - lambda * r;
-  for (int i = 0; i < 3; ++i) {
-    xdot[i] = v[i];
-    xdot[3 + i] = a[i];
-  }
-}
-
-void Crane::update_outputs(double t, const double* x) {
-  const double tau = t - step_start_s_;
-  const TipKinematics tip = tip_kinematics(tau);
-  double q[5], qd[5], qdd[5];
-  interpolate(tau, q, qd, qdd);
-  const JointPosition joints = joints_from_actuators(q[0], q[1], q[2], q[3]);
-  const Eigen::Vector3d mount(mount_ship_m_.data());
-  const Eigen::Vector3d tip_ship = crane_to_ship(tip_in_crane_frame(geometry_, joints), mount);
-
-  // Structure: weight at the CG of the posture.
-  const LinkCentres centres = link_centres(geometry_, joints);
-  const double m_s = structure_mass_kg();
-  Eigen::Vector3d cg_crane = link_mass_kg_[0] * centres.column + link_mass_kg_[1] * centres.main_boom +
-                             link_mass_kg_[2] * centres.outer_boom + link_mass_kg_[3] * centres.telescope;
-  cg_crane = m_s > 0.0 ? Eigen::Vector3d(cg_crane / m_s) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d cg_ship = crane_to_ship(cg_crane, mount);
-
-  // Wire force: lambda recomputed from the right-hand side at this time.
-  double tension = 0.0;
-  Eigen::Vector3d load_force = Eigen::Vector3d::Zero();
-  const Eigen::Vector3d p(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
-  if (!released_) {
-    double xdot[6];
-    derivatives(t, x, xdot);
-    const Eigen::Vector3d a(xdot[3], xdot[4], xdot[5]);
-    const Eigen::Vector3d free_acc =
-        Eigen::Vector3d(0.0, 0.0, gravity_m_per_s2_) - (payload_damping_ns_per_m_ / payload_mass_kg_) * v;
-    // m a = m free_acc - F_on_payload_from_wire; the wire pulls the tip with the opposite force.
-    load_force = payload_mass_kg_ * (free_acc - a);
-    tension = load_force.norm();
-  }
-
-  for (int i = 0; i < 3; ++i) {
-    crane_force_ned_n_[i] = i == 2 ? m_s * gravity_m_per_s2_ : 0.0;
-    crane_position_ship_m_[i] = cg_ship[i];
-    load_force_ned_n_[i] = load_force[i];
-    tip_position_ned_m_[i] = tip.position[i];
-    tip_position_ship_m_[i] = tip_ship[i];
-    load_position_ned_m_[i] = p[i];
-    tip_velocity_ned_m_per_s_[i] = tip.velocity[i];
-    load_velocity_ned_m_per_s_[i] = v[i];
-  }
-  for (int i = 0; i < 4; ++i) {
-    state_out_[i] = q[i];
-    actuator_speed_out_[i] = qd[i];
-  }
-  slew_angle_rad_ = joints.theta1_rad;
-  main_boom_angle_rad_ = joints.theta2_rad;
-  outer_boom_angle_rad_ = joints.theta3_rad;
-  telescope_m_ = joints.d4_m;
-  outreach_m_ = outreach(geometry_, joints);
-  wire_length_out_m_ = q[4];
-  winch_speed_out_m_per_s_ = qd[4];
-  wire_tension_n_ = tension;
-
-  // Load chart: allowed moment linear in outreach between the short and the full reach, constant outside.
-  const double s = std::clamp((outreach_m_ - outreach_short_m_) / (outreach_full_m_ - outreach_short_m_), 0.0, 1.0);
-  rated_load_moment_nm_ = rated_moment_short_reach_nm_ + s * (rated_moment_full_reach_nm_ - rated_moment_short_reach_nm_);
-  const double reach_for_capacity = std::max(outreach_m_, outreach_short_m_);
-  rated_capacity_kg_ = gravity_m_per_s2_ > 0.0 ? rated_load_moment_nm_ / (gravity_m_per_s2_ * reach_for_capacity) : 0.0;
-  load_moment_nm_ = tension * outreach_m_;
-  utilisation_ = load_moment_nm_ / rated_load_moment_nm_;
-  overload_ = utilisation_ > 1.0;
-
-  // Hydraulic power: lifting the structure's CG and the payload (tip rising or wire hauled in) relative to the ship,
-  // and the slew friction; lowering is not regenerated.
-  const double eps = finite_difference_s;
-  double cg_plus, tip_plus, cg_minus, tip_minus;
-  posture_heights(tau + eps, cg_plus, tip_plus);
-  posture_heights(tau - eps, cg_minus, tip_minus);
-  const double cg_rate = (cg_plus - cg_minus) / (2.0 * eps), tip_rate = (tip_plus - tip_minus) / (2.0 * eps);
-  const double lift_structure = std::max(0.0, m_s * gravity_m_per_s2_ * cg_rate);
-  const double lift_payload = std::max(0.0, tension * (tip_rate - qd[4]));
-  const double slew = slew_friction_torque_nm_ * std::fabs(qd[0]);
-  power_demand_w_ = idle_power_w_ + (lift_structure + lift_payload + slew) / hydraulic_efficiency_;
 }
 
 }  // namespace marops::models::crane

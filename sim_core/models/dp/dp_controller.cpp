@@ -50,6 +50,11 @@ DPController::DPController()
   real("desired.north.vel", &desired_vel_[0], Causality::output, "m/s", "reference-model north velocity");
   real("desired.east.vel", &desired_vel_[1], Causality::output, "m/s", "reference-model east velocity");
   real("desired.psi.vel", &desired_vel_[2], Causality::output, "rad/s", "reference-model yaw rate");
+
+  state("prefilter", prefilter_.data(), prefilter_.size());
+  state("integral", integral_.data(), integral_.size());
+  state("was_enabled", &was_enabled_);
+  state("steps", &steps_);
 }
 
 void DPController::on_initialize() {
@@ -130,20 +135,6 @@ void DPController::on_step(time_ns, time_ns dt) {
     }
     cmd_[i] = std::clamp(pd - ki_[i] * integral_[i], -max_force_[i], max_force_[i]);
   }
-}
-
-void DPController::save_internal(ComponentState& s) const {
-  for (double v : prefilter_) s.reals.push_back(v);
-  for (double v : integral_) s.reals.push_back(v);
-  s.integers.push_back(was_enabled_ ? 1 : 0);
-  s.integers.push_back(steps_);
-}
-
-void DPController::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) {
-  for (double& v : prefilter_) v = s.reals[real_cursor++];
-  for (double& v : integral_) v = s.reals[real_cursor++];
-  was_enabled_ = s.integers[int_cursor++] != 0;
-  steps_ = static_cast<int>(s.integers[int_cursor++]);
 }
 
 }  // namespace marops::models

@@ -54,6 +54,9 @@ NonlinearPassiveObserver::NonlinearPassiveObserver()
   real("est.bias.north", &est_bias_[0], Causality::output, "N", "estimated slowly varying force, north");
   real("est.bias.east", &est_bias_[1], Causality::output, "N", "estimated slowly varying force, east");
   real("est.bias.yaw", &est_bias_[2], Causality::output, "N.m", "estimated slowly varying yaw moment");
+
+  state("x", x_.data(), x_.size());
+  state("started", &started_);
 }
 
 void NonlinearPassiveObserver::on_initialize() {
@@ -135,16 +138,6 @@ void NonlinearPassiveObserver::update_outputs() {
     est_acc_[i] = dx[nu + i];
     est_bias_[i] = x_[bias + i];
   }
-}
-
-void NonlinearPassiveObserver::save_internal(ComponentState& s) const {
-  for (double v : x_) s.reals.push_back(v);
-  s.integers.push_back(started_ ? 1 : 0);
-}
-
-void NonlinearPassiveObserver::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) {
-  for (double& v : x_) v = s.reals[real_cursor++];
-  started_ = s.integers[int_cursor++] != 0;
 }
 
 }  // namespace marops::models

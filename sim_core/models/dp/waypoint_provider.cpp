@@ -27,6 +27,8 @@ WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP s
   real("ref.east", &ref_east_, Causality::output, "m", "set-point east").depends_on({"targetWP.east"});
   real("ref.psi", &ref_psi_, Causality::output, "rad", "set-point heading").depends_on({"targetWP.yaw"});
   integer("active_waypoint", &active_, Causality::output, "current waypoint (1-based), 0 in mode 0");
+
+  state("time_inside", &time_inside_s_);
 }
 
 void WaypointProvider::on_initialize() {
@@ -65,12 +67,6 @@ void WaypointProvider::on_step(time_ns, time_ns dt) {
     }
   }
   update_outputs();
-}
-
-void WaypointProvider::save_internal(ComponentState& s) const { s.reals.push_back(time_inside_s_); }
-
-void WaypointProvider::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t&) {
-  time_inside_s_ = s.reals[real_cursor++];
 }
 
 }  // namespace marops::models

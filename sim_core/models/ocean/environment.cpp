@@ -228,55 +228,7 @@ void Environment::update(double t, const EnvironmentTarget& desired) {
   }
 }
 
-namespace {
-void put_target(const EnvironmentTarget& t, std::vector<double>& out) {
-  out.insert(out.end(), {static_cast<double>(static_cast<int>(t.kind)), t.hs_m, t.tp_s, t.wave_direction_rad,
-                         t.current_speed, t.current_direction_rad, t.wind_speed, t.wind_direction_rad});
-}
-EnvironmentTarget get_target(const std::vector<double>& in, std::size_t& c) {
-  EnvironmentTarget t;
-  t.kind = static_cast<WaveKind>(static_cast<int>(in.at(c)));
-  t.hs_m = in.at(c + 1);
-  t.tp_s = in.at(c + 2);
-  t.wave_direction_rad = in.at(c + 3);
-  t.current_speed = in.at(c + 4);
-  t.current_direction_rad = in.at(c + 5);
-  t.wind_speed = in.at(c + 6);
-  t.wind_direction_rad = in.at(c + 7);
-  c += 8;
-  return t;
-}
-}  // namespace
-
-void Environment::save(std::vector<double>& out) const {
-  put_target(target_, out);
-  put_target(origin_, out);
-  out.insert(out.end(), {coherent_ ? 1.0 : 0.0, wave_ramp_active_ ? 1.0 : 0.0, wave_ramp_start_, current_from_[0],
-                         current_from_[1], current_to_[0], current_to_[1], current_ramp_start_, wind_from_[0],
-                         wind_from_[1], wind_to_[0], wind_to_[1], wind_ramp_start_});
-  out.insert(out.end(), gust_from_.begin(), gust_from_.end());
-  out.insert(out.end(), gust_to_.begin(), gust_to_.end());
-}
-
-void Environment::restore(const std::vector<double>& in, std::size_t& c) {
-  target_ = get_target(in, c);
-  origin_ = get_target(in, c);
-  coherent_ = in.at(c) != 0.0;
-  wave_ramp_active_ = in.at(c + 1) != 0.0;
-  wave_ramp_start_ = in.at(c + 2);
-  current_from_[0] = in.at(c + 3);
-  current_from_[1] = in.at(c + 4);
-  current_to_[0] = in.at(c + 5);
-  current_to_[1] = in.at(c + 6);
-  current_ramp_start_ = in.at(c + 7);
-  wind_from_[0] = in.at(c + 8);
-  wind_from_[1] = in.at(c + 9);
-  wind_to_[0] = in.at(c + 10);
-  wind_to_[1] = in.at(c + 11);
-  wind_ramp_start_ = in.at(c + 12);
-  c += 13;
-  for (double& g : gust_from_) g = in.at(c++);
-  for (double& g : gust_to_) g = in.at(c++);
+void Environment::rebuild_components() {
   build_components(target_, sets_[0]);
   if (wave_ramp_active_) {
     build_components(origin_, sets_[1]);

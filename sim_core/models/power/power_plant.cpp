@@ -42,6 +42,9 @@ PowerPlant::PowerPlant()
                    "hotel_load", "crane_load"});
   real("online_count", &online_count_, Causality::output, "", "gensets online");
   boolean("blackout", &blackout_, Causality::output, "true after a blackout (latched)");
+
+  state("x", x_.data(), x_.size());
+  state("online", online_.data(), online_.size());
 }
 
 void PowerPlant::on_initialize() {
@@ -153,16 +156,6 @@ void PowerPlant::update_outputs() {
   if (demand > available_power_w_) factor = std::cbrt(std::pow(available_power_w_ / demand, 2.0));
   const double taper = std::clamp((x_[0] - underfrequency_trip_hz_) / (load_shed_frequency_hz_ - underfrequency_trip_hz_), 0.0, 1.0);
   power_limit_factor_ = factor * taper;
-}
-
-void PowerPlant::save_internal(ComponentState& s) const {
-  for (double v : x_) s.reals.push_back(v);
-  for (bool o : online_) s.integers.push_back(o ? 1 : 0);
-}
-
-void PowerPlant::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) {
-  for (double& v : x_) v = s.reals[real_cursor++];
-  for (auto&& o : online_) o = s.integers[int_cursor++] != 0;
 }
 
 }  // namespace marops::models

@@ -37,11 +37,32 @@ struct SetupContext {
   IntegratorOptions integrator;    // used when integrator_overridden
 };
 
-// Opaque saved state of a component (for reset, snapshots, replay checks).
+// Saved state of a component (for reset, snapshots, replay checks). It describes itself: `entries` name what the
+// lists hold, in order (each entry's values are list[offset] .. list[offset + count - 1] of the list of its kind), so a
+// restore into a component whose state has other names, kinds or sizes is refused with the entry named.
+//   real: reals; integer: integers (integers, booleans as 0/1, enumerations); text: strings (string variables, the
+//   text form of a random engine); opaque: opaque, one blob per entry (count 1): state the simulator cannot look
+//   into, e.g. an imported FMU's serialized FMU state.
+enum class StateKind { real, integer, text, opaque };
+const char* to_string(StateKind k);
+
+struct StateEntry {
+  std::string name;
+  StateKind kind = StateKind::real;
+  std::size_t offset = 0;
+  std::size_t count = 0;
+};
+
 struct ComponentState {
+  std::string type_name;  // the component type that saved it
+  std::vector<StateEntry> entries;
   std::vector<double> reals;
   std::vector<std::int64_t> integers;
   std::vector<std::string> strings;
+  std::vector<std::vector<std::uint8_t>> opaque;
+
+  // nullptr when no entry has this name.
+  const StateEntry* find(const std::string& name) const;
 };
 
 enum class LifecycleState { instantiated, setup_done, initialized, terminated, failed };

@@ -5,7 +5,9 @@
 //   derivatives(t, x, xdot)           the right-hand side; inputs are constant over a macro step
 //   update_outputs(t, x)              outputs from state (and inputs) at t
 // and optionally before_step(t, dt) for discrete updates at the start of a macro step.
-// The base owns one CvodeIntegrator, integrates to the end of each macro step, and exposes its statistics.
+// The base owns one CvodeIntegrator, integrates to the end of each macro step, and exposes its statistics. The
+// integrator's time and state are a declared state of their own, "continuous_state" (t, x[0..n-1]; empty before
+// initialize); a restore restarts the integrator from them.
 // The default method is chosen by the model (Adams for non-stiff, BDF for stiff); a scenario may override it and the
 // tolerances per instance ("integrator": {...}).
 #include <memory>
@@ -19,8 +21,6 @@ class ContinuousComponent : public NativeComponent, private OdeSystem {
  public:
   std::vector<std::pair<std::string, double>> statistics() const override;
   IntegratorStatistics integrator_statistics() const;
-  ComponentState save_state() const override;
-  void restore_state(const ComponentState& state) override;
 
  protected:
   ContinuousComponent(std::string type_name, std::string description, IntegratorOptions::Method default_method);
@@ -35,8 +35,9 @@ class ContinuousComponent : public NativeComponent, private OdeSystem {
   virtual void setup_model(const SetupContext& /*context*/) {}
   virtual void initialize_model() {}
 
-  // Current state (valid after initialize).
+  // Current continuous state (valid after initialize). The declarations state(name, member, ...) stay visible.
   const double* state() const;
+  using NativeComponent::state;
   // Change the state between steps (e.g. a reset input); the integrator restarts from it.
   void set_state(const double* x);
 

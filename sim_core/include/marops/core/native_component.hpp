@@ -5,8 +5,15 @@
 //   real("m", &mass_kg_, Causality::parameter, "kg", "mass").min(1e-9);
 //   real_array("craneSetPoint1", set_point_.data(), 4, Causality::input, "", "operator speeds");  // [1]..[4]
 //
-// The base then implements batched get/set, the lifecycle order, save/restore of every bound variable, and the check of
-// every real parameter (finite, within min/max) at initialize(), naming the parameter in the error.
+// Internal state that is not a variable (filters, discrete integrators, flags, counters, random engines) is declared
+// the same way, once, bound to its member:
+//
+//   state("filter", x_.data(), x_.size());
+//   state("started", &started_);
+//
+// The base then implements batched get/set, the lifecycle order, save/restore of every bound variable and declared
+// state (a model writes no save or restore code; see declared_state.hpp), and the check of every real parameter
+// (finite, within min/max) at initialize(), naming the parameter in the error.
 // Derived classes implement the on_* hooks; they are called in lifecycle order only.
 #include <cstdint>
 #include <initializer_list>
@@ -16,6 +23,7 @@
 #include <vector>
 
 #include "marops/core/component.hpp"
+#include "marops/core/declared_state.hpp"
 
 namespace marops {
 
@@ -39,8 +47,14 @@ class NativeComponent : public Component {
   void set_boolean(const value_ref* refs, std::size_t n, const bool* values) final;
   void set_string(const value_ref* refs, std::size_t n, const std::string* values) final;
 
-  ComponentState save_state() const override;
-  void restore_state(const ComponentState& state) override;
+  // Every bound variable, the lifecycle state and every declared state, described by name (component.hpp).
+  ComponentState save_state() const final;
+  // Refuses (Error usage, naming the entry) a state of another type or whose entries differ in name, kind or size;
+  // then sets everything and calls on_restore().
+  void restore_state(const ComponentState& state) final;
+
+  NativeComponent(const NativeComponent&) = delete;
+  NativeComponent& operator=(const NativeComponent&) = delete;
 
  protected:
   explicit NativeComponent(std::string type_name, std::string description = {});
@@ -78,11 +92,29 @@ class NativeComponent : public Component {
   virtual void on_initialize() {}
   virtual void on_step(time_ns t, time_ns dt) = 0;
   virtual void on_terminate() {}
-  // Model state that is not a bound variable (continuous state, filters, random generators).
-  virtual void save_internal(ComponentState&) const {}
-  virtual void restore_internal(const ComponentState&, std::size_t& real_cursor, std::size_t& int_cursor) {
-    (void)real_cursor;
-    (void)int_cursor;
+  // After restore_state has set every variable and declared state: rebuild data derived from them (caches). It must
+  // not change declared state.
+  virtual void on_restore() {}
+
+  // Declared state (see above): count values from first (count 1: a scalar); a vector sized at initialize (a restore
+  // needs the same size); a random engine. Names are unique per component; declare in the constructor.
+  void state(const std::string& name, double* first, std::size_t count = 1) { state_members_.add(name, first, count); }
+  void state(const std::string& name, std::int64_t* first, std::size_t count = 1) {
+    state_members_.add(name, first, count);
+  }
+  void state(const std::string& name, int* first, std::size_t count = 1) { state_members_.add(name, first, count); }
+  void state(const std::string& name, bool* first, std::size_t count = 1) { state_members_.add(name, first, count); }
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void state(const std::string& name, E* first, std::size_t count = 1) {
+    state_members_.add(name, first, count);
+  }
+  void state(const std::string& name, std::vector<double>* values) { state_members_.add(name, values); }
+  void state(const std::string& name, std::mt19937_64* engine) { state_members_.add(name, engine); }
+  // State the simulator cannot look into (an imported model's serialized state): save returns it as a blob, restore
+  // takes it back.
+  void opaque_state(const std::string& name, std::function<std::vector<std::uint8_t>()> save,
+                    std::function<void(const std::vector<std::uint8_t>&)> restore) {
+    state_members_.add_opaque(name, std::move(save), std::move(restore));
   }
 
   // Throws Error(config) "<instance>: parameter '<name>' <what>".
@@ -97,10 +129,13 @@ class NativeComponent : public Component {
   };
   const Binding& binding(VariableType type, value_ref ref) const;
 
+  friend class ContinuousComponent;  // declares the integrator's state in the general form
+
   ModelDescription description_;
   std::vector<Binding> reals_, integers_, booleans_, strings_;
   SetupContext context_;
   LifecycleState state_ = LifecycleState::instantiated;
+  DeclaredState state_members_;
 };
 
 }  // namespace marops

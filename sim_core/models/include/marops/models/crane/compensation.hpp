@@ -55,11 +55,7 @@ class TipController : public NativeComponent {
   void on_step(time_ns t, time_ns dt) override;
 
  private:
-  CraneGeometry geometry_;
-  std::array<double, 3> stroke_min_m_{1.1, 1.2, 1.5};
-  std::array<double, 3> stroke_max_m_{1.8, 1.9, 11.5};
-  double slew_speed_max_ = 0.2;
-  std::array<double, 3> cylinder_speed_max_{0.1, 0.1, 0.5};
+  CraneGeometryParameters geometry_;  // as the Crane's (crane_geometry.hpp)
   double damping_ = 0.05;
   double stroke_margin_m_ = 0.002;
   std::array<double, 3> tip_set_point_{};

@@ -39,7 +39,7 @@ class Crane : public ContinuousComponent {
   Crane();
 
   // Kinematic helpers for tests and controllers (valid after initialize).
-  const CraneGeometry& geometry() const { return geometry_; }
+  const CraneGeometry& geometry() const { return geometry_.links; }
   double structure_mass_kg() const;
   // Text of a lastProblem code: 0 none, 1 non-finite set-point replaced by 0, 2 set-point beyond a speed limit
   // clamped, 3 non-finite ship-motion input (last finite value held).
@@ -54,6 +54,8 @@ class Crane : public ContinuousComponent {
   void initialize_model() override;
 
  private:
+  static constexpr double finite_difference_s = 1e-3;  // central differences of the tip's motion relative to the CG
+  static constexpr double rehang_threshold_m = 0.5;  // wire stretched further than this: the payload is re-hung
   struct TipKinematics {
     Eigen::Vector3d position, velocity, acceleration;  // NED
   };
@@ -69,19 +71,17 @@ class Crane : public ContinuousComponent {
   void report(std::int64_t problem);
   // Heights above the mount of the structure's CG and of the tip for the posture at local time tau (ship-relative).
   void posture_heights(double tau, double& cg_z, double& tip_z) const;
+  // Rated load moment and capacity at the current outreach, load moment, utilisation and overload for this tension.
+  void update_load_chart(double tension);
 
   // ---- parameters ----
-  CraneGeometry geometry_;
-  std::array<double, 3> stroke_min_m_{1.1, 1.2, 1.5};
-  std::array<double, 3> stroke_max_m_{1.8, 1.9, 11.5};
+  CraneGeometryParameters geometry_;  // links, strokes, slew and cylinder speed limits (crane_geometry.hpp)
   std::array<double, 4> link_mass_kg_{1524.0, 2236.0, 1264.0, 1000.0};
   double payload_mass_kg_ = 700.0;
   double payload_damping_ns_per_m_ = 0.0;
   double slew_time_constant_s_ = 0.2;
-  double slew_speed_max_rad_per_s_ = 0.2;
   double slew_acceleration_max_rad_per_s2_ = 0.5;
   std::array<double, 3> cylinder_time_constant_s_{0.1, 0.1, 0.1};
-  std::array<double, 3> cylinder_speed_max_m_per_s_{0.1, 0.1, 0.5};
   std::array<double, 3> cylinder_acceleration_max_m_per_s2_{1.0, 1.0, 2.0};
   double wire_initial_length_m_ = 5.0;
   double wire_length_min_m_ = 0.5;
@@ -140,14 +140,15 @@ class Crane : public ContinuousComponent {
   std::int64_t clamped_set_points_ = 0;
   std::int64_t last_problem_ = 0;
 
-  // ---- actuator state (locals: saved and restored with the component) ----
+  // ---- actuator state (declared state: saved and restored with the component) ----
   std::array<double, 4> actuator_position_{};  // theta1 (rad), cl1, cl2, cl3 (m)
   std::array<double, 4> actuator_speed_{};
   double wire_length_m_ = 5.0;
   double winch_speed_m_per_s_ = 0.0;
   bool released_ = false;
 
-  // ---- current macro step (scratch, rebuilt in before_step) ----
+  // ---- current macro step (rebuilt in before_step; ship_p0_, ship_v0_, euler0_ and last_* also hold the last finite
+  // ship-motion inputs for the next step: declared state) ----
   double step_start_s_ = 0.0;
   double step_length_s_ = 0.0;
   std::array<double, 5> start_q_{}, start_qd_{}, end_q_{}, end_qd_{};  // 4 actuators + wire length

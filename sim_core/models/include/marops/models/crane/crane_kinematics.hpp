@@ -14,17 +14,9 @@
 //   z = l0 + l1 + l2 sin(theta2) + c sin(theta2 + theta3) - (l3 + d4) cos(theta2 + theta3)
 #include <Eigen/Dense>
 
-namespace marops::models::crane {
+#include "marops/models/crane/crane_geometry.hpp"
 
-struct CraneGeometry {
-  double a_m = 0.38;   // main-boom pivot behind the slew axis
-  double b_m = -0.6;   // lateral offset of the boom plane
-  double c_m = -0.5;   // offset of the outer-boom axis from the knuckle (perpendicular to the outer boom)
-  double l0_m = 0.0;   // pedestal height
-  double l1_m = 2.0;   // column height to the main-boom pivot
-  double l2_m = 1.85;  // main boom, pivot to knuckle
-  double l3_m = 2.0;   // outer boom, knuckle axis to the telescope root
-};
+namespace marops::models::crane {
 
 struct JointPosition {
   double theta1_rad = 0.0;

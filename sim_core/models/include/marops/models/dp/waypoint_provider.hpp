@@ -19,8 +19,6 @@ class WaypointProvider : public NativeComponent {
  protected:
   void on_initialize() override;
   void on_step(time_ns t, time_ns dt) override;
-  void save_internal(ComponentState& s) const override;
-  void restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) override;
 
  private:
   void update_outputs();

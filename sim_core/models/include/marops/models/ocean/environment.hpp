@@ -19,6 +19,7 @@
 // A wave change that arrives during a wave ramp waits until that ramp has ended. Current and wind blend their NED
 // vectors from the value at the change. No allocation after configure().
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "marops/models/ocean/fft.hpp"
@@ -94,10 +95,26 @@ class Environment {
   const EnvironmentTarget& target() const { return target_; }
   const EnvironmentSettings& settings() const { return settings_; }
 
-  // Mutable state for save/restore (component state of the vessel): targets, ramp times and blend vectors. restore()
-  // rebuilds the component sets from the saved targets (deterministic) and bumps generation().
-  void save(std::vector<double>& out) const;
-  void restore(const std::vector<double>& in, std::size_t& cursor);
+  // The mutable state (targets, ramp times and blend vectors), for the declared state of the component that owns the
+  // environment: declare(name, member pointer) for each. After those members were restored, rebuild_components()
+  // rebuilds the component sets from the targets (deterministic) and bumps generation().
+  template <class Declare>
+  void declare_state(Declare&& declare) {
+    declare_target(declare, "target.", target_);
+    declare_target(declare, "origin.", origin_);
+    declare("coherent", &coherent_);
+    declare("wave_ramp_active", &wave_ramp_active_);
+    declare("wave_ramp_start", &wave_ramp_start_);
+    declare("current_from", current_from_, 2);
+    declare("current_to", current_to_, 2);
+    declare("current_ramp_start", &current_ramp_start_);
+    declare("wind_from", wind_from_, 2);
+    declare("wind_to", wind_to_, 2);
+    declare("wind_ramp_start", &wind_ramp_start_);
+    declare("gust_from", &gust_from_);
+    declare("gust_to", &gust_to_);
+  }
+  void rebuild_components();
 
   // Builds the component set for a target into out (sized to the grid). Public for tests.
   void build_components(const EnvironmentTarget& target, std::vector<WaveComponent>& out) const;
@@ -105,6 +122,17 @@ class Environment {
   void build_gust(double mean_speed, std::vector<double>& out) const;
 
  private:
+  template <class Declare>
+  static void declare_target(Declare& declare, const std::string& prefix, EnvironmentTarget& t) {
+    declare(prefix + "kind", &t.kind);
+    declare(prefix + "hs", &t.hs_m);
+    declare(prefix + "tp", &t.tp_s);
+    declare(prefix + "wave_direction", &t.wave_direction_rad);
+    declare(prefix + "current_speed", &t.current_speed);
+    declare(prefix + "current_direction", &t.current_direction_rad);
+    declare(prefix + "wind_speed", &t.wind_speed);
+    declare(prefix + "wind_direction", &t.wind_direction_rad);
+  }
   double ramp_fraction(double t, double t0) const;
   double ramp_rate(double t, double t0) const;
   EnvironmentSettings settings_;

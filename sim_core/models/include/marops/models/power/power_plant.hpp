@@ -30,8 +30,6 @@ class PowerPlant : public NativeComponent {
  protected:
   void on_initialize() override;
   void on_step(time_ns t, time_ns dt) override;
-  void save_internal(ComponentState& s) const override;
-  void restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t& int_cursor) override;
 
  private:
   // State: [0] frequency (Hz), [1] p_set (pu), [2 + k] P_m,k (W).

@@ -88,8 +88,7 @@ class VesselModel : public ContinuousComponent {
   void update_outputs(double t, const double* x) override;
   void before_step(time_ns t, time_ns dt) override;
   void initialize_model() override;
-  void save_internal(ComponentState& state) const override;
-  void restore_internal(const ComponentState& state, std::size_t& real_cursor, std::size_t& int_cursor) override;
+  void on_restore() override;
 
  private:
   struct PointForce {
@@ -101,6 +100,7 @@ class VesselModel : public ContinuousComponent {
   void compute_wind(double t, const double* x, double* tau) const;
   void compute_waves(double t, const double* x, double* tau) const;
   void refresh_wave_coefficients(double t, double heading_rad);
+  void rebuild_wave_coefficients(double heading_rad);
   ocean::EnvironmentTarget environment_target() const;
   void check_environment_inputs() const;  // throws Error(model) naming the input
   static int ratio_dof_index(int k) { return k + 2; }  // damping_ratio_ = heave, roll, pitch

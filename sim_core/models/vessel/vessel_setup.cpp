@@ -1,0 +1,160 @@
+#include "marops/models/vessel/vessel_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "marops/core/error.hpp"
+
+// Set-up of the vessel model: derived mass, inertia, restoring and damping; the data files; the ocean environment; the
+// checks of the environment inputs; the initial state.
+namespace marops::models {
+
+ocean::EnvironmentTarget VesselModel::environment_target() const {
+  ocean::EnvironmentTarget t;
+  t.kind = static_cast<ocean::WaveKind>(wave_spectrum_);
+  t.hs_m = wave_height_;
+  t.tp_s = peak_period_;
+  t.wave_direction_rad = wave_direction_;
+  t.current_speed = current_speed_;
+  t.current_direction_rad = current_direction_;
+  t.wind_speed = wind_speed_;
+  t.wind_direction_rad = wind_direction_;
+  return t;
+}
+
+void VesselModel::initialize_model() {
+  // Combinations the per-parameter ranges cannot express.
+  if (!(wave_max_frequency_ > wave_min_frequency_)) {
+    fail_parameter("wave_max_frequency", "must be greater than wave_min_frequency");
+  }
+  if (lcg_rel_ap_ < -loa_ || lcg_rel_ap_ > loa_) fail_parameter("lcg_rel_ap", "must lie within the hull length");
+  if (vcg_rel_bl_ < 0.0) fail_parameter("vcg_rel_bl", "must be >= 0 (above the baseline)");
+  if (displaced_volume_ > waterplane_area_ * draught_ * 1.5) {
+    fail_parameter("displaced_volume", "is larger than 1.5 x waterplane_area x draught");
+  }
+
+  // Mass, inertia, restoring, damping.
+  for (int k = 0; k < 3; ++k) inertia_[k] = mass_kg_ * radius_gyration_[k] * radius_gyration_[k];
+  for (int d = 0; d < 6; ++d) mass_total_[static_cast<std::size_t>(d)] = (d < 3 ? mass_kg_ : inertia_[d - 3]) + added_mass_[d];
+  const double rg = water_density_ * gravity_;
+  for (double& c : restoring_) c = 0.0;
+  restoring_[2] = rg * waterplane_area_;
+  restoring_[3] = rg * displaced_volume_ * gm_transverse_;
+  restoring_[4] = rg * displaced_volume_ * gm_longitudinal_;
+  for (int d = 0; d < 6; ++d) damping_linear_total_[d] = linear_damping_[d];
+  for (int k = 0; k < 3; ++k) {
+    const int d = ratio_dof_index(k);
+    damping_linear_total_[d] += 2.0 * damping_ratio_[k] * std::sqrt(restoring_[d] * mass_total_[static_cast<std::size_t>(d)]);
+  }
+
+  // Data files, relative to the scenario's directory.
+  auto resolve = [&](const std::string& file) {
+    std::filesystem::path p(file);
+    if (p.is_relative() && !context().data_directory.empty()) p = std::filesystem::path(context().data_directory) / p;
+    return p.string();
+  };
+  if (!rao_file_.empty()) {
+    try {
+      rao_ = load_force_rao_csv(resolve(rao_file_));
+    } catch (const Error& e) {
+      fail_parameter("rao_file", std::string("cannot be used: ") + e.what());
+    }
+  } else {
+    BoxHull hull;
+    hull.lpp = lpp_;
+    hull.beam = beam_;
+    hull.draught = draught_;
+    hull.displaced_volume = displaced_volume_;
+    hull.waterplane_area = waterplane_area_;
+    hull.lcg_rel_ap = lcg_rel_ap_;
+    hull.vcg_rel_bl = vcg_rel_bl_;
+    hull.water_density = water_density_;
+    hull.gravity = gravity_;
+    hull.restoring_roll = restoring_[3];
+    hull.restoring_pitch = restoring_[4];
+    rao_ = box_froude_krylov_rao(hull, default_rao_omegas(), default_rao_headings());
+  }
+
+  ocean::EnvironmentSettings settings;
+  settings.wave_components = static_cast<int>(wave_components_);
+  settings.omega_min = wave_min_frequency_;
+  settings.omega_max = wave_max_frequency_;
+  settings.gamma = jonswap_gamma_;
+  settings.spreading = static_cast<ocean::Spreading>(wave_spreading_);
+  settings.spreading_s = wave_spreading_s_;
+  settings.gravity = gravity_;
+  settings.ramp_time_s = environment_ramp_time_;
+  settings.gust = static_cast<ocean::GustSpectrum>(wind_gust_spectrum_);
+  settings.gust_components = static_cast<int>(wind_gust_components_);
+  if (!spectrum_file_.empty()) {
+    try {
+      settings.custom_table = ocean::load_spectrum_table(resolve(spectrum_file_));
+    } catch (const Error& e) {
+      fail_parameter("spectrum_file", std::string("cannot be used: ") + e.what());
+    }
+  } else if (wave_spectrum_ == 4) {
+    fail_parameter("spectrum_file", "is required when wave_spectrum is 4 (custom table)");
+  }
+  if (!wave_series_file_.empty()) {
+    std::vector<std::pair<double, double>> rows;
+    try {
+      rows = ocean::read_two_column_csv(resolve(wave_series_file_), "wave series");
+    } catch (const Error& e) {
+      fail_parameter("wave_series_file", std::string("cannot be used: ") + e.what());
+    }
+    const double dt = rows[1].first - rows[0].first;
+    if (!(dt > 0.0)) fail_parameter("wave_series_file", "times must increase");
+    std::vector<double> eta;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (i > 0 && std::fabs(rows[i].first - rows[i - 1].first - dt) > 1e-6 * dt + 1e-9) {
+        fail_parameter("wave_series_file", "needs evenly spaced samples (row " + std::to_string(i + 1) + ")");
+      }
+      eta.push_back(rows[i].second);
+    }
+    settings.measured = ocean::harmonics_from_series(eta, dt, wave_min_frequency_, wave_max_frequency_,
+                                                     static_cast<std::size_t>(wave_components_));
+  } else if (wave_spectrum_ == 5) {
+    fail_parameter("wave_series_file", "is required when wave_spectrum is 5 (measured series)");
+  }
+  check_environment_inputs();
+  environment_.configure(settings, context().seed);
+  environment_.start(to_seconds(context().start_time), environment_target());
+
+  const std::size_t capacity = std::max<std::size_t>({static_cast<std::size_t>(wave_components_), settings.measured.size(), 1});
+  for (auto& c : coefficients_) c.assign(capacity * 12, 0.0);
+
+  cg_x_rel_ap_ = lcg_rel_ap_;
+  cg_y_rel_cl_ = tcg_rel_cl_;
+  cg_z_rel_bl_ = vcg_rel_bl_;
+  const double eta0[6] = {initial_north_, initial_east_, initial_down_, initial_roll_, initial_pitch_, initial_heading_};
+  compute_external(eta0);
+  refresh_wave_coefficients(to_seconds(context().start_time), initial_heading_);
+}
+
+void VesselModel::check_environment_inputs() const {
+  auto bad = [&](const char* name, const std::string& what) {
+    throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what);
+  };
+  if (!std::isfinite(wave_height_) || wave_height_ < 0.0 || wave_height_ > 30.0) bad("wave_height", "must be in [0, 30] m");
+  if (!std::isfinite(peak_period_) || peak_period_ < 1.0 || peak_period_ > 40.0) bad("peak_period", "must be in [1, 40] s");
+  if (!std::isfinite(wave_direction_)) bad("wave_direction", "must be finite");
+  if (wave_spectrum_ < 0 || wave_spectrum_ > 5) bad("wave_spectrum", "must be 0..5");
+  if (!std::isfinite(current_speed_) || current_speed_ < 0.0 || current_speed_ > 10.0) bad("global_cur_vel", "must be in [0, 10] m/s");
+  if (!std::isfinite(current_direction_)) bad("global_cur_dir", "must be finite");
+  if (!std::isfinite(wind_speed_) || wind_speed_ < 0.0 || wind_speed_ > 80.0) bad("input_global_wind_vel", "must be in [0, 80] m/s");
+  if (!std::isfinite(wind_direction_)) bad("input_global_wind_dir", "must be finite");
+}
+
+void VesselModel::initial_state(double* x) {
+  x[0] = initial_north_;
+  x[1] = initial_east_;
+  x[2] = initial_down_;
+  x[3] = initial_roll_;
+  x[4] = initial_pitch_;
+  x[5] = initial_heading_;
+  for (int k = 6; k < 12; ++k) x[k] = 0.0;
+  x[6] = initial_surge_velocity_;
+}
+
+}  // namespace marops::models

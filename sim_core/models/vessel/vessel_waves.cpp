@@ -1,0 +1,101 @@
+#include "marops/models/vessel/vessel_model.hpp"
+
+#include <cmath>
+
+#include "vessel_frames.hpp"
+
+// First-order wave loads (force RAO per wave component) and the mean wave drift.
+namespace marops::models {
+
+using vessel_frames::pi;
+
+// A restored run continues bit-identically: the component sets and the RAO coefficients are rebuilt at the saved
+// targets and heading.
+void VesselModel::on_restore() {
+  environment_.rebuild_components();
+  rebuild_wave_coefficients(coefficient_heading_);
+}
+
+void VesselModel::rebuild_wave_coefficients(double heading) {
+  coefficient_generation_ = environment_.generation();
+  coefficient_heading_ = heading;
+  for (int s = 0; s < 2; ++s) {
+    const auto& comps = environment_.components(s);
+    double* c = coefficients_[s].data();
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      rao_.interpolate(comps[i].omega, comps[i].direction + pi - heading, c + 12 * i);
+      for (int k = 0; k < 12; ++k) c[12 * i + static_cast<std::size_t>(k)] *= wave_force_scale_;
+    }
+  }
+}
+
+void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
+  // Per component: the RAO at its frequency and its heading relative to the bow (propagation direction = coming-from
+  // direction + pi), times the force scale; refreshed when the sets change or the heading moved by > 0.002 rad.
+  const bool refresh = environment_.generation() != coefficient_generation_ ||
+                       std::fabs(heading - coefficient_heading_) > 0.002;
+  if (refresh) rebuild_wave_coefficients(heading);
+  // The mean drift of the whole sea at the coefficient heading; it changes only with the sets, the heading and
+  // during a wave ramp (and once more when a ramp has ended).
+  const bool ramp = environment_.wave_ramp_active(t_mid);
+  if (!refresh && !ramp && !drift_ramp_was_active_) return;
+  drift_ramp_was_active_ = ramp;
+  double w_target, w_origin;
+  environment_.wave_weights(t_mid, w_target, w_origin);
+  const double weights[2] = {w_target, w_origin};
+  const double rg = water_density_ * gravity_;
+  const double length = waterplane_area_ / beam_;
+  const double depth = displaced_volume_ / waterplane_area_;
+  const bool coherent = environment_.coherent();
+  drift_body_[0] = drift_body_[1] = 0.0;
+  for (int s = 0; s < (coherent ? 1 : 2); ++s) {
+    const auto& comps = environment_.components(s);
+    const auto& other = environment_.components(1);
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      // Mean drift (docs/models/vessel.md): 1/2 rho g a^2 R(k) (B |cos beta| + L |sin beta|) along the propagation,
+      // with the reflection coefficient R = 1 - exp(-2 k depth) (long waves pass, short waves reflect).
+      double amplitude = weights[s] * comps[i].amplitude;
+      if (coherent && w_origin != 0.0 && i < other.size()) amplitude += w_origin * other[i].amplitude;
+      const double beta = comps[i].direction + pi - coefficient_heading_;
+      const double reflection = 1.0 - std::exp(-2.0 * comps[i].wavenumber * depth);
+      const double cb = std::cos(beta), sb = std::sin(beta);
+      const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (beam_ * std::fabs(cb) + length * std::fabs(sb));
+      drift_body_[0] += wave_drift_scale_ * magnitude * cb;
+      drift_body_[1] += wave_drift_scale_ * magnitude * sb;
+    }
+  }
+}
+
+void VesselModel::compute_waves(double t, const double* x, double* tau) const {
+  for (int d = 0; d < 6; ++d) tau[d] = 0.0;
+  tau[0] = drift_body_[0];
+  tau[1] = drift_body_[1];
+  double w_target, w_origin;
+  environment_.wave_weights(t, w_target, w_origin);
+  const double north = x[0], east = x[1];
+  const auto& a = environment_.components(0);
+  const auto& b = environment_.components(1);
+  auto accumulate = [&](const std::vector<ocean::WaveComponent>& comps, const double* coef, const std::vector<ocean::WaveComponent>* blend,
+                        double w_main, double w_blend) {
+    double sum[6] = {0, 0, 0, 0, 0, 0};
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      const auto& c = comps[i];
+      const double amplitude = blend ? w_main * c.amplitude + w_blend * (*blend)[i].amplitude : w_main * c.amplitude;
+      const double theta = c.omega * t + c.k_north * north + c.k_east * east + c.phase;
+      const double ac = amplitude * std::cos(theta), as = amplitude * std::sin(theta);
+      const double* f = coef + 12 * i;
+      for (int d = 0; d < 6; ++d) sum[d] += f[2 * d] * ac - f[2 * d + 1] * as;
+    }
+    for (int d = 0; d < 6; ++d) tau[d] += sum[d];
+  };
+  if (w_origin == 0.0) {
+    accumulate(a, coefficients_[0].data(), nullptr, 1.0, 0.0);
+  } else if (environment_.coherent()) {
+    accumulate(a, coefficients_[0].data(), &b, w_target, w_origin);
+  } else {
+    accumulate(a, coefficients_[0].data(), nullptr, w_target, 0.0);
+    accumulate(b, coefficients_[1].data(), nullptr, w_origin, 0.0);
+  }
+}
+
+}  // namespace marops::models
