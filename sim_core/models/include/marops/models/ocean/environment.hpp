@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "marops/models/ocean/fft.hpp"
+#include "marops/models/ocean/measured_waves.hpp"
 #include "marops/models/ocean/spectrum.hpp"
 
 namespace marops::models::ocean {
