@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace {

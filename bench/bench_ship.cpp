@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace {

@@ -6,4 +6,4 @@ add_library(marops_protocol STATIC
   src/server_messages.cpp
   src/catalogue.cpp)
 target_include_directories(marops_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(marops_protocol PUBLIC marops_core nlohmann_json::nlohmann_json)
+target_link_libraries(marops_protocol PUBLIC marops_core marops_config nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@
 file(GLOB marops_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(marops_server STATIC ${marops_server_sources})
 target_include_directories(marops_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(marops_server PUBLIC marops_protocol marops_models Boost::headers websocketpp::websocketpp
+target_link_libraries(marops_server PUBLIC marops_protocol marops_config marops_models Boost::headers websocketpp::websocketpp
   Threads::Threads)
 
 file(GLOB marops_client_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/client/*.cpp)

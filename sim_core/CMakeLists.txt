@@ -1,4 +1,5 @@
-# marops_core: time, variables, components, CVODE integrator, system, execution, observers, pacer, scenarios.
+# marops_core: time, variables, components, CVODE integrator, system, execution, observers, pacer. It knows nothing
+# of files: scenarios are read by the config layer above it (config/).
 add_library(marops_core
   src/error.cpp
   src/variable.cpp
@@ -11,12 +12,12 @@ add_library(marops_core
   src/pacer.cpp
   src/execution.cpp
   src/registry.cpp
-  src/scenario.cpp
 )
 target_include_directories(marops_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(marops_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
+target_link_libraries(marops_core PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE SUNDIALS::cvode)
 
 add_subdirectory(models)
+add_subdirectory(config)

@@ -10,7 +10,7 @@
 
 #include "cli_common.hpp"
 #include "cli_plot.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::app {
@@ -77,7 +77,7 @@ int run_scenario(const RunOptions& o) {
   for (const auto& s : o.sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) throw_config("--set expects NAME=VALUE, got '" + s + "'");
-    overrides.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    overrides.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1), "--set " + s.substr(0, eq));
   }
   for (const auto& r : o.record) {
     // --record accepts a comma-separated list as well as repeated flags; brackets stay inside names.

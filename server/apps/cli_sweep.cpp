@@ -11,23 +11,22 @@
 #include <sstream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "cli_common.hpp"
+#include "marops/config/json_reader.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/core/error.hpp"
-#include "marops/core/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::app {
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;  // keeps the order of levels as written
 
 namespace {
 
 struct Factor {
   std::string name;
   std::vector<std::string> variables;
+  std::vector<std::string> origins;  // where each variable is named in the sweep file, for error messages
   double scale = 1.0;  // applied to every level value (e.g. degrees -> rad)
   std::vector<std::pair<std::string, std::vector<double>>> levels;
 };
@@ -39,7 +38,7 @@ struct Sweep {
   double statistics_from_s = 0.0;
   std::vector<std::string> statistics;
   std::vector<Factor> factors;
-  std::vector<std::pair<std::string, std::string>> fixed_sets;
+  std::vector<ValueOverride> fixed_sets;
 };
 
 struct Case {
@@ -53,85 +52,60 @@ struct Stats {
   std::size_t samples = 0;
 };
 
-[[noreturn]] void fail(const Sweep& s, const std::string& path, const std::string& what) {
-  throw_config(s.file + ": " + path + ": " + what);
+Factor read_factor(const config::OrderedJsonReader& f) {
+  Factor factor;
+  factor.name = f.at("name").string("a factor name");
+  const auto set = f.at("set");
+  factor.variables = set.strings("a variable name");
+  if (factor.variables.empty()) set.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
+  for (std::size_t k = 0; k < factor.variables.size(); ++k) factor.origins.push_back(set.at(k).where());
+  if (const auto scale = f.find("scale")) factor.scale = scale->number();
+  const auto levels = f.at("levels");
+  if (levels.members().empty()) levels.expected("an object label -> values", config::JsonProblem::out_of_range);
+  const std::string one_per_variable = "a number or an array of " + std::to_string(factor.variables.size()) + " numbers";
+  for (const auto& [label, values] : levels.members()) {
+    std::vector<double> v;
+    if (values.json().is_number()) {
+      v.assign(factor.variables.size(), values.number());  // one value for every variable of the factor
+    } else if (values.json().is_array() && values.size() == factor.variables.size()) {
+      for (const auto& x : values.elements()) v.push_back(x.number());
+    } else {
+      values.expected(one_per_variable);
+    }
+    for (double& x : v) x *= factor.scale;
+    factor.levels.emplace_back(label, v);
+  }
+  return factor;
 }
 
 Sweep read_sweep(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, "cannot open '" + path + "'");
-  json j;
+  // Ordered: the levels of a factor are run (and shown) in the order written.
+  const auto document = config::read_json_file<nlohmann::ordered_json>(path);
+  const config::OrderedJsonReader root(document, path);
+  root.allow_keys({"scenario", "duration_s", "statistics_from_s", "statistics", "factors", "set", "description"});
   Sweep s;
   s.file = path;
-  try {
-    in >> j;
-  } catch (const json::parse_error& e) {
-    throw_config(path + ": invalid JSON: " + e.what());
-  }
-  if (!j.is_object()) fail(s, "/", "expected an object");
-  for (const auto& [key, _] : j.items()) {
-    static const std::vector<std::string> allowed = {"scenario", "duration_s", "statistics_from_s", "statistics",
-                                                     "factors", "set", "description"};
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) fail(s, "/" + key, "unknown key \"" + key + "\"");
-  }
-  if (!j.contains("scenario") || !j["scenario"].is_string()) fail(s, "/scenario", "expected the scenario file (a string, relative to this file)");
-  s.scenario = (fs::path(path).parent_path() / j["scenario"].get<std::string>()).string();
-  if (j.contains("duration_s")) {
-    if (!j["duration_s"].is_number() || !(j["duration_s"].get<double>() > 0)) fail(s, "/duration_s", "expected a positive number");
-    s.duration_s = j["duration_s"].get<double>();
-  }
-  if (j.contains("statistics_from_s")) {
-    if (!j["statistics_from_s"].is_number()) fail(s, "/statistics_from_s", "expected a number of seconds");
-    s.statistics_from_s = j["statistics_from_s"].get<double>();
-  }
-  if (!j.contains("statistics") || !j["statistics"].is_array() || j["statistics"].empty()) {
-    fail(s, "/statistics", "expected a non-empty array of variable names");
-  }
-  for (std::size_t i = 0; i < j["statistics"].size(); ++i) {
-    if (!j["statistics"][i].is_string()) fail(s, "/statistics/" + std::to_string(i), "expected a variable name");
-    s.statistics.push_back(j["statistics"][i].get<std::string>());
-  }
-  if (j.contains("set")) {
-    if (!j["set"].is_object()) fail(s, "/set", "expected an object of instance.variable -> value");
-    for (const auto& [k, v] : j["set"].items()) {
-      if (!v.is_number() && !v.is_boolean()) fail(s, "/set/" + k, "expected a number or a boolean");
-      s.fixed_sets.emplace_back(k, v.is_boolean() ? (v.get<bool>() ? "true" : "false") : v.dump());
-    }
-  }
-  if (!j.contains("factors") || !j["factors"].is_array() || j["factors"].empty()) fail(s, "/factors", "expected a non-empty array");
-  for (std::size_t f = 0; f < j["factors"].size(); ++f) {
-    const std::string fp = "/factors/" + std::to_string(f);
-    const json& jf = j["factors"][f];
-    Factor factor;
-    if (!jf.is_object() || !jf.contains("name") || !jf["name"].is_string()) fail(s, fp + "/name", "expected a factor name");
-    factor.name = jf["name"].get<std::string>();
-    if (!jf.contains("set") || !jf["set"].is_array() || jf["set"].empty()) fail(s, fp + "/set", "expected an array of variable names");
-    for (const auto& v : jf["set"]) {
-      if (!v.is_string()) fail(s, fp + "/set", "expected variable names");
-      factor.variables.push_back(v.get<std::string>());
-    }
-    if (jf.contains("scale")) {
-      if (!jf["scale"].is_number()) fail(s, fp + "/scale", "expected a number");
-      factor.scale = jf["scale"].get<double>();
-    }
-    if (!jf.contains("levels") || !jf["levels"].is_object() || jf["levels"].empty()) fail(s, fp + "/levels", "expected an object label -> values");
-    for (const auto& [label, values] : jf["levels"].items()) {
-      std::vector<double> v;
-      if (values.is_number()) {
-        v.assign(factor.variables.size(), values.get<double>());  // one value for every variable of the factor
-      } else if (values.is_array() && values.size() == factor.variables.size()) {
-        for (const auto& x : values) {
-          if (!x.is_number()) fail(s, fp + "/levels/" + label, "expected numbers");
-          v.push_back(x.get<double>());
-        }
+  s.scenario = (fs::path(path).parent_path() / root.at("scenario").string("the scenario file (a string, relative to this file)")).string();
+  if (const auto d = root.find("duration_s")) s.duration_s = d->positive();
+  if (const auto from = root.find("statistics_from_s")) s.statistics_from_s = from->number("a number of seconds");
+  const auto statistics = root.at("statistics");
+  s.statistics = statistics.strings("a variable name");
+  if (s.statistics.empty()) statistics.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
+  if (const auto set = root.find("set")) {
+    for (const auto& [name, v] : set->members()) {
+      std::string text;
+      if (v.json().is_boolean()) {
+        text = v.boolean() ? "true" : "false";
       } else {
-        fail(s, fp + "/levels/" + label, "expected a number or an array of " + std::to_string(factor.variables.size()) + " numbers");
+        v.number("a number or a boolean");
+        text = v.json().dump();
       }
-      for (double& x : v) x *= factor.scale;
-      factor.levels.emplace_back(label, v);
+      s.fixed_sets.emplace_back(name, text, v.where());
     }
-    s.factors.push_back(std::move(factor));
   }
+  const auto factors = root.at("factors");
+  for (const auto& f : factors.elements()) s.factors.push_back(read_factor(f));
+  if (s.factors.empty()) factors.expected("a non-empty array of factors", config::JsonProblem::out_of_range);
   return s;
 }
 
@@ -255,7 +229,9 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
     o.duration_s = sweep.duration_s;
     o.sets = sweep.fixed_sets;
     for (const auto& f : sweep.factors) {
-      for (std::size_t k = 0; k < f.variables.size(); ++k) o.sets.emplace_back(f.variables[k], std::to_string(f.levels[0].second[k]));
+      for (std::size_t k = 0; k < f.variables.size(); ++k) {
+        o.sets.emplace_back(f.variables[k], std::to_string(f.levels[0].second[k]), f.origins[k]);
+      }
     }
     Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), o);
     expand_patterns(s.execution->system(), sweep.statistics);
@@ -278,7 +254,7 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
         for (std::size_t k = 0; k < factor.variables.size(); ++k) {
           std::ostringstream v;
           v << std::setprecision(17) << values[k];
-          o.sets.emplace_back(factor.variables[k], v.str());
+          o.sets.emplace_back(factor.variables[k], v.str(), factor.origins[k]);
         }
       }
       try {

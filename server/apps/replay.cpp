@@ -10,7 +10,7 @@
 
 #include "marops/core/error.hpp"
 #include "marops/core/observer.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::app {

@@ -23,7 +23,7 @@
 
 #include "marops/core/command.hpp"
 #include "marops/core/pacer.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/protocol/catalogue.hpp"
 #include "marops/protocol/client_messages.hpp"
 #include "marops/protocol/server_messages.hpp"

@@ -8,8 +8,8 @@ marops_add_test(test_core
     observer_test.cpp
     pacer_test.cpp
     scenario_test.cpp
-  LIBS marops_models
+  LIBS marops_models marops_config
   LABELS core)
 
 # The allocation test replaces the global operator new, so it gets an executable of its own.
-marops_add_test(test_core_allocation SOURCES allocation_test.cpp LIBS marops_models marops_allocation_counter LABELS core)
+marops_add_test(test_core_allocation SOURCES allocation_test.cpp LIBS marops_models marops_config marops_allocation_counter LABELS core)

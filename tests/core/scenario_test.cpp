@@ -1,4 +1,4 @@
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -140,9 +140,12 @@ TEST_F(ScenarioFiles, OverridesApplyBeforeInitialization) {
   EXPECT_EQ(s.execution->get_real(s.execution->system().resolve("msd.x0")), 0.5);
   ScenarioOverrides bad;
   bad.sets = {{"msd.k", "stiff"}};
-  EXPECT_EQ(error_of(write("ok2.json", minimal), bad), "--set msd.k: expected a finite number, got 'stiff'");
+  EXPECT_EQ(error_of(write("ok2.json", minimal), bad), "msd.k: expected a finite number, got 'stiff'");
   bad.sets = {{"msd.v", "1"}};
-  EXPECT_EQ(error_of(write("ok3.json", minimal), bad), "--set msd.v: the variable is output; only parameters and inputs can be set");
+  EXPECT_EQ(error_of(write("ok3.json", minimal), bad), "msd.v: the variable is output; only parameters and inputs can be set");
+  // The caller names where a value came from; the loader puts it in front of the message.
+  bad.sets = {{"msd.k", "stiff", "sweep.json: /set/msd.k"}};
+  EXPECT_EQ(error_of(write("ok4.json", minimal), bad), "sweep.json: /set/msd.k: expected a finite number, got 'stiff'");
 }
 
 TEST_F(ScenarioFiles, ExtendsMergesComponentsAndAppendsEvents) {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace {

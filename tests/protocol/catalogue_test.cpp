@@ -2,7 +2,7 @@
 // mapping; on a hand-built catalogue and on one built from a real System.
 #include <gtest/gtest.h>
 
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 #include "marops/protocol/catalogue.hpp"
 

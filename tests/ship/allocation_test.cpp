@@ -5,7 +5,7 @@
 #include <string>
 
 #include "allocation_counter.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "harness.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 
 using marops::test::Harness;
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "marops/core/error.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 #include "vessel_harness.hpp"
 

@@ -1,9 +1,10 @@
 #pragma once
 // Scenario files (JSON; the format is documented in docs/scenarios.md): name, base step, duration, seed, components
-// (instance name, type, parameter sets and parameters, step size, integrator), connections, events, recording and
-// operator inputs. A component's "parameter_set" names a JSON file (relative to the scenario) whose values the
-// component's "parameters" override. Errors name the file, the JSON path and what was expected:
-//   scenarios/x.json: /components/2/parameters/m: expected a number, got "heavy"
+// (instance name, type, parameter sets and parameters, step size, integrator), connections, events, recording,
+// operator inputs, the environment map and alarms. A component's "parameter_set" names a JSON file (relative to the
+// scenario) whose values the component's "parameters" override; "extends" starts from another scenario. Errors name
+// the file, the JSON path and what was expected:
+//   scenarios/x.json: /components/2/parameters/m: expected a number, got string "heavy"
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,17 +14,27 @@
 
 #include <nlohmann/json.hpp>
 
+#include "marops/config/scenario_sections.hpp"
 #include "marops/core/execution.hpp"
 #include "marops/core/registry.hpp"
 
 namespace marops {
 
+// One value given from outside the scenario file for a parameter or input, applied before initialization.
+struct ValueOverride {
+  ValueOverride(std::string variable_, std::string text_, std::string origin_ = {})
+      : variable(std::move(variable_)), text(std::move(text_)), origin(std::move(origin_)) {}
+  std::string variable;  // "instance.variable"
+  std::string text;      // value text: "1.5", "true", "3", or a string variable's text
+  std::string origin;    // where it came from, the prefix of its errors (default: the variable name)
+};
+
 struct ScenarioOverrides {
   std::optional<double> duration_s;
   std::optional<double> base_step_s;
   std::optional<std::uint64_t> seed;
-  std::vector<std::pair<std::string, std::string>> sets;  // "instance.variable" = value text, before initialization
-  std::vector<std::string> record;                        // replaces the scenario's recording variables when given
+  std::vector<ValueOverride> sets;  // applied in order, after the file's parameters
+  std::vector<std::string> record;  // replaces the scenario's recording variables when given
 };
 
 struct Scenario {
@@ -38,7 +49,9 @@ struct Scenario {
   double tolerance = 1e-6;
   std::vector<std::string> record_patterns;
   int record_decimation = 1;
-  std::vector<std::string> operator_inputs;  // patterns of inputs an operator may set (server)
+  std::vector<std::string> operator_inputs;       // patterns of inputs an operator may set
+  std::vector<EnvironmentBinding> environment;    // environment field -> the variable it sets
+  std::vector<AlarmSpec> alarms;
   std::unique_ptr<Execution> execution;      // set up, parameters applied, events added; not yet initialized
 };
 
@@ -53,7 +66,8 @@ Scenario load_scenario_json(const nlohmann::json& document, const std::string& f
 // edited and passed to load_scenario_json with the same file name. Throws like load_scenario.
 nlohmann::json read_scenario_document(const std::string& path);
 
-// Parses a value text for a variable of the given type ("1.5", "true", "3", "text"). Throws Error(config).
+// Parses a value text for a variable of the given type ("1.5", "true", "3", "text"). Throws Error(config)
+// "<what>: expected ..., got '<text>'".
 double parse_value_text(const std::string& text, VariableType type, const std::string& what);
 
 }  // namespace marops

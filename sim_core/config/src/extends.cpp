@@ -1,0 +1,116 @@
+#include "extends.hpp"
+
+#include <filesystem>
+
+#include "marops/config/json_reader.hpp"
+#include "marops/config/scenario.hpp"
+
+namespace marops::config {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// A component with a base instance's name merges into it ("parameters" key by key, other keys replace); other
+// components are appended.
+void merge_components(json& merged, const JsonReader& components) {
+  for (const auto& c : components.elements()) {
+    const std::string name = c.at("name").string();
+    bool found = false;
+    for (auto& bc : merged["components"]) {
+      if (!bc.is_object() || bc.value("name", "") != name) continue;
+      found = true;
+      for (const auto& [ck, cv] : c.json().items()) {
+        if (ck == "parameters" && bc.contains("parameters") && bc["parameters"].is_object() && cv.is_object()) {
+          for (const auto& [pk, pv] : cv.items()) bc["parameters"][pk] = pv;
+        } else {
+          bc[ck] = cv;
+        }
+      }
+    }
+    if (!found) merged["components"].push_back(c.json());
+  }
+}
+
+// The environment map merges field by field: the child's fields replace the base's, others are added.
+void merge_environment(json& merged, const JsonReader& environment) {
+  environment.require_object();
+  if (!merged.contains("environment") || !merged["environment"].is_object()) merged["environment"] = json::object();
+  for (const auto& [field, value] : environment.json().items()) merged["environment"][field] = value;
+}
+
+// Alarms merge by name: the child's alarm with a base alarm's name replaces it, others are appended.
+void merge_alarms(json& merged, const JsonReader& alarms) {
+  if (!merged.contains("alarms") || !merged["alarms"].is_array()) merged["alarms"] = json::array();
+  for (const auto& a : alarms.elements()) {
+    const std::string name = a.at("name").string();
+    bool found = false;
+    for (auto& base : merged["alarms"]) {
+      if (base.is_object() && base.value("name", "") == name) {
+        base = a.json();
+        found = true;
+      }
+    }
+    if (!found) merged["alarms"].push_back(a.json());
+  }
+}
+
+}  // namespace
+
+// Top-level scalars (name, description, steps, duration, seed, tolerance), recording and operator_inputs replace the
+// base's; connections and events are appended; components, environment and alarms merge as above. The base's
+// parameter_set paths are rewritten relative to the extending file. Chains are allowed, cycles are errors.
+json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain) {
+  if (!document.is_object() || !document.contains("extends")) return document;
+  const JsonReader root(document, file);
+  const JsonReader ext = root.at("extends");
+  const fs::path base_path = fs::path(file).parent_path() / ext.string("the file name of the extended scenario");
+  const std::string base_file = base_path.lexically_normal().string();
+  for (const auto& c : chain) {
+    if (c == base_file) ext.fail("'extends' forms a cycle through '" + base_file + "'");
+  }
+  chain.push_back(base_file);
+  json base = resolve_extends(read_json_file(base_file, ext.where()), base_file, chain);
+  if (!base.is_object()) JsonReader(base, base_file).expected("a scenario (an object)");
+  const fs::path base_dir = fs::path(base_file).parent_path();
+  const fs::path own_dir = fs::path(file).parent_path();
+  if (base.contains("components") && base["components"].is_array()) {
+    for (auto& c : base["components"]) {
+      if (c.is_object() && c.contains("parameter_set") && c["parameter_set"].is_string()) {
+        const fs::path target = (base_dir / c["parameter_set"].get<std::string>()).lexically_normal();
+        c["parameter_set"] = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
+      }
+    }
+  }
+  json merged = base;
+  merged.erase("extends");
+  for (const auto& [key, value] : document.items()) {
+    if (key == "extends") continue;
+    if (key == "components") {
+      merge_components(merged, root.at(key));
+    } else if (key == "environment") {
+      merge_environment(merged, root.at(key));
+    } else if (key == "alarms") {
+      merge_alarms(merged, root.at(key));
+    } else if (key == "connections" || key == "events") {
+      root.at(key).require_array();
+      if (!merged.contains(key)) merged[key] = json::array();
+      for (const auto& v : value) merged[key].push_back(v);
+    } else {
+      merged[key] = value;
+    }
+  }
+  return merged;
+}
+
+}  // namespace marops::config
+
+namespace marops {
+
+nlohmann::json read_scenario_document(const std::string& path) {
+  std::vector<std::string> chain{std::filesystem::path(path).lexically_normal().string()};
+  return config::resolve_extends(config::read_json_file(path), path, chain);
+}
+
+}  // namespace marops

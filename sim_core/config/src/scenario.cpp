@@ -1,0 +1,241 @@
+#include "marops/config/scenario.hpp"
+
+#include <filesystem>
+
+#include "extends.hpp"
+#include "marops/config/json_reader.hpp"
+#include "marops/core/error.hpp"
+#include "sections.hpp"
+#include "values.hpp"
+
+namespace marops {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using config::JsonReader;
+
+namespace {
+
+std::uint64_t mix_seed(std::uint64_t seed, const std::string& name) {
+  // FNV-1a of the name, then splitmix64: a stable, platform-independent seed per instance.
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : name) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::uint64_t z = seed ^ h;
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+time_ns seconds_to_ns(const JsonReader& n, bool allow_zero) {
+  const double s = allow_zero ? n.non_negative("a number of seconds >= 0") : n.positive("a positive number of seconds");
+  return from_seconds(s);
+}
+
+void read_integrator(const JsonReader& in, double tolerance, SetupContext& context) {
+  in.allow_keys({"method", "relative_tolerance", "absolute_tolerance", "max_step_s", "max_steps"});
+  context.integrator_overridden = true;
+  context.integrator.relative_tolerance = tolerance;
+  context.integrator.absolute_tolerance = tolerance * 1e-2;
+  if (const auto m = in.find("method")) {
+    const std::string method = m->string("\"adams\" or \"bdf\"");
+    if (method == "adams") context.integrator.method = IntegratorOptions::Method::adams;
+    else if (method == "bdf") context.integrator.method = IntegratorOptions::Method::bdf;
+    else m->expected("\"adams\" or \"bdf\"", config::JsonProblem::out_of_range);
+  }
+  if (const auto r = in.find("relative_tolerance")) context.integrator.relative_tolerance = r->positive();
+  if (const auto a = in.find("absolute_tolerance")) context.integrator.absolute_tolerance = a->positive();
+  if (const auto s = in.find("max_step_s")) context.integrator.max_step_s = s->positive();
+  if (const auto n = in.find("max_steps")) context.integrator.max_steps_per_macro = static_cast<long>(n->unsigned_integer());
+}
+
+// One component: created, set up, its parameter set and parameters applied, added to the system. Returns the merged
+// parameters for the resolved scenario.
+json add_component(const JsonReader& c, const Scenario& s, const fs::path& directory, const ComponentRegistry& registry,
+                   System& system) {
+  // parameter_set_resolved_from: informational, in resolved scenarios written by marops run and serve.
+  c.allow_keys({"name", "type", "parameter_set", "parameters", "step_s", "integrator", "description",
+                "parameter_set_resolved_from"});
+  const std::string name = c.at("name").string("an instance name");
+  if (system.has_instance(name)) c.at("name").fail("instance '" + name + "' is defined twice");
+  const std::string type = c.at("type").string("a component type");
+  std::unique_ptr<Component> component;
+  try {
+    component = registry.create(type);
+  } catch (const Error& e) {
+    c.at("type").fail(e.what());
+  }
+
+  int multiple = 1;
+  if (const auto st = c.find("step_s")) {
+    const time_ns step = seconds_to_ns(*st, false);
+    if (step % s.base_step != 0) {
+      st->fail("step " + std::to_string(to_seconds(step)) + " s is not an integer multiple of the base step " +
+               std::to_string(to_seconds(s.base_step)) + " s");
+    }
+    multiple = static_cast<int>(step / s.base_step);
+  }
+
+  SetupContext context;
+  context.instance_name = name;
+  context.start_time = s.start_time;
+  context.stop_time = s.duration > 0 ? s.start_time + s.duration : 0;
+  context.tolerance = s.tolerance;
+  context.seed = mix_seed(s.seed, name);
+  context.data_directory = directory.string();
+  if (const auto in = c.find("integrator")) read_integrator(*in, s.tolerance, context);
+  component->setup(context);
+
+  // Parameter set file first, then the scenario's own values override it.
+  json merged = json::object();
+  if (const auto ref = c.find("parameter_set")) {
+    const fs::path set_path = directory / ref->string("a parameter set file (relative to the scenario)");
+    const json set = config::read_json_file(set_path.string(), ref->where());
+    const JsonReader set_root(set, set_path.string());
+    set_root.allow_keys({"description", "source", "parameters", "notes"});
+    const JsonReader set_params = set_root.at("parameters");
+    config::apply_parameters(*component, name, set_params);
+    merged = set_params.json();
+  }
+  if (const auto params = c.find("parameters")) {
+    config::apply_parameters(*component, name, *params);
+    for (const auto& [k, v] : params->json().items()) merged[k] = v;
+  }
+  try {
+    system.add_component(name, std::move(component), multiple, c.where());
+  } catch (const Error& e) {
+    c.fail(e.what());
+  }
+  return merged;
+}
+
+void add_connections(const JsonReader& connections, System& system) {
+  for (const auto& c : connections.elements()) {
+    c.allow_keys({"from", "to", "factor", "offset", "vector", "description"});
+    const std::string from = c.at("from").string("a variable name (instance.variable)");
+    const std::string to = c.at("to").string("a variable name (instance.variable)");
+    const double factor = c.has("factor") ? c.at("factor").number() : 1.0;
+    const double offset = c.has("offset") ? c.at("offset").number() : 0.0;
+    if (c.has("vector") && c.at("vector").boolean()) {
+      system.connect_vector(from, to, factor, offset, c.where());
+    } else {
+      system.connect(Connection{from, to, factor, offset, c.where()});
+    }
+  }
+}
+
+void add_events(const JsonReader& events, time_ns start_time, Execution& execution) {
+  for (const auto& e : events.elements()) {
+    e.allow_keys({"time_s", "set", "ramp", "value", "duration_s", "description"});
+    TimedEvent ev;
+    ev.origin = e.where();
+    ev.time = start_time + seconds_to_ns(e.at("time_s"), true);
+    if (e.has("set") == e.has("ramp")) e.fail("an event has exactly one of \"set\" or \"ramp\" (the variable to change)");
+    if (e.has("set")) {
+      ev.kind = TimedEvent::Kind::set;
+      ev.variable = e.at("set").string("a variable name (instance.variable)");
+    } else {
+      ev.kind = TimedEvent::Kind::ramp;
+      ev.variable = e.at("ramp").string("a variable name (instance.variable)");
+      ev.duration = seconds_to_ns(e.at("duration_s"), false);
+    }
+    const JsonReader value = e.at("value");
+    ev.value = value.json().is_boolean() ? (value.boolean() ? 1.0 : 0.0) : value.number("a number or a boolean");
+    execution.add_event(ev);
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
+  return load_scenario_json(config::read_json_file(path), path, registry, overrides);
+}
+
+Scenario load_scenario_json(const json& document, const std::string& file, const ComponentRegistry& registry,
+                            const ScenarioOverrides& overrides) {
+  std::vector<std::string> chain{fs::path(file).lexically_normal().string()};
+  const json expanded = config::resolve_extends(document, file, chain);
+  const JsonReader root(expanded, file);
+  root.allow_keys({"name", "description", "base_step_s", "start_time_s", "duration_s", "seed", "tolerance",
+                   "components", "connections", "events", "recording", "operator_inputs", "environment", "alarms",
+                   "notes"});
+  const fs::path directory = fs::path(file).parent_path();
+
+  Scenario s;
+  s.file = file;
+  s.name = root.at("name").string();
+  if (root.has("description")) s.description = root.at("description").string();
+  s.base_step = overrides.base_step_s ? from_seconds(*overrides.base_step_s) : seconds_to_ns(root.at("base_step_s"), false);
+  if (s.base_step <= 0) throw_config(file + ": base step must be > 0");
+  s.start_time = root.has("start_time_s") ? seconds_to_ns(root.at("start_time_s"), true) : 0;
+  s.duration = overrides.duration_s ? from_seconds(*overrides.duration_s)
+                                    : (root.has("duration_s") ? seconds_to_ns(root.at("duration_s"), true) : 0);
+  if (s.duration < 0) throw_config(file + ": duration must be >= 0");
+  s.seed = overrides.seed ? *overrides.seed : (root.has("seed") ? root.at("seed").unsigned_integer() : 0);
+  s.tolerance = root.has("tolerance") ? root.at("tolerance").positive() : 1e-6;
+
+  json resolved = expanded;
+  resolved["base_step_s"] = to_seconds(s.base_step);
+  resolved["duration_s"] = to_seconds(s.duration);
+  resolved["seed"] = s.seed;
+
+  auto system = std::make_unique<System>();
+  const JsonReader components = root.at("components");
+  if (components.elements().empty()) components.fail("expected at least one component");
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    json& rc = resolved["components"][i];
+    rc["parameters"] = add_component(components.at(i), s, directory, registry, *system);
+    if (rc.contains("parameter_set")) {
+      rc["parameter_set_resolved_from"] = rc["parameter_set"];
+      rc.erase("parameter_set");
+    }
+  }
+
+  // Values given from outside the file, before initialization.
+  for (const auto& value : overrides.sets) {
+    const json stored = config::apply_override(*system, value);
+    const VariableHandle h = system->resolve(value.variable);
+    const std::string& instance = system->name(h.instance);
+    for (auto& rc : resolved["components"]) {
+      if (rc["name"] == instance) rc["parameters"][system->variable(h).name] = stored;
+    }
+  }
+
+  if (const auto connections = root.find("connections")) add_connections(*connections, *system);
+  system->build();
+
+  auto execution = std::make_unique<Execution>(std::move(system), s.base_step, s.start_time);
+  if (const auto events = root.find("events")) add_events(*events, s.start_time, *execution);
+
+  if (const auto r = root.find("recording")) {
+    r->allow_keys({"variables", "decimation"});
+    if (r->has("variables")) s.record_patterns = r->at("variables").strings("a variable name or pattern");
+    if (const auto d = r->find("decimation")) {
+      const auto decimation = d->unsigned_integer("an integer >= 1");
+      if (decimation < 1) d->expected("an integer >= 1", config::JsonProblem::out_of_range);
+      s.record_decimation = static_cast<int>(decimation);
+    }
+  }
+  if (!overrides.record.empty()) {
+    s.record_patterns = overrides.record;
+    resolved["recording"]["variables"] = overrides.record;
+  }
+  try {
+    expand_patterns(execution->system(), s.record_patterns);
+  } catch (const Error& e) {
+    throw_config(file + ": /recording/variables: " + e.what());
+  }
+  const System& assembled = execution->system();
+  if (const auto ops = root.find("operator_inputs")) s.operator_inputs = config::parse_operator_inputs(*ops, assembled);
+  if (const auto env = root.find("environment")) s.environment = config::parse_environment(*env, assembled);
+  if (const auto alarms = root.find("alarms")) s.alarms = config::parse_alarms(*alarms, assembled);
+
+  s.resolved = std::move(resolved);
+  s.execution = std::move(execution);
+  return s;
+}
+
+}  // namespace marops
