@@ -225,6 +225,20 @@ int inspect_scenario(const std::string& path) {
     for (const auto& p : scenario.operator_inputs) std::cout << " " << p;
     std::cout << "\n";
   }
+  if (!scenario.environment.empty()) {
+    std::cout << "environment:";
+    const char* separator = " ";
+    for (const auto& b : scenario.environment) {
+      std::cout << separator << b.field << " -> " << b.variable;
+      separator = ", ";
+    }
+    std::cout << "\n";
+  }
+  if (!scenario.alarms.empty()) {
+    std::cout << "alarms:";
+    for (const auto& a : scenario.alarms) std::cout << " " << a.name;
+    std::cout << "\n";
+  }
   return 0;
 }
 
