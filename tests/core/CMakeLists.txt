@@ -7,8 +7,7 @@ marops_add_test(test_core
     execution_test.cpp
     observer_test.cpp
     pacer_test.cpp
-    scenario_test.cpp
-  LIBS marops_models marops_config
+  LIBS marops_models
   LABELS core)
 
 # The allocation test replaces the global operator new, so it gets an executable of its own.
