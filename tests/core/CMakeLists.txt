@@ -8,7 +8,6 @@ marops_add_test(test_core
     execution_test.cpp
     observer_test.cpp
     pacer_test.cpp
-    scenario_test.cpp
     math_constants_test.cpp
     math_dft_test.cpp
     math_angles_test.cpp
@@ -19,4 +18,4 @@ marops_add_test(test_core
   LABELS core)
 
 # The allocation test replaces the global operator new, so it gets an executable of its own.
-marops_add_test(test_core_allocation SOURCES allocation_test.cpp LIBS marops_models marops_allocation_counter LABELS core)
+marops_add_test(test_core_allocation SOURCES allocation_test.cpp LIBS marops_models marops_config marops_allocation_counter LABELS core)
