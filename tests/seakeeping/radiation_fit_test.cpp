@@ -155,8 +155,32 @@ TEST(RadiationFit, DatabaseFitsTheSignificantPairs) {
                 int(k.passive));
     EXPECT_LE(k.fit_error, o.target_error);
     EXPECT_TRUE(stable(k.model));
-    if (k.row == k.col) EXPECT_TRUE(k.passive);
+    if (k.row == k.col) {
+      EXPECT_TRUE(k.passive);
+    }
   }
   EXPECT_EQ(model.added_mass_infinite, a_inf);
   EXPECT_GE(model.state_count(), 10);
+}
+
+TEST(RadiationFit, NoisyDataMeetTheTargetWithAStablePassiveModel) {
+  // Two resonances plus a deterministic +-1 % perturbation of every sample (a stand-in for the discretisation noise of a
+  // panel or strip code): the fit reaches the 2 % target with a low order, stays stable and passive, and A(inf) comes
+  // out within 2 % (the perturbation of A is 1 %).
+  auto kernel = [](cd s) { return second_order(4e5, 0.6, 0.2, s) + second_order(9e5, 1.5, 0.4, s); };
+  const double a_inf = 3.0e5;
+  auto data = sample(kernel, a_inf, 60, 0.2, 3.0);
+  for (std::size_t i = 0; i < data.w.size(); ++i) {
+    const double e = 0.01 * std::sin(12.9898 * double(i) + 0.5);
+    data.b[i] *= 1.0 + e;
+    data.a[i] *= 1.0 - e;
+  }
+  RadiationFitOptions o;
+  const auto r = fit_radiation_kernel(data.w, data.a, data.b, std::nullopt, o);
+  print("noisy 4th order", r);
+  EXPECT_LE(r.kernel.fit_error, o.target_error);
+  EXPECT_LE(r.kernel.model.order(), 6);
+  EXPECT_TRUE(stable(r.kernel.model));
+  EXPECT_TRUE(r.kernel.passive);
+  EXPECT_NEAR(r.kernel.added_mass_infinite / a_inf, 1.0, 0.02);
 }
