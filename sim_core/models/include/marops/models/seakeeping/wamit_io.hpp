@@ -31,6 +31,7 @@ void parse_wamit_hst(const std::string& text, const std::string& source, const W
                      HydroDatabase& db);
 
 // Reads <stem>.1, <stem>.3 and <stem>.hst into a validated database (rho, g and the reference length from options).
+// The matrices and forces refer to the origin of the WAMIT body coordinates: set reference_point_m to that point.
 HydroDatabase read_wamit(const std::string& stem, const WamitOptions& options);
 
 std::string format_wamit_1(const HydroDatabase& db, const WamitOptions& options);
