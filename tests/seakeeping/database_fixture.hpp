@@ -13,7 +13,11 @@ inline HydroDatabase sample_database(bool optional_parts) {
   db.frequencies_rad_s = {0.25, 0.5, 1.0 / 3.0 + 0.5, 1.7};
   db.headings_rad = {0.0, 0.5, 3.14159, 4.5};
   double v = 0.1;
-  auto next = [&] { v = v * 1.37 + 0.113; if (v > 50) v -= 49.7; return v * 1e3 / 7.0; };
+  auto next = [&] {
+    v = v * 1.37 + 0.113;
+    if (v > 50) v -= 49.7;
+    return v * 1e3 / 7.0;
+  };
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) db.restoring(i, j) = next();
   for (std::size_t f = 0; f < db.frequency_count(); ++f) {

@@ -1,11 +1,12 @@
 // Offsets reader: the format, missing cells, error messages naming file, line and column, and the write round trip.
+#include "marops/models/seakeeping/hull_offsets.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
 #include "marops/core/error.hpp"
-#include "marops/models/seakeeping/hull_offsets.hpp"
 
 using namespace marops::models::seakeeping;
 
@@ -21,8 +22,7 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(HullOffsets, ReadsStationsWaterlinesAndMissingCells) {
-  const auto hull = parse_hull_offsets_csv(
-      "# comment\nz \\ x,0,1,2\n0,,0.5,0\n1.5,1,2,\n", "hull.csv");
+  const auto hull = parse_hull_offsets_csv("# comment\nz \\ x,0,1,2\n0,,0.5,0\n1.5,1,2,\n", "hull.csv");
   ASSERT_EQ(hull.stations_m.size(), 3u);
   ASSERT_EQ(hull.waterlines_m.size(), 2u);
   EXPECT_DOUBLE_EQ(hull.waterlines_m[1], 1.5);
@@ -37,13 +37,15 @@ TEST(HullOffsets, ReadsStationsWaterlinesAndMissingCells) {
 }
 
 TEST(HullOffsets, ErrorsNameFileLineAndColumn) {
-  EXPECT_EQ(error_of("z,0,1\n0,1,abc\n"), "hull offsets: hull.csv:2: column 3: expected a half-breadth in m or an "
-                                          "empty cell, found 'abc'");
+  EXPECT_EQ(error_of("z,0,1\n0,1,abc\n"),
+            "hull offsets: hull.csv:2: column 3: expected a half-breadth in m or an "
+            "empty cell, found 'abc'");
   EXPECT_EQ(error_of("z,0,1\n0,1\n"),
             "hull offsets: hull.csv:2: column 2: expected 3 cells (waterline and one per station), found 2");
   EXPECT_EQ(error_of("z,0,0\n"), "hull offsets: hull.csv:1: column 3: stations must increase");
   EXPECT_EQ(error_of("z,0,1\n1,1,1\n0.5,1,1\n"), "hull offsets: hull.csv:3: column 1: waterlines must increase");
-  EXPECT_EQ(error_of("z,0,1\n0,1,-1\n1,1,1\n"), "hull offsets: hull.csv:2: column 3: half-breadth must be >= 0, found -1");
+  EXPECT_EQ(error_of("z,0,1\n0,1,-1\n1,1,1\n"),
+            "hull offsets: hull.csv:2: column 3: half-breadth must be >= 0, found -1");
   EXPECT_EQ(error_of("z,0,1\n0,1,1\n"), "hull offsets: hull.csv: needs at least two waterlines");
   try {
     read_hull_offsets_csv("/nonexistent/hull.csv");

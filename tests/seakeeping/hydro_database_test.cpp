@@ -79,7 +79,8 @@ TEST(HydroDatabaseFormat, ErrorsNameSourceLineAndExpectation) {
   unknown.replace(unknown.find("restoring"), 9, "restorin");
   EXPECT_NE(error_of(unknown).find("unknown keyword 'restorin' (expected water_density_kg_m3"), std::string::npos);
   std::string early = "marops-hydro-database 1\nadded_mass\n";
-  EXPECT_EQ(error_of(early), "hydrodynamic database: db.txt:2: 'added_mass' must follow frequencies_rad_s and headings_rad");
+  EXPECT_EQ(error_of(early),
+            "hydrodynamic database: db.txt:2: 'added_mass' must follow frequencies_rad_s and headings_rad");
   std::string descending = text;
   descending.replace(descending.find("0.25\n"), 5, "0.95\n");
   EXPECT_NE(error_of(descending).find("frequencies must increase (frequency 2)"), std::string::npos);

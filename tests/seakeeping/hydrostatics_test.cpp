@@ -1,5 +1,7 @@
 // Hydrostatics against closed form (box, V-section prism, parabolic waterplane), the Gunnerus table raw and scaled to
 // the documented hydrostatics, and the station contours used by strip theory.
+#include "marops/models/seakeeping/hydrostatics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "marops/core/error.hpp"
 #include "marops/models/seakeeping/hull_scaling.hpp"
 #include "marops/models/seakeeping/hull_sections.hpp"
-#include "marops/models/seakeeping/hydrostatics.hpp"
 
 using namespace marops::models::seakeeping;
 
@@ -64,7 +65,7 @@ TEST(Hydrostatics, VSectionPrismMatchesClosedForm) {
   const double L = 20.0, k = 1.5, T = 1.7;
   const auto wedge = table(L, 5, 3.0, 4, [&](double, double z) { return k * z; });
   const auto h = compute_hydrostatics(wedge, T);
-  const double b = k * T;  // waterline half-breadth
+  const double b = k * T;                      // waterline half-breadth
   EXPECT_NEAR(h.volume_m3, L * b * T, 1e-10);  // triangle 2 * (b T / 2) per metre
   EXPECT_NEAR(h.waterplane_area_m2, 2 * b * L, 1e-10);
   EXPECT_NEAR(h.vcb_m, 2 * T / 3, 1e-12);
@@ -79,7 +80,10 @@ TEST(Hydrostatics, ParabolicWaterplaneConvergesToClosedForm) {
   // error -2 L h^2 y'' / 12 = (2/3) L B (h/L)^2 * 2 ... relative 2 (h/L)^2 = 1.25e-5 at h = L/400 (asserted at 2e-5);
   // I_T and I_L carry errors of the same order (asserted at 1e-4).
   const double L = 40.0, B = 10.0, T = 2.0;
-  const auto y = [&](double x, double) { const double s = 2 * x / L - 1; return B / 2 * (1 - s * s); };
+  const auto y = [&](double x, double) {
+    const double s = 2 * x / L - 1;
+    return B / 2 * (1 - s * s);
+  };
   const auto h = compute_hydrostatics(table(L, 401, 4.0, 3, y), T);
   const double A = 2.0 / 3.0 * L * B;
   EXPECT_NEAR(h.waterplane_area_m2 / A, 1.0, 2e-5);
@@ -136,12 +140,12 @@ TEST(Hydrostatics, GunnerusRawAndScaled) {
   const auto fit = scale_hull_to_targets(hull, targets, ScalingMode::proportional);
   const auto& s = fit.scaled;
   auto print = [&](const char* name, const Hydrostatics& h) {
-    std::printf("%-7s V %.2f m3  Awp %.2f m2  LCB %.3f  LCF %.3f  KB %.3f m (from aft end / baseline)  BMt %.3f  BMl %.2f"
-                "  GMt %.3f  GMl %.2f m (KG %.2f)  C33 %.4g N/m  C35 %.4g N  C44 %.4g  C55 %.4g\n",
-                name, h.volume_m3, h.waterplane_area_m2, h.lcb_m, h.lcf_m, h.vcb_m, h.bm_t_m, h.bm_l_m, h.gm_t_m(kg),
-                h.gm_l_m(kg), kg, rho * g * h.waterplane_area_m2,
-                -rho * g * h.waterplane_area_m2 * (h.lcf_m - targets.lcb_m), rho * g * h.volume_m3 * h.gm_t_m(kg),
-                rho * g * h.volume_m3 * h.gm_l_m(kg));
+    std::printf(
+        "%-7s V %.2f m3  Awp %.2f m2  LCB %.3f  LCF %.3f  KB %.3f m (from aft end / baseline)  BMt %.3f  BMl %.2f"
+        "  GMt %.3f  GMl %.2f m (KG %.2f)  C33 %.4g N/m  C35 %.4g N  C44 %.4g  C55 %.4g\n",
+        name, h.volume_m3, h.waterplane_area_m2, h.lcb_m, h.lcf_m, h.vcb_m, h.bm_t_m, h.bm_l_m, h.gm_t_m(kg),
+        h.gm_l_m(kg), kg, rho * g * h.waterplane_area_m2, -rho * g * h.waterplane_area_m2 * (h.lcf_m - targets.lcb_m),
+        rho * g * h.volume_m3 * h.gm_t_m(kg), rho * g * h.volume_m3 * h.gm_l_m(kg));
   };
   std::printf("waterline %.3f to %.3f m from the aft end; AP at %.3f m; targets V %.2f Awp %.2f LCB %.3f LCF %.3f\n",
               raw.waterline_aft_m, raw.waterline_fwd_m, ap, targets.volume_m3, targets.waterplane_area_m2,
@@ -170,7 +174,8 @@ TEST(Hydrostatics, GunnerusRawAndScaled) {
   const auto stations = station_contours(fit.hull, T);
   double volume = 0.0;
   for (std::size_t i = 1; i < stations.size(); ++i)
-    volume += 0.5 * (stations[i].x_m - stations[i - 1].x_m) * (section_area_m2(stations[i]) + section_area_m2(stations[i - 1]));
+    volume += 0.5 * (stations[i].x_m - stations[i - 1].x_m) *
+              (section_area_m2(stations[i]) + section_area_m2(stations[i - 1]));
   // Stations are only those cutting the waterplane: the ends with zero waterline breadth carry no area here.
   EXPECT_NEAR(volume / s.volume_m3, 1.0, 0.01);
 }

@@ -1,15 +1,16 @@
 // Frequency-domain motions: a 1-DOF oscillator against its closed form, the long-wave heave limit, the rigid-body mass
 // matrix against the parallel-axis theorem.
+#include "marops/models/seakeeping/motion_rao.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "marops/models/seakeeping/motion_rao.hpp"
-
 using namespace marops::models::seakeeping;
 
 TEST(MotionRao, OneDofMatchesClosedForm) {
-  // Heave only (the other DOFs decoupled oscillators with resonance at sqrt(10) rad/s, off the test frequencies): x = F / (C - w^2 (M + A) + i w B).
+  // Heave only (the other DOFs decoupled oscillators with resonance at sqrt(10) rad/s, off the test frequencies): x = F
+  // / (C - w^2 (M + A) + i w B).
   const double m = 5.7e5, a = 1.2e6, b = 3.1e5, c = 2.836e6;
   const std::complex<double> f(1.4e6, -3.0e5);
   Matrix6d M = Matrix6d::Identity(), A = Matrix6d::Zero(), B = Matrix6d::Zero(), C = 10.0 * Matrix6d::Identity();

@@ -1,12 +1,12 @@
 // Fluid-memory identification: recovery of known 2nd- and 4th-order kernels (with A(inf) estimated), the order choice
 // by fit error, stability by pole reflection, passivity, and the impulse response against its closed form.
+#include "marops/models/seakeeping/radiation_fit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
-
-#include "marops/models/seakeeping/radiation_fit.hpp"
 
 using namespace marops::models::seakeeping;
 using cd = std::complex<double>;
@@ -84,8 +84,8 @@ TEST(RadiationFit, RecoversAFourthOrderKernelAndChoosesTheOrderByError) {
   o.target_error = 1e-6;
   const auto r = fit_radiation_kernel(data.w, data.a, data.b, std::nullopt, o);
   print("4th order", r);
-  EXPECT_EQ(r.kernel.model.order(), 4);                 // order 2 and 3 miss the target, order 4 is exact
-  EXPECT_GT(r.error_by_order.front().second, 1e-3);     // order 2 cannot represent two resonances
+  EXPECT_EQ(r.kernel.model.order(), 4);              // order 2 and 3 miss the target, order 4 is exact
+  EXPECT_GT(r.error_by_order.front().second, 1e-3);  // order 2 cannot represent two resonances
   EXPECT_LT(r.kernel.fit_error, 1e-7);
   EXPECT_NEAR(r.kernel.added_mass_infinite / a_inf, 1.0, 1e-7);
   EXPECT_TRUE(stable(r.kernel.model));
@@ -164,8 +164,8 @@ TEST(RadiationFit, DatabaseFitsTheSignificantPairs) {
 }
 
 TEST(RadiationFit, NoisyDataMeetTheTargetWithAStablePassiveModel) {
-  // Two resonances plus a deterministic +-1 % perturbation of every sample (a stand-in for the discretisation noise of a
-  // panel or strip code): the fit reaches the 2 % target with a low order, stays stable and passive, and A(inf) comes
+  // Two resonances plus a deterministic +-1 % perturbation of every sample (a stand-in for the discretisation noise of
+  // a panel or strip code): the fit reaches the 2 % target with a low order, stays stable and passive, and A(inf) comes
   // out within 2 % (the perturbation of A is 1 %).
   auto kernel = [](cd s) { return second_order(4e5, 0.6, 0.2, s) + second_order(9e5, 1.5, 0.4, s); };
   const double a_inf = 3.0e5;

@@ -1,4 +1,6 @@
 // WAMIT .1/.3/.hst: a hand-written file with known dimensional values, axis conversion, and write-read round trips.
+#include "marops/models/seakeeping/wamit_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 
 #include "database_fixture.hpp"
 #include "marops/core/error.hpp"
-#include "marops/models/seakeeping/wamit_io.hpp"
 
 using namespace marops::models::seakeeping;
 
@@ -21,14 +22,15 @@ TEST(WamitFormat, HandWrittenFilesGiveKnownValues) {
   o.gravity_m_s2 = 9.81;
   HydroDatabase db;
   // Periods 2 pi (w = 1) and pi (w = 2); the limits -1 (w = 0) and 0 (w = inf) without damping.
-  parse_wamit_1(" WAMIT .1 written by hand\n"
-                " -1.000000E+00  3  3  1.200000E+00\n"
-                "  0.000000E+00  3  3  8.000000E-01\n"
-                "  6.283185E+00  3  3  1.000000E+00  5.000000E-01\n"
-                "  6.283185E+00  3  5  2.000000E-01  1.000000E-01\n"
-                "  3.141593E+00  3  3  9.000000E-01  7.000000E-01\n"
-                "  3.141593E+00  2  4  3.000000E-01  4.000000E-01\n",
-                "hand.1", o, db);
+  parse_wamit_1(
+      " WAMIT .1 written by hand\n"
+      " -1.000000E+00  3  3  1.200000E+00\n"
+      "  0.000000E+00  3  3  8.000000E-01\n"
+      "  6.283185E+00  3  3  1.000000E+00  5.000000E-01\n"
+      "  6.283185E+00  3  5  2.000000E-01  1.000000E-01\n"
+      "  3.141593E+00  3  3  9.000000E-01  7.000000E-01\n"
+      "  3.141593E+00  2  4  3.000000E-01  4.000000E-01\n",
+      "hand.1", o, db);
   ASSERT_EQ(db.frequency_count(), 2u);
   // Periods with 7 digits: frequencies within 1e-6.
   EXPECT_NEAR(db.frequencies_rad_s[0], 1.0, 1e-6);
@@ -50,16 +52,17 @@ TEST(WamitFormat, HandWrittenFilesGiveKnownValues) {
   EXPECT_NEAR((*db.added_mass_infinite)(2, 2), 0.8 * 8000, 1e-9);
 
   // .3: WAMIT BETA = 90 deg travels towards +y (port) = the body heading 270 deg (towards port, from starboard).
-  parse_wamit_3("  6.283185E+00  90.0  2  5.590170E-01  -26.565051  5.000000E-01  -2.500000E-01\n"
-                "  6.283185E+00  90.0  4  1.000000E-01    0.000000  1.000000E-01   0.000000E+00\n"
-                "  3.141593E+00  90.0  3  2.000000E-01    0.000000  2.000000E-01   0.000000E+00\n",
-                "hand.3", o, db);
+  parse_wamit_3(
+      "  6.283185E+00  90.0  2  5.590170E-01  -26.565051  5.000000E-01  -2.500000E-01\n"
+      "  6.283185E+00  90.0  4  1.000000E-01    0.000000  1.000000E-01   0.000000E+00\n"
+      "  3.141593E+00  90.0  3  2.000000E-01    0.000000  2.000000E-01   0.000000E+00\n",
+      "hand.3", o, db);
   ASSERT_EQ(db.heading_count(), 1u);
   EXPECT_NEAR(db.headings_rad[0], 1.5 * pi, 1e-12);
   const double rg = 1000 * 9.81;
   EXPECT_NEAR(db.excitation[db.at(0, 0)][1].real(), -0.5 * rg * 4, 1e-9);  // sway flips
   EXPECT_NEAR(db.excitation[db.at(0, 0)][1].imag(), 0.25 * rg * 4, 1e-9);
-  EXPECT_NEAR(db.excitation[db.at(0, 0)][3].real(), 0.1 * rg * 8, 1e-9);  // moment: L^3
+  EXPECT_NEAR(db.excitation[db.at(0, 0)][3].real(), 0.1 * rg * 8, 1e-9);   // moment: L^3
   EXPECT_NEAR(db.excitation[db.at(0, 1)][2].real(), -0.2 * rg * 4, 1e-9);  // heave flips
 
   // .hst: C33 L^2, C35 L^3 (sign + after two flips), C44 L^4.
@@ -82,7 +85,8 @@ TEST(WamitFormat, ErrorsNameFileLineAndColumn) {
     return std::string();
   };
   EXPECT_EQ(error_1("1.0 3 3 1.0 abc\n"), "WAMIT .1: x.1:1: column 5: expected a number, found 'abc'");
-  EXPECT_EQ(error_1("1.0 7 3 1.0 2.0\n"), "WAMIT .1: x.1:1: column 2: DOF index must be 1..6 (a single body), found 7.000000");
+  EXPECT_EQ(error_1("1.0 7 3 1.0 2.0\n"),
+            "WAMIT .1: x.1:1: column 2: DOF index must be 1..6 (a single body), found 7.000000");
   EXPECT_EQ(error_1("1.0 3 3 1.0 2.0\n1.0 3 3 1.0 2.0\n"), "WAMIT .1: x.1:2: entry (3, 3) repeated for this period");
   EXPECT_EQ(error_1("-2.0 3 3 1.0\n"),
             "WAMIT .1: x.1:1: column 1: period must be > 0, 0 (infinite frequency) or -1 (zero frequency)");

@@ -82,8 +82,7 @@ void HullOffsets::validate(const std::string& what) const {
   for (std::size_t w = 0; w < half_breadth_m.size(); ++w) {
     if (half_breadth_m[w].size() != stations_m.size())
       throw_config("hull offsets: " + what + ": waterline " + std::to_string(w + 1) + " has " +
-                   std::to_string(half_breadth_m[w].size()) + " cells, expected " +
-                   std::to_string(stations_m.size()));
+                   std::to_string(half_breadth_m[w].size()) + " cells, expected " + std::to_string(stations_m.size()));
     for (double y : half_breadth_m[w])
       if (!std::isnan(y) && !(y >= 0.0 && std::isfinite(y)))
         throw_config("hull offsets: " + what + ": negative or non-finite half-breadth on waterline " +
@@ -116,8 +115,8 @@ HullOffsets parse_hull_offsets_csv(const std::string& text, const std::string& s
     }
     if (cells.size() != hull.stations_m.size() + 1)
       fail_at(source, line_no, int(cells.size()),
-              "expected " + std::to_string(hull.stations_m.size() + 1) + " cells (waterline and one per station), found " +
-                  std::to_string(cells.size()));
+              "expected " + std::to_string(hull.stations_m.size() + 1) +
+                  " cells (waterline and one per station), found " + std::to_string(cells.size()));
     const double z = parse_number(cells[0], source, line_no, 1, "a waterline z in m");
     if (!hull.waterlines_m.empty() && !(z > hull.waterlines_m.back()))
       fail_at(source, line_no, 1, "waterlines must increase");

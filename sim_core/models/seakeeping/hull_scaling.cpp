@@ -58,7 +58,8 @@ HullScaling scale_hull_to_targets(const HullOffsets& input, const HydrostaticTar
   const Eigen::Vector4d goal(targets.volume_m3, targets.volume_m3 * targets.lcb_m, targets.waterplane_area_m2,
                              targets.waterplane_area_m2 * targets.lcf_m);
   Eigen::FullPivLU<Eigen::Matrix4d> lu(m);
-  if (lu.rank() < 4) throw_config("hull scaling: the scaling basis is singular for this table (no hull below the draught?)");
+  if (lu.rank() < 4)
+    throw_config("hull scaling: the scaling basis is singular for this table (no hull below the draught?)");
   const Eigen::Vector4d p = lu.solve(goal - row(base));
   for (int k = 0; k < 4; ++k) out.coefficients[std::size_t(k)] = p[k];
 
@@ -73,8 +74,8 @@ HullScaling scale_hull_to_targets(const HullOffsets& input, const HydrostaticTar
       const double scaled = y + dy;
       if (scaled < 0.0) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "hull scaling: half-breadth at x = %.4g m, z = %.4g m would become %.4g m",
-                      x[s], z[w], scaled);
+        std::snprintf(buf, sizeof buf, "hull scaling: half-breadth at x = %.4g m, z = %.4g m would become %.4g m", x[s],
+                      z[w], scaled);
         throw_config(buf);
       }
       out.hull.half_breadth_m[w][s] = scaled;

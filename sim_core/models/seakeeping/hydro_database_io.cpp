@@ -79,7 +79,8 @@ class Tokens {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != t.size() || used == 0 || !std::isfinite(v)) fail(std::string("expected ") + what + ", found '" + t + "'");
+    if (used != t.size() || used == 0 || !std::isfinite(v))
+      fail(std::string("expected ") + what + ", found '" + t + "'");
     return v;
   }
   std::size_t count(const char* what) {
@@ -109,8 +110,9 @@ std::string format_hydro_database(const HydroDatabase& db) {
   db.validate("to write");
   std::string out;
   out += std::string(magic) + " " + std::to_string(version) + "\n";
-  out += "# SI units; body axes x forward, y starboard, z down, about the reference point; e^{i w t} amplitudes per\n"
-         "# metre of wave amplitude; headings: propagation relative to the bow, clockwise (0 following, pi head sea).\n";
+  out +=
+      "# SI units; body axes x forward, y starboard, z down, about the reference point; e^{i w t} amplitudes per\n"
+      "# metre of wave amplitude; headings: propagation relative to the bow, clockwise (0 following, pi head sea).\n";
   out += "water_density_kg_m3 ";
   put(out, db.water_density_kg_m3);
   out += "\ngravity_m_s2 ";
@@ -183,7 +185,8 @@ std::string format_hydro_database(const HydroDatabase& db) {
 HydroDatabase parse_hydro_database(const std::string& text, const std::string& source) {
   Tokens t(text, source);
   std::string word;
-  if (!t.next(word) || word != magic) t.fail(std::string("expected the header '") + magic + " " + std::to_string(version) + "'");
+  if (!t.next(word) || word != magic)
+    t.fail(std::string("expected the header '") + magic + " " + std::to_string(version) + "'");
   if (t.count("the format version") != std::size_t(version))
     t.fail("unsupported format version (this build reads version " + std::to_string(version) + ")");
   HydroDatabase db;

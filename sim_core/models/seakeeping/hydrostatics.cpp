@@ -43,7 +43,8 @@ OffsetIntegrals integrate_offsets(const std::vector<double>& x, const std::vecto
   const std::size_t ns = x.size();
   auto cell = [&](std::size_t w, std::size_t s) { return std::isnan(y[w][s]) ? 0.0 : y[w][s]; };
   // Per station: sectional area a(x) = 2 int y dz and its first moment about the baseline m(x) = 2 int y z dz, exact
-  // for y linear in z on each interval: int y dz = h (y0 + y1) / 2, int y z dz = h (y0 (2 z0 + z1) + y1 (z0 + 2 z1)) / 6.
+  // for y linear in z on each interval: int y dz = h (y0 + y1) / 2, int y z dz = h (y0 (2 z0 + z1) + y1 (z0 + 2 z1))
+  // / 6.
   std::vector<double> area(ns, 0.0), moment_z(ns, 0.0), b(ns, 0.0);
   for (std::size_t s = 0; s < ns; ++s) {
     for (std::size_t w = 1; w <= top; ++w) {

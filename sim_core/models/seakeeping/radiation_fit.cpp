@@ -160,7 +160,8 @@ RadiationFitReport fit_radiation_kernel(const std::vector<double>& w, const std:
     throw_model("radiation fit: " + std::to_string(M) + " frequencies are too few for order " +
                 std::to_string(o.max_order));
   for (std::size_t k = 0; k < M; ++k)
-    if (!(w[k] > 0.0) || (k > 0 && !(w[k] > w[k - 1]))) throw_model("radiation fit: frequencies must be positive and increase");
+    if (!(w[k] > 0.0) || (k > 0 && !(w[k] > w[k - 1])))
+      throw_model("radiation fit: frequencies must be positive and increase");
   const double w0 = w.back();
   // Data scaled: s = i w / w0, d = (B + i w A) / kappa.
   std::vector<cd> s(M), d(M);

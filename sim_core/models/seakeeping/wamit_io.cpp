@@ -36,7 +36,9 @@ double wrap_heading(double b) {
   return b;
 }
 // WAMIT BETA (deg) to the database heading (rad) and back.
-double to_heading(const WamitOptions& o, double beta_deg) { return wrap_heading((o.to_body_axes ? -1.0 : 1.0) * beta_deg * deg); }
+double to_heading(const WamitOptions& o, double beta_deg) {
+  return wrap_heading((o.to_body_axes ? -1.0 : 1.0) * beta_deg * deg);
+}
 double to_beta_deg(const WamitOptions& o, double heading) {
   double b = (o.to_body_axes ? -1.0 : 1.0) * heading / deg;
   if (b < -180.0) b += 360.0;
@@ -135,7 +137,8 @@ void parse_wamit_1(const std::string& text, const std::string& source, const Wam
   const auto rows = numeric_rows(text, source, 4, 5, ".1");
   std::vector<double> w;
   for (const auto& r : rows) {
-    if (r.v[0] > 0.0) w.push_back(two_pi / r.v[0]);
+    if (r.v[0] > 0.0)
+      w.push_back(two_pi / r.v[0]);
     else if (r.v[0] != 0.0 && r.v[0] != -1.0)
       throw_config("WAMIT .1: " + source + ":" + std::to_string(r.line) +
                    ": column 1: period must be > 0, 0 (infinite frequency) or -1 (zero frequency)");
@@ -180,8 +183,9 @@ void parse_wamit_3(const std::string& text, const std::string& source, const Wam
   }
   set_or_check_frequencies(db, w, source, ".3");
   std::sort(headings.begin(), headings.end());
-  headings.erase(std::unique(headings.begin(), headings.end(), [](double a, double b) { return std::fabs(a - b) < 1e-9; }),
-                 headings.end());
+  headings.erase(
+      std::unique(headings.begin(), headings.end(), [](double a, double b) { return std::fabs(a - b) < 1e-9; }),
+      headings.end());
   db.headings_rad = headings;
   db.excitation.assign(db.heading_count() * db.frequency_count(), Vector6cd::Zero());
   for (const auto& r : rows) {

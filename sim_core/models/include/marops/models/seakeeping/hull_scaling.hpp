@@ -37,11 +37,11 @@ HydrostaticTargets targets_from_restoring(const RestoringParameters& p);
 enum class ScalingMode { proportional, beam_preserving };
 
 struct HullScaling {
-  HullOffsets hull;                     // the scaled table (with the draught as a waterline)
+  HullOffsets hull;                      // the scaled table (with the draught as a waterline)
   std::array<double, 4> coefficients{};  // a0, a1, b0, b1
-  Hydrostatics raw;                     // of the input table
-  Hydrostatics scaled;                  // of the scaled table
-  double min_factor = 1.0;              // extremes of y' / y over the cells with y > 0
+  Hydrostatics raw;                      // of the input table
+  Hydrostatics scaled;                   // of the scaled table
+  double min_factor = 1.0;               // extremes of y' / y over the cells with y > 0
   double max_factor = 1.0;
 };
 

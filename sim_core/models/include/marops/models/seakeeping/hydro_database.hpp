@@ -29,16 +29,16 @@ struct HydroDatabase {
   // pi/2 waves travelling to starboard, pi head sea. Strictly increasing in [0, 2 pi).
   std::vector<double> headings_rad;
 
-  Matrix6d restoring = Matrix6d::Zero();     // C (N/m, N, N m per rad)
-  std::optional<Matrix6d> added_mass_zero;   // A(0), where the source has it
+  Matrix6d restoring = Matrix6d::Zero();        // C (N/m, N, N m per rad)
+  std::optional<Matrix6d> added_mass_zero;      // A(0), where the source has it
   std::optional<Matrix6d> added_mass_infinite;  // A(inf)
-  std::vector<Matrix6d> added_mass;          // A(w), one per frequency
-  std::vector<Matrix6d> damping;             // B(w), one per frequency
+  std::vector<Matrix6d> added_mass;             // A(w), one per frequency
+  std::vector<Matrix6d> damping;                // B(w), one per frequency
   // Indexed [heading * frequencies + frequency] (see at()): N/m and N m/m per metre of wave amplitude.
   std::vector<Vector6cd> excitation;
-  std::vector<Vector6d> mean_drift;          // optional (empty): mean second-order force per amplitude^2, N/m^2
-  std::vector<Vector6cd> motion_rao;         // optional (empty): m/m and rad/m
-  std::string content_hash;                  // identifies the inputs it was computed from (empty: unknown)
+  std::vector<Vector6d> mean_drift;   // optional (empty): mean second-order force per amplitude^2, N/m^2
+  std::vector<Vector6cd> motion_rao;  // optional (empty): m/m and rad/m
+  std::string content_hash;           // identifies the inputs it was computed from (empty: unknown)
 
   std::size_t frequency_count() const { return frequencies_rad_s.size(); }
   std::size_t heading_count() const { return headings_rad.size(); }

@@ -1,7 +1,7 @@
 #pragma once
-// Upright hydrostatics of a HullOffsets table at a draught and zero trim (docs/models/hull.md). Lengths from the aft end
-// of the table (x) and from the baseline (z). Integration: the table is read as the bilinear surface through its cells
-// (linear in z between waterlines, linear in x between stations; the draught is inserted as an extra waterline by
+// Upright hydrostatics of a HullOffsets table at a draught and zero trim (docs/models/hull.md). Lengths from the aft
+// end of the table (x) and from the baseline (z). Integration: the table is read as the bilinear surface through its
+// cells (linear in z between waterlines, linear in x between stations; the draught is inserted as an extra waterline by
 // linear interpolation) and every integral is exact for that surface: trapezoid sums where the integrand is linear,
 // the closed forms for x a(x), x^2 b(x) and b(x)^3 with a, b linear between stations. For a smooth hull the error is
 // that of the interpolation, second order in the station and waterline spacing.
@@ -11,16 +11,16 @@ namespace marops::models::seakeeping {
 
 struct Hydrostatics {
   double draught_m = 0.0;
-  double volume_m3 = 0.0;             // displaced volume
+  double volume_m3 = 0.0;  // displaced volume
   double waterplane_area_m2 = 0.0;
-  double lcb_m = 0.0;                 // centre of buoyancy, x from the aft end
-  double vcb_m = 0.0;                 // KB, above the baseline
-  double lcf_m = 0.0;                 // centre of flotation, x from the aft end
+  double lcb_m = 0.0;                    // centre of buoyancy, x from the aft end
+  double vcb_m = 0.0;                    // KB, above the baseline
+  double lcf_m = 0.0;                    // centre of flotation, x from the aft end
   double waterplane_inertia_t_m4 = 0.0;  // transverse second moment of the waterplane about the centreline
   double waterplane_inertia_l_m4 = 0.0;  // longitudinal second moment about the centre of flotation
-  double bm_t_m = 0.0;                // I_T / V
-  double bm_l_m = 0.0;                // I_L / V
-  double waterline_aft_m = 0.0;       // x extent of the waterplane (first and last station with breadth)
+  double bm_t_m = 0.0;                   // I_T / V
+  double bm_l_m = 0.0;                   // I_L / V
+  double waterline_aft_m = 0.0;          // x extent of the waterplane (first and last station with breadth)
   double waterline_fwd_m = 0.0;
   double waterline_half_breadth_max_m = 0.0;
 
