@@ -1,6 +1,7 @@
 // Hydrostatics against closed form (box, V-section prism, parabolic waterplane), the Gunnerus table raw and scaled to
 // the documented hydrostatics, and the station contours used by strip theory.
 #include "marops/models/seakeeping/hydrostatics.hpp"
+#include "marops/models/seakeeping/restoring.hpp"
 
 #include <gtest/gtest.h>
 
@@ -152,6 +153,10 @@ TEST(Hydrostatics, GunnerusRawAndScaled) {
               targets.lcb_m, targets.lcf_m);
   print("raw", raw);
   print("scaled", s);
+  const auto c = restoring_matrix(s, kg, targets.lcb_m, rho, g);
+  std::printf("scaled restoring about the CG: C33 %.4g C35 %.4g C44 %.4g C55 %.4g (free trim %.4g)\n", c(2, 2),
+              c(2, 4), c(3, 3), c(4, 4), c(4, 4) - c(2, 4) * c(2, 4) / c(2, 2));
+  EXPECT_NEAR(c(2, 4) / 4.217e6, 1.0, 0.005);
   std::printf("scaling a0 %.4f a1 %.4f b0 %.4f b1 %.4f; y'/y in [%.3f, %.3f]\n", fit.coefficients[0],
               fit.coefficients[1], fit.coefficients[2], fit.coefficients[3], fit.min_factor, fit.max_factor);
   // The README's figures for the raw table (about 485 m3, 270 m2, LCB about 16.9 m): within 2 %.
@@ -178,4 +183,23 @@ TEST(Hydrostatics, GunnerusRawAndScaled) {
               (section_area_m2(stations[i]) + section_area_m2(stations[i - 1]));
   // Stations are only those cutting the waterplane: the ends with zero waterline breadth carry no area here.
   EXPECT_NEAR(volume / s.volume_m3, 1.0, 0.01);
+}
+
+TEST(Hydrostatics, RestoringMatrixOfABox) {
+  // Box L 30, B 8, T 2.3, KG 3: C33 = rho g L B, C44 = rho g V GM_T, C55 = rho g V GM_L about the centre of flotation;
+  // about a point d aft of it C35 = rho g A d and C55 grows by rho g A d^2, leaving the free-trim stiffness unchanged.
+  const double L = 30.0, B = 8.0, T = 2.3, kg = 3.0, rho = 1025.0, g = 9.81;
+  const auto box = table(L, 7, 5.0, 6, [&](double, double) { return B / 2; });
+  const auto h = compute_hydrostatics(box, T);
+  const double rg = rho * g, V = L * B * T;
+  const auto c0 = restoring_matrix(h, kg, L / 2, rho, g);
+  EXPECT_NEAR(c0(2, 2) / (rg * L * B), 1.0, 1e-12);
+  EXPECT_NEAR(c0(2, 4), 0.0, 1e-6);
+  EXPECT_NEAR(c0(3, 3) / (rg * V * (T / 2 + B * B / (12 * T) - kg)), 1.0, 1e-12);
+  EXPECT_NEAR(c0(4, 4) / (rg * V * (T / 2 + L * L / (12 * T) - kg)), 1.0, 1e-12);
+  const double d = 4.0;
+  const auto c1 = restoring_matrix(h, kg, L / 2 + d, rho, g);  // reference d forward of the LCF
+  EXPECT_NEAR(c1(2, 4) / (rg * L * B * d), 1.0, 1e-12);       // LCF aft of the point: C35 > 0
+  EXPECT_NEAR((c1(4, 4) - c1(2, 4) * c1(2, 4) / c1(2, 2)) / c0(4, 4), 1.0, 1e-12);
+  EXPECT_EQ(c1(3, 4), 0.0);
 }
