@@ -21,15 +21,15 @@ GreenValue green_regular_part(double K, double y, double z, double eta, double z
   const double ax = std::abs(x);
   const double Y = z + zeta;
   const cd Z(K * Y, K * ax);
-  cd F = 0.0;
-  cd R(-kEulerGamma, 0.0);
-  if (std::abs(Z) > 0.0) {
-    F = exp_e1(Z);
-    R = F + std::log(Z);
-  }
   const double eKY = std::exp(K * Y);
   const double s = std::sin(K * ax);
   const double c = std::cos(K * ax);
+  cd F = 0.0;
+  cd R(-kEulerGamma, 0.0);
+  if (Z.real() != 0.0 || Z.imag() != 0.0) {
+    F = exp_e1(Z, cd(eKY * c, eKY * s));
+    R = F + std::log(Z);
+  }
   const double sgn = x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
   GreenValue g;
   g.value = 2.0 * std::log(K) - 2.0 * R.real() + 2.0 * kPi * eKY * cd(s, c);

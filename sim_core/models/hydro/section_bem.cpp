@@ -72,6 +72,7 @@ SectionBem::SectionBem(SectionContour contour, double rho, double g, BemOptions 
     log2_normal_[m].resize(n_all_, n_all_);
     near_[m].resize(n_all_, n_all_);
     gauss_near_[m].resize(static_cast<std::size_t>(n_all_));
+    gauss_mid_[m].resize(static_cast<std::size_t>(n_all_));
     gauss_far_[m].resize(static_cast<std::size_t>(n_all_));
     for (int j = 0; j < n_all_; ++j) {
       const Panel& s = sources_[static_cast<std::size_t>(j)];
@@ -80,7 +81,8 @@ SectionBem::SectionBem(SectionContour contour, double rho, double g, BemOptions 
       const Eigen::Vector2d ai = mirror_z(a);
       const Eigen::Vector2d bi = mirror_z(b);
       gauss_near_[m][static_cast<std::size_t>(j)] = panel_gauss(a, b, 8);
-      gauss_far_[m][static_cast<std::size_t>(j)] = panel_gauss(a, b, 3);
+      gauss_mid_[m][static_cast<std::size_t>(j)] = panel_gauss(a, b, 4);
+      gauss_far_[m][static_cast<std::size_t>(j)] = panel_gauss(a, b, 2);
       for (int i = 0; i < n_all_; ++i) {
         const Panel& c = sources_[static_cast<std::size_t>(i)];
         const Eigen::Vector2d p = c.midpoint;
@@ -88,7 +90,10 @@ SectionBem::SectionBem(SectionContour contour, double rho, double g, BemOptions 
         const auto l2 = log_segment_integral(p.x(), p.y(), ai.x(), ai.y(), bi.x(), bi.y());
         log1_value_[m](i, j) = l1.value;
         log2_value_[m](i, j) = l2.value;
-        near_[m](i, j) = (p - 0.5 * (a + b)).norm() < 3.0 * s.length;
+        // Rule by distance: 8 points within 1.5 panel lengths (log-like behaviour of the regular part's gradient
+        // near the free surface), 4 within 5, else 2.
+        const double d = (p - 0.5 * (a + b)).norm() / s.length;
+        near_[m](i, j) = d < 1.5 ? 2 : (d < 5.0 ? 1 : 0);
         log1_normal_[m](i, j) = l1.dy * c.normal.x() + l1.dz * c.normal.y();
         log2_normal_[m](i, j) = l2.dy * c.normal.x() + l2.dz * c.normal.y();
       }
@@ -117,8 +122,9 @@ SectionBem::Influence SectionBem::influence(double K) const {
     for (int j = 0; j < n_all_; ++j) {
       for (int i = 0; i < n_all_; ++i) {
         const Eigen::Vector2d p = sources_[static_cast<std::size_t>(i)].midpoint;
-        const auto& pts = near_[m](i, j) ? gauss_near_[m][static_cast<std::size_t>(j)]
-                                         : gauss_far_[m][static_cast<std::size_t>(j)];
+        const auto js = static_cast<std::size_t>(j);
+        const int rule = near_[m](i, j);
+        const auto& pts = rule == 2 ? gauss_near_[m][js] : (rule == 1 ? gauss_mid_[m][js] : gauss_far_[m][js]);
         cd v = 0.0;
         cd dy = 0.0;
         cd dz = 0.0;
@@ -269,7 +275,8 @@ SectionExcitation SectionBem::excitation(const RadiationSolution& radiation, dou
       // The mirror half: y -> -y, n_y -> -n_y, n_4 -> -n_4, phi_2 and phi_4 odd, phi_3 even.
       const Eigen::Vector3d n0 = normal_modes(p);
       const Eigen::Vector3d n(side * n0(kSway), n0(kHeave), side * n0(kRoll));
-      for (const auto& q : panel_gauss(p.start, p.end, 4)) {
+      // Two Gauss points: K times the panel length stays below 1, the 2-point error below 1e-4 of the panel's force.
+      for (const auto& q : panel_gauss(p.start, p.end, 2)) {
         const cd wave = std::exp(cd(K * q.y(), -K * side * q.x() * sin_beta));
         const Eigen::Vector3d nq(n(kSway), n(kHeave), side * (q.x() * p.normal.y() - q.y() * p.normal.x()));
         for (int k = 0; k < 3; ++k) out.froude_krylov(k) += -rho_ * g_ * q.z() * wave * nq(k);

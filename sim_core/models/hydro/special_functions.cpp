@@ -94,17 +94,19 @@ GaussRule make_rule(int n) {
 
 }  // namespace
 
-std::complex<double> exp_e1(std::complex<double> z) {
+std::complex<double> exp_e1(std::complex<double> z) { return exp_e1(z, std::exp(z)); }
+
+std::complex<double> exp_e1(std::complex<double> z, std::complex<double> exp_z) {
   const double r = std::abs(z);
   if (r == 0.0) throw_usage("exp_e1: E1(z) is singular at z = 0");
   // The series loses about e^{|z| + Re z} times the machine precision (its terms reach e^{|z|}, the result is
   // e^{-Re z} / |z|): used while that stays below e^18 (1e-8 relative). The continued fraction converges fast in the
   // right half plane, the asymptotic series is exact to e^{-30} for |z| >= 30 (near the negative real axis the
   // Stokes term it misses is smaller still), the continued fraction covers what is left.
-  if (r <= 4.0) return std::exp(z) * e1_series(z);
+  if (r <= 4.0) return exp_z * e1_series(z);
   if (z.real() >= 0.0) return exp_e1_continued_fraction(z);
   if (r >= 30.0) return exp_e1_asymptotic(z);
-  if (r + z.real() < 18.0) return std::exp(z) * e1_series(z);
+  if (r + z.real() < 18.0) return exp_z * e1_series(z);
   return exp_e1_continued_fraction(z);
 }
 

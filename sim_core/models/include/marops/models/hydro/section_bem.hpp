@@ -96,9 +96,10 @@ class SectionBem {
   // Frequency-independent parts: integrals of ln r1 and ln r2 over source j (m = 0 itself, m = 1 its mirror image)
   // at collocation point i: value and normal derivative (on the lid d/dz).
   std::array<Eigen::MatrixXd, 2> log1_value_, log2_value_, log1_normal_, log2_normal_;
-  // Gauss points (y, z, weight * length) of each source panel and its mirror, near and far rules.
-  std::array<std::vector<std::vector<Eigen::Vector3d>>, 2> gauss_near_, gauss_far_;
-  std::array<Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>, 2> near_;
+  // Gauss points (y, z, weight * length) of each source panel and its mirror: 8, 4 and 2 points, and which rule
+  // (2, 1, 0) each collocation point uses for each source.
+  std::array<std::vector<std::vector<Eigen::Vector3d>>, 2> gauss_near_, gauss_mid_, gauss_far_;
+  std::array<Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>, 2> near_;
 };
 
 }  // namespace marops::models::hydro

@@ -13,6 +13,8 @@ inline constexpr double kEulerGamma = 0.57721566490153286061;
 // (special_functions.cpp); relative accuracy 1e-8 or better (tested against the Laplace integral). Throws
 // marops::Error(usage) for z = 0.
 std::complex<double> exp_e1(std::complex<double> z);
+// The same with e^z supplied by the caller (who often has it already).
+std::complex<double> exp_e1(std::complex<double> z, std::complex<double> exp_z);
 
 // Gauss-Legendre nodes and weights on [-1, 1] for n points (n >= 1), computed once per n and cached.
 struct GaussRule {
