@@ -143,16 +143,17 @@ TEST(StripTheory, SymmetryReciprocityAndSigns) {
 
 TEST(StripTheory, KramersKronigConsistencyOfAddedMassAndDamping) {
   // A_ij(w) - A_ij(inf) = (2 / pi) PV int_0^inf B_ij(v) / (v^2 - w^2) dv (causality of the radiation kernel). On a
-  // box hull (two identical rectangular end stations, b = 2 m, T = 1 m, L = 10 m): B on 0.02..10 rad/s in steps of
-  // 0.02 (the tail beyond 10 rad/s, where B has fallen below 1e-3 of its peak, is neglected), the pole removed by
-  // subtracting B(w). A(inf) from the omega -> inf sections. Tolerance 3 % of A(w): the trapezoidal quadrature and
-  // the panel method's error at the high frequencies (16 panels, wavelength 0.6 m at 10 rad/s) of a decaying B.
+  // box hull (two identical rectangular end stations, b = 2 m, T = 1 m, L = 10 m): B on 0..10 rad/s in steps of
+  // 0.02, the pole removed by subtracting B(w), the tail beyond 10 rad/s from a power law fitted to B on 5..10 rad/s.
+  // A(inf) from the omega -> inf sections. Tolerance 2 % of A(w) (measured: below 1 %): the quadrature, the tail model, the
+  // panel method's error at high frequencies (16 panels, wavelength 0.6 m at 10 rad/s).
   hydro::StripTheoryInput in;
   in.stations = {{-5.0, box_section(2.0, 1.0)}, {5.0, box_section(2.0, 1.0)}};
   in.panels_per_section = 16;
   const double dv = 0.02;
   for (int k = 1; k <= 500; ++k) in.omegas.push_back(k * dv);
   const auto r = hydro::strip_theory(in);
+  double worst = 0.0;
   for (double w : {0.6, 1.0, 1.6, 2.4}) {
     for (int p : {kSway, kHeave, kRoll}) {
       // Interpolate B(w) linearly on the grid.
@@ -160,24 +161,31 @@ TEST(StripTheory, KramersKronigConsistencyOfAddedMassAndDamping) {
       const double idx = w / dv - 1.0;
       const auto i0 = static_cast<std::size_t>(idx);
       const double Bw = B(i0) + (idx - i0) * (B(i0 + 1) - B(i0));
-      double sum = 0.0;
+      // Trapezoidal rule from v = 0, where B = 0 (2-D damping vanishes with the frequency).
+      double sum = 0.5 * dv * (0.0 - Bw) / (0.0 - w * w);
       for (std::size_t i = 0; i < in.omegas.size(); ++i) {
         const double v = in.omegas[i];
-        const double wt = (i == 0 || i + 1 == in.omegas.size()) ? 0.5 * dv : dv;
+        const double wt = i + 1 == in.omegas.size() ? 0.5 * dv : dv;
         if (std::abs(v - w) < 1e-12) continue;
         sum += wt * (B(i) - Bw) / (v * v - w * w);
       }
+      const std::size_t last = in.omegas.size() - 1;
       const double vmax = in.omegas.back();
       sum += Bw * std::log((vmax - w) / (vmax + w)) / (2.0 * w);  // PV int_0^vmax dv / (v^2 - w^2)
+      // Tail: B ~ B(vmax) (vmax / v)^n with n from the last half of the grid; int_vmax^inf B / v^2 dv.
+      const double n = std::max(1.0, -std::log(B(last) / B(last / 2)) / std::log(vmax / in.omegas[last / 2]));
+      sum += B(last) / (vmax * (n + 1.0));
       const double a_kk = r.added_mass_infinite(p, p) + 2.0 / kPi * sum;
       // The direct value at w (on the grid).
       hydro::StripTheoryInput one = in;
       one.omegas = {w};
       const double a_direct = hydro::strip_theory(one).added_mass[0](p, p);
-      EXPECT_NEAR(a_kk / a_direct, 1.0, 0.03) << "dof " << p << " omega " << w << " KK " << a_kk << " direct "
+      EXPECT_NEAR(a_kk / a_direct, 1.0, 0.02) << "dof " << p << " omega " << w << " KK " << a_kk << " direct "
                                                << a_direct;
+      worst = std::max(worst, std::abs(a_kk / a_direct - 1.0));
     }
   }
+  std::cout << "Kramers-Kronig: worst relative difference " << worst << "\n";
 }
 
 TEST(StripTheory, TimingOfATypicalDatabase) {
