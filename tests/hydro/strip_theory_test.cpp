@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <iostream>
 
@@ -195,8 +196,11 @@ TEST(StripTheory, TimingOfATypicalDatabase) {
   for (int k = 0; k < 40; ++k) in.omegas.push_back(0.2 + 2.8 * k / 39.0);
   for (int h = 0; h < 36; ++h) in.headings.push_back(h * kPi / 18.0);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   const auto r = hydro::strip_theory(in);
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "strip theory: 40 frequencies x 20 stations x 36 headings in " << seconds << " s\n";
+  std::cout << "strip theory: 40 frequencies x 20 stations x 36 headings in " << seconds << " s wall, " << cpu
+            << " s CPU\n";
   EXPECT_EQ(r.added_mass.size(), 40u);
 }

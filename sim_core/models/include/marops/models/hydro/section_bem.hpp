@@ -52,7 +52,7 @@ struct SectionExcitation {
 struct BemOptions {
   bool irregular_frequency_lid = true;
   // Lid panel length relative to the mean panel length of the contour.
-  double lid_panel_ratio = 1.0;
+  double lid_panel_ratio = 2.0;
 };
 
 class SectionBem {
