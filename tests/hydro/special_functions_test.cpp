@@ -21,7 +21,9 @@ cd integrate(const std::function<cd(double)>& f, double a, double b, int interva
   const double h = (b - a) / intervals;
   for (int i = 0; i < intervals; ++i) {
     const double c = a + (i + 0.5) * h;
-    for (std::size_t k = 0; k < rule.nodes.size(); ++k) sum += rule.weights[k] * 0.5 * h * f(c + 0.5 * h * rule.nodes[k]);
+    for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+      sum += rule.weights[k] * 0.5 * h * f(c + 0.5 * h * rule.nodes[k]);
+    }
   }
   return sum;
 }

@@ -146,8 +146,8 @@ TEST(StripTheory, KramersKronigConsistencyOfAddedMassAndDamping) {
   // A_ij(w) - A_ij(inf) = (2 / pi) PV int_0^inf B_ij(v) / (v^2 - w^2) dv (causality of the radiation kernel). On a
   // box hull (two identical rectangular end stations, b = 2 m, T = 1 m, L = 10 m): B on 0..10 rad/s in steps of
   // 0.02, the pole removed by subtracting B(w), the tail beyond 10 rad/s from a power law fitted to B on 5..10 rad/s.
-  // A(inf) from the omega -> inf sections. Tolerance 2 % of A(w) (measured: below 1 %): the quadrature, the tail model, the
-  // panel method's error at high frequencies (16 panels, wavelength 0.6 m at 10 rad/s).
+  // A(inf) from the omega -> inf sections. Tolerance 2 % of A(w) (measured: 1.2 % at worst): the quadrature, the tail
+  // model, the panel method's error at high frequencies (16 panels, wavelength 0.6 m at 10 rad/s).
   hydro::StripTheoryInput in;
   in.stations = {{-5.0, box_section(2.0, 1.0)}, {5.0, box_section(2.0, 1.0)}};
   in.panels_per_section = 16;

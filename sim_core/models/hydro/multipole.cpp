@@ -67,7 +67,10 @@ std::pair<cd, cd> multipole(const LewisSection& l, double K, int m, bool symmetr
   const int lead = symmetric ? 2 * m : 2 * m + 1;
   const int p0 = lead - 1;
   const std::array<std::pair<int, double>, 4> terms = {
-      std::pair<int, double>{lead, 1.0}, {p0, km / p0}, {p0 + 2, km * l.a1 / (p0 + 2)}, {p0 + 4, -3.0 * km * l.a3 / (p0 + 4)}};
+      std::pair<int, double>{lead, 1.0},
+      {p0, km / p0},
+      {p0 + 2, km * l.a1 / (p0 + 2)},
+      {p0 + 4, -3.0 * km * l.a3 / (p0 + 4)}};
   cd f = 0.0;
   cd df = 0.0;
   for (const auto& [n, coef] : terms) {

@@ -31,7 +31,8 @@ SectionContour::SectionContour(std::vector<Eigen::Vector2d> points) : points_(st
   }
   points_.front().x() = 0.0;
   if (points_.front().y() >= -tol) {
-    throw_config("section contour: the keel must be below the waterline (z < 0), got " + point_text(0, points_.front()));
+    throw_config("section contour: the keel must be below the waterline (z < 0), got " +
+                 point_text(0, points_.front()));
   }
   if (std::abs(points_.back().y()) > tol) {
     throw_config("section contour: the last point must be on the waterline (z = 0), got " +

@@ -1,7 +1,8 @@
 #pragma once
 // Deep-water 2-D pulsating-source Green function (docs/models/hydrodynamics.md, "Green function"). Time factor
 // e^{i omega t}, z up, fluid z < 0, K = omega^2 / g. For a source at (eta, zeta), field point (y, z):
-//   G = ln r1 - ln r2 - 2 PV int_0^inf e^{k (z + zeta)} cos(k (y - eta)) / (k - K) dk + 2 pi i e^{K (z + zeta)} cos(K (y - eta))
+//   G = ln r1 - ln r2 - 2 PV int_0^inf e^{k (z + zeta)} cos(k (y - eta)) / (k - K) dk
+//       + 2 pi i e^{K (z + zeta)} cos(K (y - eta))
 // r1 = |p - q|, r2 = |p - q'| with q' = (eta, -zeta) the image. With the principal-value integral in the closed form
 // Re[e^Z E1(Z)] - pi e^{K Y} sin(K |x|), Z = K (Y + i |x|), Y = z + zeta, x = y - eta, it is evaluated as
 //   G = ln r1 + ln r2 + 2 ln K - 2 Re[e^Z E1(Z) + ln Z] + 2 pi e^{K Y} (sin K|x| + i cos K x),
