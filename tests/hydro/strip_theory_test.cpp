@@ -140,6 +140,17 @@ TEST(StripTheory, SymmetryReciprocityAndSigns) {
                  return bad;
                }()),
                marops::Error);
+  // A bad contour is reported with its station.
+  hydro::StripTheoryInput bad;
+  bad.stations = {{0.0, box_section(1, 1)}, {2.0, {{0.0, -1.0}, {0.0, -0.5}, {1.0, 0.0}}}};
+  bad.omegas = {1.0};
+  try {
+    hydro::strip_theory(bad);
+    ADD_FAILURE() << "no error for a contour along the centreline";
+  } catch (const marops::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("station 1 (x = 2.0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("centreline"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StripTheory, KramersKronigConsistencyOfAddedMassAndDamping) {

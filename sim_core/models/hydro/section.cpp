@@ -52,6 +52,10 @@ SectionContour::SectionContour(std::vector<Eigen::Vector2d> points) : points_(st
     if (i > 0 && (p - points_[i - 1]).norm() <= tol) {
       throw_config("section contour: " + point_text(i, p) + " repeats the previous point");
     }
+    if (i > 0 && std::abs(p.x()) <= tol && std::abs(points_[i - 1].x()) <= tol) {
+      throw_config("section contour: the segment ending at " + point_text(i, p) +
+                   " lies on the centreline y = 0 (a section is its half from the keel outwards)");
+    }
   }
 }
 

@@ -90,6 +90,10 @@ StripTheoryResult strip_theory(const StripTheoryInput& input) {
   out.damping.assign(n_w, Matrix6d::Zero());
   out.froude_krylov.assign(n_w, std::vector<Vector6cd>(n_h, Vector6cd::Zero()));
   out.diffraction.assign(n_w, std::vector<Vector6cd>(n_h, Vector6cd::Zero()));
+  out.section_coefficients.assign(n_st, std::vector<SectionCoefficients>(n_w));
+  for (std::size_t k = 0; k < n_st; ++k) {
+    for (std::size_t i = 0; i < n_w; ++i) out.section_coefficients[k][i].omega = input.omegas[i];
+  }
   for (std::size_t k = 0; k < n_st; ++k) {
     if (!sections[k]) continue;
     const double x = input.stations[k].x;
@@ -97,6 +101,7 @@ StripTheoryResult strip_theory(const StripTheoryInput& input) {
       const double omega = input.omegas[i];
       const double wavenumber = omega * omega / input.g;
       const RadiationSolution rad = sections[k]->solve(omega);
+      out.section_coefficients[k][i] = rad.coefficients;
       add_section(out.added_mass[i], rad.coefficients.added_mass, x, weight[k]);
       add_section(out.damping[i], rad.coefficients.damping, x, weight[k]);
       for (std::size_t h = 0; h < n_h; ++h) {

@@ -20,7 +20,7 @@ struct Panel {
 class SectionContour {
  public:
   // points: keel first (y = 0, z < 0), waterline last (z = 0), y >= 0 and z <= 0 throughout, consecutive points
-  // distinct. Throws marops::Error(config) naming the offending point and value otherwise.
+  // distinct, no segment along the centreline. Throws marops::Error(config) naming the offending point otherwise.
   explicit SectionContour(std::vector<Eigen::Vector2d> points);
 
   const std::vector<Eigen::Vector2d>& points() const { return points_; }

@@ -49,6 +49,8 @@ struct StripTheoryResult {
   // [omega index][heading index]
   std::vector<std::vector<Vector6cd>> froude_krylov;
   std::vector<std::vector<Vector6cd>> diffraction;
+  // The 2-D coefficients behind the sums: [station index][omega index] (all zero for a station without a section).
+  std::vector<std::vector<SectionCoefficients>> section_coefficients;
   Vector6cd excitation(std::size_t omega_index, std::size_t heading_index) const {
     return froude_krylov[omega_index][heading_index] + diffraction[omega_index][heading_index];
   }
