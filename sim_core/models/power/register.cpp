@@ -1,12 +1,10 @@
-#include <memory>
-
 #include "marops/models/power/power_plant.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::models {
 
 void register_power_models(ComponentRegistry& registry) {
-  registry.add("PowerPlant", [] { return std::make_unique<PowerPlant>(); },
+  registry.add<PowerPlant>("PowerPlant",
                "gensets on a common bus: swing equation, droop, available power and thrust limitation");
 }
 

@@ -1,5 +1,3 @@
-#include <memory>
-
 #include "marops/models/propulsion/thruster.hpp"
 #include "marops/models/propulsion/thruster_drive.hpp"
 #include "marops/models/register.hpp"
@@ -7,11 +5,9 @@
 namespace marops::models {
 
 void register_propulsion_models(ComponentRegistry& registry) {
-  registry.add("PMAzimuth", [] { return std::make_unique<PMAzimuth>(); },
-               "azimuth thruster: T = rho D^4 K_T n|n| at the azimuth angle");
-  registry.add("TunnelThruster", [] { return std::make_unique<TunnelThruster>(); },
-               "tunnel thruster: sway thrust rho D^4 K_T n|n|");
-  registry.add("ThrusterDrive", [] { return std::make_unique<ThrusterDrive>(); },
+  registry.add<PMAzimuth>("PMAzimuth", "azimuth thruster: T = rho D^4 K_T n|n| at the azimuth angle");
+  registry.add<TunnelThruster>("TunnelThruster", "tunnel thruster: sway thrust rho D^4 K_T n|n|");
+  registry.add<ThrusterDrive>("ThrusterDrive",
                "thruster drive: thrust command to shaft speed (first order, rate limit), electrical power");
 }
 

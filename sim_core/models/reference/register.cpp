@@ -1,5 +1,3 @@
-#include <memory>
-
 #include "marops/models/reference/mass_spring_damper.hpp"
 #include "marops/models/reference/signal_generator.hpp"
 #include "marops/models/register.hpp"
@@ -7,10 +5,8 @@
 namespace marops::models {
 
 void register_reference_models(ComponentRegistry& registry) {
-  registry.add("MassSpringDamper", [] { return std::make_unique<MassSpringDamper>(); },
-               "m x'' + c x' + k x = force (reference problem)");
-  registry.add("SignalGenerator", [] { return std::make_unique<SignalGenerator>(); },
-               "constant, step, ramp or sine source");
+  registry.add<MassSpringDamper>("MassSpringDamper", "m x'' + c x' + k x = force (reference problem)");
+  registry.add<SignalGenerator>("SignalGenerator", "constant, step, ramp or sine source");
 }
 
 }  // namespace marops::models

@@ -15,6 +15,11 @@ class ComponentRegistry {
  public:
   using Factory = std::function<std::unique_ptr<Component>()>;
   void add(const std::string& type_name, Factory factory, const std::string& summary = {});
+  // Registers T (default-constructible) under type_name.
+  template <typename T>
+  void add(const std::string& type_name, const std::string& summary) {
+    add(type_name, [] { return std::make_unique<T>(); }, summary);
+  }
   bool contains(const std::string& type_name) const;
   // Throws Error(config) "unknown component type 'X' (did you mean: ...)".
   std::unique_ptr<Component> create(const std::string& type_name) const;
