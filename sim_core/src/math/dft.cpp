@@ -17,8 +17,8 @@ using Complex = std::complex<double>;
 // Bluestein's chirp-z transform of a real x of any length n (see dft.hpp): the full spectrum's first n/2 + 1 bins.
 std::vector<Complex> bluestein(const std::vector<double>& x) {
   const std::size_t n = x.size();
-  std::size_t m = 1;
-  while (m < 2 * n - 1) m <<= 1;
+  std::size_t m = 2 * n - 1;  // the convolution's length: the first 5-smooth length that holds it
+  while (!is_five_smooth(m)) ++m;
   // w_j = exp(-i pi j^2 / n), with j^2 reduced modulo 2 n exactly (the chirp's period).
   std::vector<Complex> w(n);
   const std::uint64_t period = 2 * static_cast<std::uint64_t>(n);
@@ -31,14 +31,16 @@ std::vector<Complex> bluestein(const std::vector<double>& x) {
   for (std::size_t j = 0; j < n; ++j) a[j] = x[j] * w[j];
   b[0] = std::conj(w[0]);
   for (std::size_t j = 1; j < n; ++j) b[j] = b[m - j] = std::conj(w[j]);
+  // Three forward transforms of one plan: the inverse as conj(FFT(conj(y))) / m.
   Eigen::FFT<double> fft;
   std::vector<Complex> fa, fb, conv;
   fft.fwd(fa, a);
   fft.fwd(fb, b);
-  for (std::size_t j = 0; j < m; ++j) fa[j] *= fb[j];
-  fft.inv(conv, fa);  // scaled by 1 / m
+  for (std::size_t j = 0; j < m; ++j) fa[j] = std::conj(fa[j] * fb[j]);
+  fft.fwd(conv, fa);
+  const double scale = 1.0 / static_cast<double>(m);
   std::vector<Complex> out(n / 2 + 1);
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = w[k] * conv[k];
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = w[k] * std::conj(conv[k]) * scale;
   return out;
 }
 

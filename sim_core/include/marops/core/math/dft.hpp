@@ -5,7 +5,7 @@
 // are O(N log N)). Any other N would need kissfft's generic butterfly, O(p) per sample for each prime factor p (O(N^2)
 // for a prime N), so the exact-length transform is done by Bluestein's chirp-z identity instead,
 //   k n = (k^2 + n^2 - (k - n)^2) / 2  =>  X_k = w_k sum_n (x_n w_n) conj(w_{k-n}),  w_m = exp(-i pi m^2 / N),
-// a convolution computed with Eigen's FFT of a power-of-two length M >= 2N - 1. The chirp angle is reduced
+// a convolution computed with Eigen's FFT of the first 5-smooth length M >= 2N - 1. The chirp angle is reduced
 // exactly (m^2 mod 2N in integers) so it stays accurate for long records. No padding of the record: the bins are
 // those of length N.
 #include <complex>
