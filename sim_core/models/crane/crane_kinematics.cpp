@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "marops/core/math/constants.hpp"
+
 namespace marops::models::crane {
 
 namespace {
 
-constexpr double half_pi = 1.5707963267948966;
+using math::half_pi;  // 0.5 pi, the same double as the literal 1.5707963267948966 used before
 
 // Main-boom cylinder: triangle with sides a1 (pivot to cylinder base), 0.5 m (pivot to the cylinder's boom eye) and cl1.
 const double main_side_a1 = std::sqrt(1.4 * 1.4 + 0.5 * 0.5);

@@ -2,34 +2,13 @@
 
 #include <cmath>
 
+#include "marops/core/math/frames.hpp"
+
 // Motion transfer: the ship pose at the start of a macro step (non-finite inputs hold their last finite value),
 // extrapolated over the step, and the tip's NED position, velocity and acceleration; posture heights for the power.
 namespace marops::models::crane {
 
 namespace {
-
-// Rotation body (Fossen: x forward, y starboard, z down) -> NED, zyx Euler angles.
-Eigen::Matrix3d rotation_ned_from_body(const double* euler) {
-  const double cf = std::cos(euler[0]), sf = std::sin(euler[0]);
-  const double ct = std::cos(euler[1]), st = std::sin(euler[1]);
-  const double cp = std::cos(euler[2]), sp = std::sin(euler[2]);
-  Eigen::Matrix3d r;
-  r << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,
-       sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,
-       -st, ct * sf, ct * cf;
-  return r;
-}
-
-// Euler-angle rates from body rates: Theta_dot = T(Theta) omega.
-void euler_rates(const double* euler, const double* omega, double* rates) {
-  const double cf = std::cos(euler[0]), sf = std::sin(euler[0]);
-  const double ct = std::cos(euler[1]);
-  const double ct_safe = std::fabs(ct) < 1e-6 ? (ct < 0 ? -1e-6 : 1e-6) : ct;
-  const double tt = std::sin(euler[1]) / ct_safe;
-  rates[0] = omega[0] + sf * tt * omega[1] + cf * tt * omega[2];
-  rates[1] = cf * omega[1] - sf * omega[2];
-  rates[2] = (sf * omega[1] + cf * omega[2]) / ct_safe;
-}
 
 double finite_or(double value, double fallback) { return std::isfinite(value) ? value : fallback; }
 
@@ -61,14 +40,14 @@ void Crane::snapshot_ship() {
     ship_v0_[i] = ship_velocity_ned_m_per_s_[i];
     euler0_[i] = ship_euler_rad_[i];
   }
-  const Eigen::Matrix3d r = rotation_ned_from_body(euler0_.data());
+  const Eigen::Matrix3d r = math::rotation_ned_from_body(euler0_.data());
   const Eigen::Vector3d omega(ship_rate_body_rad_per_s_.data());
   const Eigen::Vector3d nu = r.transpose() * ship_v0_;
   const Eigen::Vector3d nu_dot(ship_acceleration_body_m_per_s2_.data());
   // NED acceleration of the CG: R (nu_dot + omega x nu).
   ship_a0_ = r * (nu_dot + omega.cross(nu));
-  euler_rates(euler0_.data(), ship_rate_body_rad_per_s_.data(), euler_rate0_.data());
-  euler_rates(euler0_.data(), ship_angular_acceleration_body_rad_per_s2_.data(), euler_acc0_.data());
+  math::euler_rates_bounded(euler0_.data(), ship_rate_body_rad_per_s_.data(), euler_rate0_.data());
+  math::euler_rates_bounded(euler0_.data(), ship_angular_acceleration_body_rad_per_s2_.data(), euler_acc0_.data());
 }
 
 void Crane::ship_attitude(double tau, double* euler) const {
@@ -84,7 +63,7 @@ Eigen::Vector3d Crane::tip_relative_ned(double tau) const {
   const Eigen::Vector3d r_body(tip_ship.x() - cg_ship_m_[0], tip_ship.y() - cg_ship_m_[1], -(tip_ship.z() - cg_ship_m_[2]));
   double euler[3];
   ship_attitude(tau, euler);
-  return rotation_ned_from_body(euler) * r_body;
+  return math::rotation_ned_from_body(euler) * r_body;
 }
 
 Crane::TipKinematics Crane::tip_kinematics(double tau) const {

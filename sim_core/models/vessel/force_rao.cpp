@@ -8,13 +8,15 @@
 #include <map>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/angles.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/core/numeric_table.hpp"
 
 namespace marops::models {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
-constexpr double two_pi = 2.0 * pi;
+using math::pi;
+using math::two_pi;
 
 // Bracketing index and weight of v in an increasing grid, clamped at the ends.
 void bracket(const std::vector<double>& grid, double v, std::size_t& i, double& f) {
@@ -50,8 +52,7 @@ void ForceRaoTable::interpolate(double omega, double beta, double* out) const {
   bracket(omegas, omega, iw, fw);
   const std::size_t iw1 = omegas.size() > 1 ? iw + 1 : iw;
   // Periodic heading: wrap into [0, 2 pi) and find the interval (the last one wraps to the first heading).
-  double b = std::fmod(beta, two_pi);
-  if (b < 0.0) b += two_pi;
+  const double b = math::wrap_to_two_pi_closed(beta);
   const std::size_t nh = headings.size();
   std::size_t ih = 0, ih1 = 0;
   double fh = 0.0;

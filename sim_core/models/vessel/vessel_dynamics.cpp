@@ -2,15 +2,14 @@
 
 #include <cmath>
 
-#include "vessel_frames.hpp"
+#include "marops/core/math/frames.hpp"
 
 // The equations of motion: kinematics, current, restoring, Coriolis and damping, and the outputs from the state.
 namespace marops::models {
 
-using vessel_frames::cross;
-using vessel_frames::rotate;
-using vessel_frames::rotate_transposed;
-using vessel_frames::rotation;
+using math::cross;
+using math::rotate;
+using math::rotate_transposed;
 
 void VesselModel::before_step(time_ns t, time_ns dt) {
   check_environment_inputs();
@@ -26,15 +25,11 @@ void VesselModel::derivatives(double t, const double* x, double* xdot) {
   const double* v = x + 6;   // u, v, w
   const double* w = x + 9;   // p, q, r
   double r[9];
-  rotation(angles[0], angles[1], angles[2], r);
+  math::rotation_ned_from_body(angles[0], angles[1], angles[2], r);
 
   // Kinematics: position rate R v, Euler-angle rate T(Theta) omega.
   rotate(r, v, xdot);
-  const double sf = std::sin(angles[0]), cf = std::cos(angles[0]);
-  const double ct = std::cos(angles[1]), tt = std::tan(angles[1]);
-  xdot[3] = w[0] + sf * tt * w[1] + cf * tt * w[2];
-  xdot[4] = cf * w[1] - sf * w[2];
-  xdot[5] = (sf * w[1] + cf * w[2]) / ct;
+  math::euler_rates(angles, w, xdot + 3);
 
   // Current: body-axis velocity nu_c and its rate R^T a_c - omega x nu_c.
   double cn, ce, can, cae;

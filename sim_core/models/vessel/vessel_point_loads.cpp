@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "vessel_frames.hpp"
+#include "marops/core/math/frames.hpp"
 
 // The additional point forces (body and NED) as forces and moments about the CG.
 namespace marops::models {
 
-using vessel_frames::cross;
+using math::cross;
 
 void VesselModel::compute_external(const double* eta) {
   for (double& v : external_body_) v = 0.0;

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "vessel_frames.hpp"
+#include "marops/core/math/constants.hpp"
 
 // First-order wave loads (force RAO per wave component) and the mean wave drift.
 namespace marops::models {
 
-using vessel_frames::pi;
+using math::pi;
 
 // A restored run continues bit-identically: the component sets and the RAO coefficients are rebuilt at the saved
 // targets and heading.

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "vessel_frames.hpp"
+#include "marops/core/math/constants.hpp"
 
 // Wind load (Blendermann coefficients) from the relative wind.
 namespace marops::models {
 
-using vessel_frames::pi;
+using math::pi;
 
 void VesselModel::compute_wind(double t, const double* x, double* tau) const {
   for (int d = 0; d < 6; ++d) tau[d] = 0.0;

@@ -6,8 +6,9 @@
 // serialized state as an opaque blob.
 //
 // save() appends one StateEntry per member, in declaration order, and the member's values to the list of its kind.
-// restore() first checks the whole saved state against the declarations (type, entry names, kinds, sizes) and throws
-// Error(usage) naming the first difference; only then it writes the members, in declaration order.
+// restore() first checks the whole saved state against the declarations (entry names, kinds, sizes, layout) and throws
+// Error(usage) naming the first difference; only then it writes the members, in declaration order (the contents of a
+// text or opaque entry are read by its member while writing: a random engine's text that does not parse throws then).
 #include <cstddef>
 #include <cstdint>
 #include <functional>

@@ -30,6 +30,7 @@
 #include <Eigen/Dense>
 
 #include "marops/core/continuous_component.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/models/crane/crane_kinematics.hpp"
 
 namespace marops::models::crane {
@@ -90,7 +91,7 @@ class Crane : public ContinuousComponent {
   double winch_time_constant_s_ = 0.05;
   double winch_acceleration_max_m_per_s2_ = 5.0;
   double constraint_frequency_rad_per_s_ = 10.0;
-  double gravity_m_per_s2_ = 9.81;
+  double gravity_m_per_s2_ = math::default_gravity_m_s2;
   double rated_moment_short_reach_nm_ = 600.0e3;
   double rated_moment_full_reach_nm_ = 415.9e3;
   double outreach_short_m_ = 4.0;

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "marops/core/math/constants.hpp"
+
 namespace marops::models {
 
 class ForceRaoTable {
@@ -48,7 +50,7 @@ struct BoxHull {
   double lpp = 33.90, beam = 9.60, draught = 2.786;
   double displaced_volume = 560.12, waterplane_area = 282.05;
   double lcg_rel_ap = 15.56, vcg_rel_bl = 2.79;
-  double water_density = 1025.0, gravity = 9.81;
+  double water_density = 1025.0, gravity = math::default_gravity_m_s2;
   double restoring_roll = 0.0, restoring_pitch = 0.0;  // N m/rad; 0: no long-wave scaling
 };
 ForceRaoTable box_froude_krylov_rao(const BoxHull& hull, const std::vector<double>& omegas,

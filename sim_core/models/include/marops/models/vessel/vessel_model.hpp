@@ -60,6 +60,7 @@
 #include <vector>
 
 #include "marops/core/continuous_component.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/models/ocean/environment.hpp"
 #include "marops/models/vessel/force_rao.hpp"
 
@@ -114,7 +115,7 @@ class VesselModel : public ContinuousComponent {
   double linear_damping_[6] = {2.24e4, 1.11e5, 0.0, 9.40e5, 0.0, 9.75e6};
   double damping_ratio_[3] = {0.2, 0.0, 0.2};  // heave, roll, pitch
   double quadratic_damping_[4] = {6.8e3, 4.84e4, 0.0, 5.9e7};  // surge, sway, roll, yaw
-  double water_density_ = 1025.0, air_density_ = 1.224, gravity_ = 9.81;
+  double water_density_ = 1025.0, air_density_ = 1.224, gravity_ = math::default_gravity_m_s2;
   double displaced_volume_ = 560.12, waterplane_area_ = 282.05;
   double gm_transverse_ = 2.304, gm_longitudinal_ = 39.015, restoring_heave_pitch_ = 4.217e6;
   double lpp_ = 33.90, loa_ = 36.25, beam_ = 9.60, draught_ = 2.786;
