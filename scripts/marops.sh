@@ -16,7 +16,7 @@ jobs="${JOBS:-$(nproc)}"
 # Debian 12 packages the project needs (build, tests, browser tests).
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libsundials-dev libboost-dev libboost-system-dev nlohmann-json3-dev libwebsocketpp-dev
-          libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev chromium)
+          libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema chromium)
 
 install_missing() {
   local missing=()

@@ -1,5 +1,6 @@
 #include "marops/protocol/catalogue.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -16,7 +17,8 @@ std::string number_text(double x) {
 }
 }  // namespace
 
-Catalogue::Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns) {
+Catalogue::Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns,
+                     const std::vector<EnvironmentBinding>& environment) {
   // An input driven by a connection is never an operator input (the execution refuses to set it).
   const auto connected = [&system](std::size_t instance, const VariableDescription& v) {
     for (const auto& c : system.resolved_connections()) {
@@ -45,6 +47,29 @@ Catalogue::Catalogue(const System& system, const std::vector<std::string>& opera
     }
   }
   build_index();
+  set_environment(environment);
+}
+
+const std::vector<std::string>& environment_fields() {
+  static const std::vector<std::string> fields{"wave_height_m",         "peak_period_s",      "wave_direction",
+                                               "current_speed_m_per_s", "current_direction",  "wind_speed_m_per_s",
+                                               "wind_direction"};
+  return fields;
+}
+
+void Catalogue::set_environment(const std::vector<EnvironmentBinding>& environment) {
+  std::vector<std::size_t> indices;
+  for (const auto& b : environment) {
+    const auto& fields = environment_fields();
+    if (std::find(fields.begin(), fields.end(), b.field) == fields.end()) {
+      throw ProtocolError(ErrorCode::unsupported, "'" + b.field + "' is not an environment field", b.field);
+    }
+    const long i = find(b.variable);
+    if (i < 0) throw ProtocolError(ErrorCode::unsupported, "'" + b.field + "': this scenario has no " + b.variable, b.field);
+    indices.push_back(static_cast<std::size_t>(i));
+  }
+  environment_ = environment;
+  environment_index_ = std::move(indices);
 }
 
 Catalogue::Catalogue(std::vector<VariableInfo> variables) : variables_(std::move(variables)) { build_index(); }
@@ -144,25 +169,28 @@ std::size_t Catalogue::check_setpoint(const SetpointValue& value) const {
 
 std::vector<std::pair<std::size_t, double>> Catalogue::environment_assignments(const Environment& e) const {
   std::vector<std::pair<std::size_t, double>> out;
-  const auto add = [&](const std::optional<double>& value, const char* field, const char* variable) {
+  const auto add = [&](const std::optional<double>& value, const std::string& field) {
     if (!value) return;
-    const std::string name = std::string(environment_instance) + "." + variable;
-    const long i = find(name);
-    if (i < 0) throw ProtocolError(ErrorCode::unsupported, std::string("'") + field + "': this scenario has no " + name, field);
-    const VariableInfo& v = variables_[static_cast<std::size_t>(i)];
+    std::size_t k = 0;
+    while (k < environment_.size() && environment_[k].field != field) ++k;
+    if (k == environment_.size()) {
+      throw ProtocolError(ErrorCode::unsupported, "'" + field + "': this scenario binds no variable to it", field);
+    }
+    const VariableInfo& v = variables_[environment_index_[k]];
     if ((v.min && *value < *v.min) || (v.max && *value > *v.max)) {
       throw ProtocolError(ErrorCode::out_of_range,
-                          std::string("'") + field + "' = " + number_text(*value) + " is outside the range of " + name, field);
+                          "'" + field + "' = " + number_text(*value) + " is outside the range of " + v.name, field);
     }
-    out.emplace_back(static_cast<std::size_t>(i), *value);
+    out.emplace_back(environment_index_[k], *value);
   };
-  add(e.wave_height_m, "wave_height_m", "wave_height");
-  add(e.peak_period_s, "peak_period_s", "peak_period");
-  add(e.wave_direction_rad, "wave_direction", "wave_direction");
-  add(e.current_speed_m_per_s, "current_speed_m_per_s", "global_cur_vel");
-  add(e.current_direction_rad, "current_direction", "global_cur_dir");
-  add(e.wind_speed_m_per_s, "wind_speed_m_per_s", "input_global_wind_vel");
-  add(e.wind_direction_rad, "wind_direction", "input_global_wind_dir");
+  const auto& f = environment_fields();
+  add(e.wave_height_m, f[0]);
+  add(e.peak_period_s, f[1]);
+  add(e.wave_direction_rad, f[2]);
+  add(e.current_speed_m_per_s, f[3]);
+  add(e.current_direction_rad, f[4]);
+  add(e.wind_speed_m_per_s, f[5]);
+  add(e.wind_direction_rad, f[6]);
   return out;
 }
 

@@ -46,6 +46,15 @@ const char* to_string(SimState state) {
   return "running";
 }
 
+namespace {
+// The environment fields the scenario supports and the variable each sets: {"wave_height_m": "vessel.wave_height"}.
+json environment_json(const Catalogue& catalogue) {
+  json out = json::object();
+  for (const auto& b : catalogue.environment()) out[b.field] = b.variable;
+  return out;
+}
+}  // namespace
+
 std::string encode_welcome(const json& id, const std::string& server, const std::string& session,
                            const ScenarioInfo& scenario, const Catalogue& catalogue, const Limits& limits,
                            const std::optional<std::string>& holder, bool you, SimState state) {
@@ -56,6 +65,7 @@ std::string encode_welcome(const json& id, const std::string& server, const std:
          {"scenario", scenario.to_json()},
          {"variables", catalogue.variables_json()},
          {"operator_inputs", catalogue.operator_inputs()},
+         {"environment", environment_json(catalogue)},
          {"limits", limits.to_json()},
          {"control", json{{"holder", holder ? json(*holder) : json(nullptr)}, {"you", you}}},
          {"state", to_string(state)}};
@@ -66,7 +76,8 @@ std::string encode_scenario(const ScenarioInfo& scenario, const Catalogue& catal
   json m{{"type", "scenario"},
          {"scenario", scenario.to_json()},
          {"variables", catalogue.variables_json()},
-         {"operator_inputs", catalogue.operator_inputs()}};
+         {"operator_inputs", catalogue.operator_inputs()},
+         {"environment", environment_json(catalogue)}};
   return dump(m, nullptr);
 }
 

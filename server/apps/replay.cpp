@@ -6,35 +6,17 @@
 #include <memory>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "marops/core/error.hpp"
 #include "marops/core/observer.hpp"
 #include "marops/core/scenario.hpp"
 #include "marops/models/register.hpp"
+#include "run_record.hpp"
 
 namespace marops::app {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
-
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, "cannot open '" + path.string() + "'");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw_config(path.string() + ": invalid JSON: " + e.what());
-  }
-}
-
-struct LoggedCommand {
-  std::int64_t step;
-  std::string variable;
-  double value;
-};
 
 // First differing line of two files, or empty when identical.
 std::string first_difference(const fs::path& a, const fs::path& b) {
@@ -57,12 +39,8 @@ std::string first_difference(const fs::path& a, const fs::path& b) {
 
 ReplayResult replay_run(const ReplayOptions& options) {
   const fs::path dir(options.run_dir);
-  json document = read_json(dir / "scenario.json");
-  // The resolved scenario has its parameter sets merged in; the loader does not know the provenance key.
-  if (document.contains("components") && document["components"].is_array()) {
-    for (auto& c : document["components"]) c.erase("parameter_set_resolved_from");
-  }
-  Scenario scenario = load_scenario_json(document, (dir / "scenario.json").string(), models::builtin_registry());
+  Scenario scenario = load_scenario_json(server::read_run_scenario(options.run_dir), server::run_scenario_path(options.run_dir),
+                                         models::builtin_registry());
   Execution& execution = *scenario.execution;
 
   ReplayResult result;
@@ -70,29 +48,12 @@ ReplayResult replay_run(const ReplayOptions& options) {
   if (options.steps) {
     result.steps = *options.steps;
   } else {
-    const json run = read_json(dir / "run.json");
-    if (!run.contains("steps") || !run["steps"].is_number_integer()) throw_config((dir / "run.json").string() + ": missing \"steps\"");
-    result.steps = run["steps"].get<std::int64_t>();
-    session_failed = run.value("failed", false);
+    const server::RunInfo run = server::read_run_info(options.run_dir);
+    result.steps = run.steps;
+    session_failed = run.failed;
   }
 
-  std::vector<LoggedCommand> commands;
-  {
-    std::ifstream in(dir / "commands.jsonl");
-    if (!in) throw Error(ErrorCategory::io, "cannot open '" + (dir / "commands.jsonl").string() + "'");
-    std::string line;
-    std::size_t number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty()) continue;
-      try {
-        const json c = json::parse(line);
-        commands.push_back({c.at("step").get<std::int64_t>(), c.at("variable").get<std::string>(), c.at("value").get<double>()});
-      } catch (const json::exception& e) {
-        throw_config((dir / "commands.jsonl").string() + ":" + std::to_string(number) + ": " + e.what());
-      }
-    }
-  }
+  std::vector<server::LoggedCommand> commands = server::read_run_commands(options.run_dir);
   // The log is in application order already; keep that order within a step.
   std::stable_sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
   result.commands = commands.size();
@@ -126,8 +87,9 @@ ReplayResult replay_run(const ReplayOptions& options) {
     result.failed = true;
   }
   execution.terminate();
-  if (options.compare && fs::exists(dir / "results.csv")) {
-    result.difference = first_difference(dir / "results.csv", result.output);
+  const fs::path recorded = server::run_results_path(options.run_dir);
+  if (options.compare && fs::exists(recorded)) {
+    result.difference = first_difference(recorded, result.output);
     result.identical = result.difference.empty();
   }
   return result;

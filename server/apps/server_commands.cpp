@@ -57,7 +57,6 @@ struct ServeArgs {
   std::size_t max_clients = 64;
   std::size_t max_message_bytes = 64 * 1024;
   double max_rate = 200.0;
-  double roll_limit_deg = 5.0;
 };
 
 int run_serve(const ServeArgs& a) {
@@ -101,7 +100,6 @@ int run_serve(const ServeArgs& a) {
   options.limits.max_message_bytes = a.max_message_bytes;
   options.limits.max_messages_per_s = a.max_rate;
   options.limits.message_burst = 2 * a.max_rate;
-  options.roll_limit_rad = a.roll_limit_deg * M_PI / 180.0;
   try {
     server::WsServer server(host, options);
     server.start();
@@ -144,7 +142,6 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   serve->add_option("--max-clients", serve_args->max_clients, "Maximum clients")->check(CLI::Range(1, 10000))->capture_default_str();
   serve->add_option("--max-message", serve_args->max_message_bytes, "Maximum message size, bytes")->check(CLI::Range(1024, 16 * 1024 * 1024))->capture_default_str();
   serve->add_option("--max-rate", serve_args->max_rate, "Maximum messages per second per client")->check(CLI::Range(1.0, 100000.0))->capture_default_str();
-  serve->add_option("--roll-limit-deg", serve_args->roll_limit_deg, "Roll alarm limit, deg")->capture_default_str();
   serve->callback([serve_args, &exit_code] { exit_code = run_serve(*serve_args); });
 
   // ---- console ----

@@ -1,49 +1,32 @@
 #include "sim_host.hpp"
 
-#include <atomic>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "marops/core/error.hpp"
-#include "marops/core/observer.hpp"
 #include "marops/models/register.hpp"
+#include "run_record.hpp"
 
 namespace marops::server {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using protocol::ErrorCode;
 using protocol::ProtocolError;
 using protocol::SimCommand;
 using protocol::SimState;
 
-std::string make_run_id() {
-  static std::atomic<int> counter{0};
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y%m%dT%H%M%SZ", &utc);
-  return std::string(text) + "-" + std::to_string(++counter);
-}
-
-// One execution with its recorder, command log and reader of every catalogue variable.
+// One execution with its observers (last values, alarms) and its run record.
 struct SimulationHost::Run {
   Scenario scenario;
   std::shared_ptr<const LoadedScenario> loaded;
-  VariableReader reader;
-  std::string directory;
-  std::ofstream command_log;
+  std::shared_ptr<LastValueObserver> values;
+  std::shared_ptr<AlarmMonitor> alarms;
+  std::unique_ptr<RunRecordWriter> record;
   bool failed = false;
   std::string failure;
 };
 
-SimulationHost::SimulationHost(HostOptions options) : options_(std::move(options)), pacer_(options_.rtf) {
-  moving_.reserve(64);
-}
+SimulationHost::SimulationHost(HostOptions options) : options_(std::move(options)), pacer_(options_.rtf) {}
 
 SimulationHost::~SimulationHost() { stop(); }
 
@@ -73,8 +56,8 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   run->scenario = std::move(scenario);
   Execution& execution = *run->scenario.execution;
   auto loaded = std::make_shared<LoadedScenario>();
-  loaded->generation = ++generation_;
-  loaded->catalogue = protocol::Catalogue(execution.system(), run->scenario.operator_inputs);
+  loaded->generation = generation_ + 1;
+  loaded->catalogue = protocol::Catalogue(execution.system(), run->scenario.operator_inputs, run->scenario.environment);
   loaded->info.name = run->scenario.name;
   loaded->info.file = file;
   loaded->info.description = run->scenario.description;
@@ -82,43 +65,27 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   std::vector<std::string> names;
   names.reserve(loaded->catalogue.variables().size());
   for (const auto& v : loaded->catalogue.variables()) names.push_back(v.name);
-  run->reader = VariableReader(execution.system(), names);
-
+  run->values = std::make_shared<LastValueObserver>(std::move(names));
+  run->alarms = std::make_shared<AlarmMonitor>(run->scenario.alarms);
+  execution.add_observer(run->values);
+  execution.add_observer(run->alarms);
   if (!options_.runs_dir.empty()) {
-    std::string id;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-      id = make_run_id();
-      if (!fs::exists(fs::path(options_.runs_dir) / id)) break;
-    }
-    loaded->info.run_id = id;
-    run->directory = (fs::path(options_.runs_dir) / id).string();
-    fs::create_directories(run->directory);
-    std::ofstream(fs::path(run->directory) / "scenario.json") << run->scenario.resolved.dump(2) << "\n";
-    run->command_log.open(fs::path(run->directory) / "commands.jsonl");
-    execution.add_observer(std::make_shared<CsvRecorder>((fs::path(run->directory) / "results.csv").string(),
-                                                         run->scenario.record_patterns, run->scenario.record_decimation));
-    Run* raw = run.get();
-    execution.set_command_listener([raw](std::int64_t step, const Command& c) {
-      json line{{"step", step}, {"variable", c.variable}, {"value", c.real_value}, {"source", c.source}};
-      raw->command_log << line.dump() << '\n';
-    });
+    run->record = std::make_unique<RunRecordWriter>(options_.runs_dir, run->scenario.resolved);
+    loaded->info.run_id = run->record->id();
+    execution.add_observer(run->record->results_recorder(run->scenario.record_patterns, run->scenario.record_decimation));
+    execution.add_observer(run->record->command_log());
   }
+  execution.use_inbox(inbox_);
   execution.initialize();  // throws: the caller keeps the previous run
+  generation_ = loaded->generation;
+  inbox_->open(generation_);  // set-points checked against the previous scenario are refused from here on
   run->loaded = loaded;
   run_ = std::move(run);
   scenario_file_ = file;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     scenario_ = loaded;
-    inputs_.clear();
-    inputs_generation_ = loaded->generation;
-    auto frame = std::make_shared<Frame>();
-    frame->generation = loaded->generation;
-    frame->time = execution.time();
-    frame->step = execution.step_count();
-    frame->values.resize(run_->reader.size());
-    run_->reader.read(execution.system(), frame->values.data());
-    frame_ = frame;
+    values_ = run_->values;
   }
   if (on_scenario_) on_scenario_(loaded);
 }
@@ -126,16 +93,16 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
 void SimulationHost::end_run() {
   if (!run_) return;
   Execution& execution = *run_->scenario.execution;
-  execution.terminate();  // flushes the recorder
-  if (!run_->directory.empty()) {
-    run_->command_log.flush();
-    json info{{"steps", execution.step_count()},
-              {"time_s", to_seconds(execution.time())},
-              {"scenario", run_->loaded->info.name},
-              {"scenario_file", run_->loaded->info.file},
-              {"failed", run_->failed},
-              {"failure", run_->failed ? json(run_->failure) : json(nullptr)}};
-    std::ofstream(fs::path(run_->directory) / "run.json") << info.dump(2) << "\n";
+  execution.terminate();  // flushes the recorder and the command log
+  if (run_->record) {
+    RunInfo info;
+    info.steps = execution.step_count();
+    info.time_s = to_seconds(execution.time());
+    info.scenario = run_->loaded->info.name;
+    info.scenario_file = run_->loaded->info.file;
+    info.failed = run_->failed;
+    if (run_->failed) info.failure = run_->failure;
+    run_->record->finish(info);
   }
   run_.reset();
 }
@@ -151,9 +118,13 @@ std::shared_ptr<const LoadedScenario> SimulationHost::scenario() const {
   return scenario_;
 }
 
-std::shared_ptr<const Frame> SimulationHost::latest_frame() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return frame_;
+std::shared_ptr<const LastValueObserver::Snapshot> SimulationHost::latest_frame() const {
+  std::shared_ptr<const LastValueObserver> values;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    values = values_;
+  }
+  return values ? values->latest() : nullptr;
 }
 
 HostStatus SimulationHost::status() const {
@@ -164,16 +135,6 @@ HostStatus SimulationHost::status() const {
   }
   s.pacer = pacer_.statistics();  // thread-safe in the pacer
   return s;
-}
-
-bool SimulationHost::push_commands(std::uint64_t generation, std::vector<Command> commands) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (generation != inputs_generation_) return false;
-    for (auto& c : commands) inputs_.push_back(std::move(c));
-  }
-  wake_.notify_one();
-  return true;
 }
 
 void SimulationHost::request(const SimCommand& command, Done done) {
@@ -221,33 +182,26 @@ void SimulationHost::stop() {
 
 void SimulationHost::step_once() {
   Execution& execution = *run_->scenario.execution;
-  // Set-points validated by the network thread take effect at this step boundary.
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    moving_.swap(inputs_);
-  }
-  for (auto& c : moving_) execution.commands().push(std::move(c));
-  moving_.clear();
   try {
-    execution.step();
+    execution.step();  // drains the inbox: set-points take effect at this step boundary
   } catch (const std::exception& e) {
     run_->failed = true;
     run_->failure = execution.failure_message().empty() ? e.what() : execution.failure_message();
-    run_->command_log.flush();
     publish_state();
     return;
   }
+  publish_frame();
+}
+
+void SimulationHost::publish_frame() {
   auto frame = std::make_shared<Frame>();
   frame->generation = run_->loaded->generation;
-  frame->time = execution.time();
-  frame->step = execution.step_count();
-  frame->values.resize(run_->reader.size());
-  run_->reader.read(execution.system(), frame->values.data());
+  frame->values = run_->values->latest();
+  run_->alarms->take_events(frame->alarms);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    frame_ = frame;
-    status_.time = frame->time;
-    status_.step = frame->step;
+    status_.time = frame->values->time;
+    status_.step = frame->values->step;
   }
   if (on_frame_) on_frame_(frame);
 }

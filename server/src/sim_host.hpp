@@ -1,18 +1,17 @@
 #pragma once
 // The simulation side of the server: one thread that owns the Execution, paced to the wall clock by the core's
 // RealTimePacer. The network thread reaches it only through
-//   - push_commands(): set-points, tagged with the scenario generation they were validated against (stale ones are
-//     dropped), moved into the execution's command queue just before the next step (they take effect at that step);
+//   - inbox(): the one command inbox every execution of this host drains at its step boundaries; pushes are tagged
+//     with the scenario generation they were validated against (stale ones are refused);
 //   - request(): simulation control (pause, resume, step, reset, set_rtf, load), answered by a callback on the
 //     simulation thread;
-// and it reads back the published immutable Frame (all catalogue values after a step), the loaded scenario
-// (catalogue, info) and a status snapshot. Each loaded scenario, and each reset, is one run: runs/<id>/ with
-// scenario.json, results.csv, commands.jsonl and run.json. A model fault puts the host in the failed state (visible
-// in the status) until a reset or a load; the host itself keeps running.
+// and it reads back the frames the execution's last-value observer publishes (all catalogue values after a step,
+// with the alarm events of that step), the loaded scenario (catalogue, info) and a status snapshot. Each loaded
+// scenario, and each reset, is one run recorded by the run record (run_record.hpp). A model fault puts the host in the
+// failed state (visible in the status) until a reset or a load; the host itself keeps running.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -21,7 +20,9 @@
 #include <thread>
 #include <vector>
 
+#include "alarms.hpp"
 #include "marops/core/command.hpp"
+#include "marops/core/observer.hpp"
 #include "marops/core/pacer.hpp"
 #include "marops/core/scenario.hpp"
 #include "marops/protocol/catalogue.hpp"
@@ -37,12 +38,12 @@ struct LoadedScenario {
   protocol::Catalogue catalogue;
 };
 
-// All catalogue values after one step (same order as catalogue.variables()).
+// One step's publication: all catalogue values (same order as catalogue.variables()) from the last-value observer,
+// and the alarms raised or cleared in that step.
 struct Frame {
   std::uint64_t generation = 0;
-  time_ns time = 0;
-  std::int64_t step = 0;
-  std::vector<double> values;
+  std::shared_ptr<const LastValueObserver::Snapshot> values;
+  std::vector<AlarmEvent> alarms;
 };
 
 struct HostOptions {
@@ -83,11 +84,12 @@ class SimulationHost {
   void stop();
 
   std::shared_ptr<const LoadedScenario> scenario() const;
-  std::shared_ptr<const Frame> latest_frame() const;
+  // The latest values of the current run (from its last-value observer).
+  std::shared_ptr<const LastValueObserver::Snapshot> latest_frame() const;
   HostStatus status() const;
 
-  // Returns false (nothing queued) when generation is not the current scenario's.
-  bool push_commands(std::uint64_t generation, std::vector<Command> commands);
+  // Where set-points go (thread-safe); its generation is the current scenario's.
+  CommandInbox& inbox() { return *inbox_; }
   void request(const protocol::SimCommand& command, Done done);
 
   // The path `name` designates inside scenarios_dir, or nullopt when unsafe or missing.
@@ -100,6 +102,7 @@ class SimulationHost {
   void step_once();
   void begin_run(Scenario scenario, const std::string& file);
   void end_run();
+  void publish_frame();
   void publish_state();
   const ComponentRegistry& registry() const;
 
@@ -114,23 +117,18 @@ class SimulationHost {
   RealTimePacer pacer_;
   bool paused_ = false;
   std::uint64_t generation_ = 0;
-  std::vector<Command> moving_;
+  std::shared_ptr<CommandInbox> inbox_ = std::make_shared<CommandInbox>();
 
   // Shared with other threads.
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_requested_ = false;
   std::vector<std::pair<protocol::SimCommand, Done>> requests_;
-  std::vector<Command> inputs_;
-  std::uint64_t inputs_generation_ = 0;
   std::shared_ptr<const LoadedScenario> scenario_;
-  std::shared_ptr<const Frame> frame_;
+  std::shared_ptr<const LastValueObserver> values_;  // the current run's
   HostStatus status_;
   std::thread thread_;
   bool started_ = false;
 };
-
-// A fresh run id: UTC time and a counter, e.g. 20261214T041500Z-3.
-std::string make_run_id();
 
 }  // namespace marops::server

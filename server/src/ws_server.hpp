@@ -1,13 +1,14 @@
 #pragma once
-// The network side of `marops serve`: one Asio thread running a websocketpp server. HTTP on the same port serves the
-// panel's static files and /healthz; the WebSocket at /ws speaks marops.v1 (docs/protocol.md). Sessions, the control
-// lease, the dead-man, telemetry fan-out (a frame serialized once per selection, slow clients drop frames), alarms,
-// limits (message size, rate, clients). It talks to the SimulationHost only through its command queue, its requests
-// and its published frames.
+// The transport of `marops serve`: one Asio thread running a websocketpp endpoint (TCP_NODELAY, message-size and
+// client limits). HTTP on the same port goes to http.hpp (static files, /healthz); WebSocket messages at /ws go to
+// the Session (session.hpp: the marops.v1 rules), whose replies and broadcasts it sends; each published frame fans out
+// as telemetry (telemetry.hpp; slow clients drop frames) and its alarm events go to every client. It talks to the
+// SimulationHost only through its inbox, its requests and its published frames.
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "http.hpp"
 #include "sim_host.hpp"
 
 namespace marops::server {
@@ -18,9 +19,6 @@ struct ServerOptions {
   std::string token;           // required to control when not empty (and to bind a non-loopback address)
   std::string web_dir;         // static files; empty or missing: a built-in page
   protocol::Limits limits;
-  double roll_limit_rad = 5.0 * 3.14159265358979323846 / 180.0;
-  double dp_drift_limit_m = 2.0;
-  double power_limit_w = 1.0e6;
   bool quiet = false;  // no connection log lines on stderr
 };
 
@@ -48,9 +46,5 @@ class WsServer {
 
 // True for 127.0.0.0/8, ::1 and "localhost".
 bool is_loopback_address(const std::string& address);
-
-// Maps a request path to a file in web_dir: "/" -> index.html. Refuses (nullopt) "..", '%', '\\', "//", NUL and
-// anything that is not an absolute request path; the result stays inside web_dir.
-std::optional<std::string> static_file_path(const std::string& web_dir, const std::string& request_path);
 
 }  // namespace marops::server

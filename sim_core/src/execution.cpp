@@ -9,7 +9,11 @@
 namespace marops {
 
 Execution::Execution(std::unique_ptr<System> system, time_ns base_step, time_ns start_time)
-    : system_(std::move(system)), base_step_(base_step), start_time_(start_time), time_(start_time) {
+    : system_(std::move(system)),
+      base_step_(base_step),
+      start_time_(start_time),
+      time_(start_time),
+      inbox_(std::make_shared<CommandInbox>()) {
   if (!system_) throw_usage("Execution needs a system");
   if (base_step_ <= 0) throw_config("base step must be > 0");
   if (!system_->built()) system_->build();
@@ -48,8 +52,10 @@ void Execution::add_observer(std::shared_ptr<Observer> observer) {
   if (initialized_) observers_.back()->on_start(*this);
 }
 
-void Execution::set_command_listener(std::function<void(std::int64_t, const Command&)> listener) {
-  command_listener_ = std::move(listener);
+void Execution::use_inbox(std::shared_ptr<CommandInbox> inbox) {
+  if (initialized_) throw_usage("use_inbox after initialize()");
+  if (!inbox) throw_usage("use_inbox needs an inbox");
+  inbox_ = std::move(inbox);
 }
 
 void Execution::prepare_transfer() {
@@ -225,11 +231,8 @@ void Execution::set_value(const VariableHandle& h, double value, const std::stri
 }
 
 void Execution::apply_commands() {
-  commands_.drain(drained_);
-  for (const auto& cmd : drained_) {
-    set_value(cmd.target, cmd.real_value, cmd.string_value);
-    if (command_listener_) command_listener_(step_count_, cmd);
-  }
+  inbox_->drain(drained_);
+  for (const auto& cmd : drained_) set_value(cmd.target, cmd.real_value, cmd.string_value);
 }
 
 void Execution::apply_events() {

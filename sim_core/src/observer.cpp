@@ -138,7 +138,6 @@ void LastValueObserver::on_start(const Execution& execution) {
   reader_ = VariableReader(execution.system(), expand_patterns(execution.system(), patterns_));
   scratch_.assign(reader_.size(), 0.0);
   std::lock_guard<std::mutex> lock(mutex_);
-  latest_.names = reader_.names();
   latest_.values.assign(reader_.size(), 0.0);
   reader_.read(execution.system(), latest_.values.data());
   latest_.time = execution.time();
@@ -153,15 +152,21 @@ void LastValueObserver::on_step(const Execution& execution) {
   latest_.step = execution.step_count();
 }
 
+std::shared_ptr<const LastValueObserver::Snapshot> LastValueObserver::latest() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::make_shared<const Snapshot>(latest_);
+}
+
 LastValueObserver::Snapshot LastValueObserver::snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return latest_;
 }
 
 double LastValueObserver::value(const std::string& full_name) const {
+  const auto& names = reader_.names();
   std::lock_guard<std::mutex> lock(mutex_);
-  for (std::size_t i = 0; i < latest_.names.size(); ++i) {
-    if (latest_.names[i] == full_name) return latest_.values[i];
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == full_name) return latest_.values[i];
   }
   throw_usage("LastValueObserver: '" + full_name + "' is not observed");
 }

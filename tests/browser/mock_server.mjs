@@ -13,6 +13,12 @@ const PORT = Number(process.argv[2] || 8090);
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png' };
 
 const VM = 'vesselModel.cgShipMotion';
+// The scenario's environment bindings (welcome.environment), as gunnerus_crane.json declares them.
+const environment = {
+  wave_height_m: 'vesselModel.wave_height', peak_period_s: 'vesselModel.peak_period', wave_direction: 'vesselModel.wave_direction',
+  current_speed_m_per_s: 'vesselModel.global_cur_vel', current_direction: 'vesselModel.global_cur_dir',
+  wind_speed_m_per_s: 'vesselModel.input_global_wind_vel', wind_direction: 'vesselModel.input_global_wind_dir',
+};
 const vars = [
   ...['north', 'east', 'down'].map((a) => ({ name: `${VM}.ned.${a}`, causality: 'output', unit: 'm' })),
   ...['roll', 'pitch', 'yaw'].map((a) => ({ name: `${VM}.angularDisplacement.${a}`, causality: 'output', unit: 'rad' })),
@@ -56,7 +62,7 @@ function on_message(c, m) {
   const need = () => { if (holder !== c) { reply({ type: 'error', code: 'not_controller', message: 'take control first' }); return false; } return true; };
   switch (m.type) {
     case 'hello': c.name = m.client; return reply({ type: 'welcome', protocol: 'marops.v1', server: 'mock', session: c.id,
-      scenario: { name: 'mock_gunnerus', base_step_s: 0.01, step_rate_hz: 100 }, variables: vars, operator_inputs,
+      scenario: { name: 'mock_gunnerus', base_step_s: 0.01, step_rate_hz: 100 }, variables: vars, operator_inputs, environment,
       limits: { deadman_timeout_s: 0.5 }, control: { holder: holder?.id ?? null, you: false }, state: paused ? 'paused' : 'running' });
     case 'subscribe': c.sub = vars.map((v) => v.name); return reply({ type: 'subscribed', variables: c.sub, rate_hz: 20, decimation: 5 });
     case 'control_acquire':

@@ -141,7 +141,10 @@ TEST(Execution, CommandsFromAnotherThreadApplyInOrderAtStepBoundaries) {
   Execution e(std::move(s), from_seconds(0.001));
   const VariableHandle u = e.system().resolve("gain.u");
   std::vector<std::pair<std::int64_t, double>> applied;
-  e.set_command_listener([&](std::int64_t step, const Command& c) { applied.emplace_back(step, c.real_value); });
+  const auto step = [&] {
+    e.step();
+    for (const auto& c : e.applied_commands()) applied.emplace_back(e.step_count() - 1, c.real_value);
+  };
   e.initialize();
   constexpr int n = 2000;
   std::atomic<bool> done{false};
@@ -156,13 +159,42 @@ TEST(Execution, CommandsFromAnotherThreadApplyInOrderAtStepBoundaries) {
     }
     done = true;
   });
-  while (!done || e.commands().pending() > 0) e.step();
+  while (!done || e.commands().pending() > 0) step();
   producer.join();
-  e.step();
+  step();
   ASSERT_EQ(applied.size(), static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) EXPECT_EQ(applied[i].second, i + 1.0);
   for (int i = 1; i < n; ++i) EXPECT_LE(applied[i - 1].first, applied[i].first);  // step numbers never go back
   EXPECT_EQ(gain.u, double(n));
+}
+
+TEST(Execution, InboxRefusesCommandsOfAnotherGeneration) {
+  auto s = std::make_unique<System>();
+  auto& gain = add(*s, "gain", std::make_unique<Gain>());
+  Execution e(std::move(s), from_seconds(0.001));
+  auto inbox = std::make_shared<CommandInbox>();
+  inbox->open(7);
+  e.use_inbox(inbox);
+  e.initialize();
+  Command c;
+  c.variable = "gain.u";
+  c.target = e.system().resolve("gain.u");
+  c.real_value = 3.0;
+  std::vector<Command> stale{c};
+  EXPECT_FALSE(inbox->push(6, stale));  // validated against the previous scenario
+  EXPECT_EQ(inbox->pending(), 0u);
+  std::vector<Command> current{c};
+  EXPECT_TRUE(inbox->push(7, current));
+  inbox->push(c);  // untagged: the current generation
+  inbox->open(8);  // a new scenario drops what was pending
+  e.step();
+  EXPECT_TRUE(e.applied_commands().empty());
+  EXPECT_EQ(gain.u, 0.0);
+  std::vector<Command> next{c};
+  EXPECT_TRUE(inbox->push(8, next));
+  e.step();
+  ASSERT_EQ(e.applied_commands().size(), 1u);
+  EXPECT_EQ(gain.u, 3.0);
 }
 
 TEST(Execution, ConnectedInputCannotBeSetDirectly) {

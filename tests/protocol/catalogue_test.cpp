@@ -83,8 +83,10 @@ TEST(Catalogue, SetpointChecks) {
   EXPECT_EQ(setpoint_error(c, {"dp.enable", 0.5, false}), ErrorCode::wrong_type);
 }
 
-TEST(Catalogue, EnvironmentMapsToVesselInputs) {
-  const auto c = catalogue();
+TEST(Catalogue, EnvironmentMapsFieldsToTheScenarioBindings) {
+  auto c = catalogue();
+  c.set_environment({{"wave_height_m", "vesselModel.wave_height"}, {"wave_direction", "vesselModel.wave_direction"}});
+  EXPECT_EQ(c.environment().size(), 2u);
   Environment e;
   e.wave_height_m = 2.0;
   e.wave_direction_rad = 1.0;
@@ -103,6 +105,10 @@ TEST(Catalogue, EnvironmentMapsToVesselInputs) {
     EXPECT_EQ(err.code(), ErrorCode::unsupported);
     EXPECT_EQ(err.field(), "wind_speed_m_per_s");
   }
+  // A binding to a variable the scenario lacks, or to a field the message does not have, is refused.
+  EXPECT_THROW(c.set_environment({{"wave_height_m", "ship.wave_height"}}), ProtocolError);
+  EXPECT_THROW(c.set_environment({{"wave_height", "vesselModel.wave_height"}}), ProtocolError);
+  EXPECT_TRUE(Catalogue(catalogue().variables()).environment().empty());  // no bindings: no environment support
 }
 
 TEST(Catalogue, FromARealSystem) {

@@ -1,6 +1,19 @@
 # Server tests: an in-process server on an ephemeral port with real WebSocket clients. ThreadSanitizer-clean
 # (CI: -DMAROPS_TSAN=ON, ctest -L server).
 marops_add_test(test_server
-  SOURCES server_test.cpp limits_test.cpp sim_host_test.cpp replay_console_test.cpp http_test.cpp
+  SOURCES server_test.cpp session_test.cpp alarms_test.cpp limits_test.cpp sim_host_test.cpp replay_console_test.cpp http_test.cpp
   LIBS marops_app
   LABELS server)
+
+# The JSON Schemas of docs/protocol/schemas checked against a real session: protocol_transcript records every message
+# sent and received, tests/protocol/validate_schemas.py (python3-jsonschema) validates them.
+add_executable(protocol_transcript transcript.cpp)
+target_link_libraries(protocol_transcript PRIVATE marops_app)
+target_compile_definitions(protocol_transcript PRIVATE MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME protocol_schemas
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/protocol/validate_schemas.py
+            $<TARGET_FILE:protocol_transcript> ${PROJECT_SOURCE_DIR}/docs/protocol/schemas)
+  set_tests_properties(protocol_schemas PROPERTIES LABELS "server;protocol" TIMEOUT 180)
+endif()

@@ -1,6 +1,6 @@
 // The operator panel: wires the connection (protocol.js) to the 3-D view, the plots, the controls and the status bar.
 import './style.css';
-import { MaropsConnection, ENVIRONMENT_VARIABLES } from './protocol.js';
+import { MaropsConnection } from './protocol.js';
 import { Scene3D, webgl_available } from './scene.js';
 import { Plots, plot_definitions } from './plots.js';
 import { Controls } from './controls.js';
@@ -41,6 +41,8 @@ window.marops = app; // for the browser tests and the console
 
 function fmt(x, digits = 2, unit = '') { return Number.isFinite(x) ? `${x.toFixed(digits)}${unit}` : 'n/a'; }
 function value(name) { return name && app.frame ? app.frame.value(name) : undefined; }
+// The variables the scenario's environment fields drive (welcome.environment), by the panel's keys.
+function env_var() { return app.conn.environment_variables(); }
 app.value = value;
 
 function show_message(text, kind = 'warn') {
@@ -62,7 +64,7 @@ app.conn = conn;
 
 // Panel variables first (so a 1024-variable cap never drops them), then every other non-parameter variable.
 function subscription(catalogue) {
-  const first = [...VESSEL_VARS, ...CRANE_JOINTS, ...CRANE_STATE, ...CRANE_PARAMETERS, ...TIP, ...LOAD, ...Object.values(ENVIRONMENT_VARIABLES),
+  const first = [...VESSEL_VARS, ...CRANE_JOINTS, ...CRANE_STATE, ...CRANE_PARAMETERS, ...TIP, ...LOAD, ...Object.values(conn.environment_variables()),
     ...plot_definitions(catalogue).flatMap((d) => d.series.flatMap((s) => s.names))].filter((n) => catalogue.has(n));
   const rest = catalogue.names().filter((n) => catalogue.get(n).causality !== 'parameter' || catalogue.is_operator_input(n));
   return [...new Set([...first, ...rest])];
@@ -105,7 +107,7 @@ function configure(catalogue) {
       yaw: input('waypointProvider.targetWP.yaw', catalogue.matching(/^(waypointProvider|dpController)\..*(yaw|heading|psi)$/)) },
     shown: { north: any('north'), east: any('east'), yaw: any('yaw') },
   };
-  app.reserved_inputs = [app.dp.enable, ...Object.values(app.dp.inputs), ...Object.values(ENVIRONMENT_VARIABLES)].filter(Boolean);
+  app.reserved_inputs = [app.dp.enable, ...Object.values(app.dp.inputs), ...Object.values(conn.environment_variables())].filter(Boolean);
   $('dp-enable').disabled = !app.dp.enable;
   $('dp-readout').textContent = app.dp.enable ? '' : 'DP n/a in this scenario';
   const support = conn.environment_support();
@@ -311,7 +313,7 @@ function fill_fields() {
   app.fields_filled = true;
   controls.show_values(value);
   for (const [key, id] of Object.entries(ENV_INPUTS)) {
-    const x = value(ENVIRONMENT_VARIABLES[key]);
+    const x = value(conn.environment_variables()[key]);
     if (x !== undefined) $(id).value = String(+(DIRECTION_KEYS.has(key) ? x / DEG : x).toFixed(3));
   }
   for (const [axis, id] of [['north', 'dp-north'], ['east', 'dp-east'], ['yaw', 'dp-yaw']]) {
@@ -335,11 +337,11 @@ function update_readouts() {
   READOUT.forEach(([, get], i) => { grid.children[2 * i + 1].textContent = get(); });
   const v = vessel_pose();
   $('readout').textContent = v
-    ? `heading ${fmt(v.yaw / DEG, 1)}°  roll ${fmt(v.roll / DEG, 2)}°  pitch ${fmt(v.pitch / DEG, 2)}°  heave ${fmt(-v.down, 2)} m  Hs ${fmt(value(ENVIRONMENT_VARIABLES.wave_height), 2)} m`
+    ? `heading ${fmt(v.yaw / DEG, 1)}°  roll ${fmt(v.roll / DEG, 2)}°  pitch ${fmt(v.pitch / DEG, 2)}°  heave ${fmt(-v.down, 2)} m  Hs ${fmt(value(env_var().wave_height), 2)} m`
     : (app.catalogue ? 'no vessel in this scenario' : '');
-  const hs = value(ENVIRONMENT_VARIABLES.wave_height);
+  const hs = value(env_var().wave_height);
   if (hs !== undefined) {
-    $('env-readout').textContent = `now: Hs ${fmt(hs, 2)} m, Tp ${fmt(value(ENVIRONMENT_VARIABLES.peak_period), 1)} s, current ${fmt(value(ENVIRONMENT_VARIABLES.current_speed), 2)} m/s, wind ${fmt(value(ENVIRONMENT_VARIABLES.wind_speed), 1)} m/s`;
+    $('env-readout').textContent = `now: Hs ${fmt(hs, 2)} m, Tp ${fmt(value(env_var().peak_period), 1)} s, current ${fmt(value(env_var().current_speed), 2)} m/s, wind ${fmt(value(env_var().wind_speed), 1)} m/s`;
   }
   if (app.dp?.shown?.north) {
     $('dp-readout').textContent = `set-point N ${fmt(value(app.dp.shown.north), 1)} E ${fmt(value(app.dp.shown.east), 1)}; DP ${value(app.dp.enable) ? 'on' : 'off'}`;
@@ -362,7 +364,7 @@ function animate() {
     if (app.frame) update_crane_geometry();
     scene.update({
       vessel: vessel_pose(), crane: crane_pose(), wire_ned: wire_vector(), setpoint,
-      sea: { hs: value(ENVIRONMENT_VARIABLES.wave_height), tp: value(ENVIRONMENT_VARIABLES.peak_period), from_rad: value(ENVIRONMENT_VARIABLES.wave_direction) },
+      sea: { hs: value(env_var().wave_height), tp: value(env_var().peak_period), from_rad: value(env_var().wave_direction) },
       t: display_time(),
     });
     app.rendered = (app.rendered || 0) + 1;

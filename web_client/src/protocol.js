@@ -4,8 +4,8 @@
 //
 // Events (MaropsConnection is an EventTarget; event.detail holds the payload):
 //   state      {state: 'connecting'|'open'|'reconnecting'|'closed', attempt}
-//   welcome    {scenario, catalogue, control, state, limits, server, session}
-//   scenario   {scenario, catalogue}            (after a load or reset; the connection re-subscribes by itself)
+//   welcome    {scenario, catalogue, control, state, limits, server, session, environment}
+//   scenario   {scenario, catalogue, environment} (after a load or reset; the connection re-subscribes by itself)
 //   subscribed {names, rate_hz}
 //   telemetry  Frame
 //   control    {holder, holder_name, you}
@@ -26,17 +26,9 @@ export const ENVIRONMENT_FIELDS = {
   wind_direction: 'wind_direction_rad',
 };
 
-// The variables those fields drive (the table in docs/protocol.md), used to read the current environment back from
-// telemetry and to tell which fields a scenario supports.
-export const ENVIRONMENT_VARIABLES = {
-  wave_height: 'vesselModel.wave_height',
-  peak_period: 'vesselModel.peak_period',
-  wave_direction: 'vesselModel.wave_direction',
-  current_speed: 'vesselModel.global_cur_vel',
-  current_direction: 'vesselModel.global_cur_dir',
-  wind_speed: 'vesselModel.input_global_wind_vel',
-  wind_direction: 'vesselModel.input_global_wind_dir',
-};
+// The name a scenario's environment binding gives a field (welcome.environment keys): the message field without its
+// `_rad` unit (directions may also be sent in deg).
+const binding_field = (field) => field.replace(/_rad$/, '');
 
 // The variable catalogue of the loaded scenario (welcome.variables / scenario.variables).
 export class Catalogue {
@@ -113,6 +105,7 @@ export class MaropsConnection extends EventTarget {
     this.state = 'closed';
     this.catalogue = new Catalogue();
     this.scenario = null;
+    this.environment_map = {};  // welcome.environment: binding field -> the variable the scenario sets with it
     this.limits = {};
     this.control = { holder: null, holder_name: null, you: false };
     this.names = [];
@@ -157,10 +150,16 @@ export class MaropsConnection extends EventTarget {
     }
     return this.request(message);
   }
+  // The variable each environment key drives in the loaded scenario (undefined when unsupported), as the server said.
+  environment_variables() {
+    const out = {};
+    for (const [key, field] of Object.entries(ENVIRONMENT_FIELDS)) out[key] = this.environment_map[binding_field(field)];
+    return out;
+  }
   // Which environment keys the loaded scenario supports.
   environment_support() {
     const out = {};
-    for (const [key, variable] of Object.entries(ENVIRONMENT_VARIABLES)) out[key] = this.catalogue.has(variable);
+    for (const [key, variable] of Object.entries(this.environment_variables())) out[key] = variable !== undefined;
     return out;
   }
   pause() { return this.request({ type: 'sim', command: 'pause' }); }
@@ -272,22 +271,24 @@ export class MaropsConnection extends EventTarget {
         this.scenario = m.scenario || null;
         this.limits = m.limits || {};
         this.control = normalize_control(m.control);
+        this.environment_map = m.environment || {};
         this.load_catalogue(m.variables, m.operator_inputs);
         this.settle(m);
         this.set_state('open');
         this.emit('welcome', {
           scenario: this.scenario, catalogue: this.catalogue, control: this.control, state: m.state,
-          limits: this.limits, server: m.server, session: m.session,
+          limits: this.limits, server: m.server, session: m.session, environment: this.environment_map,
         });
         this.emit('control', this.control);
         this.subscribe();
         return;
       case 'scenario':
         this.scenario = m.scenario || null;
+        this.environment_map = m.environment || {};
         this.load_catalogue(m.variables, m.operator_inputs);
         this.names = [];
         this.index = new Map();
-        this.emit('scenario', { scenario: this.scenario, catalogue: this.catalogue });
+        this.emit('scenario', { scenario: this.scenario, catalogue: this.catalogue, environment: this.environment_map });
         this.subscribe();
         return;
       case 'subscribed':

@@ -1,7 +1,7 @@
 #pragma once
 // The variable catalogue a server announces (welcome.variables) and the scenario-dependent checks of client messages:
 // set-points only for operator inputs, of the right type, finite and within min/max; subscription patterns that match;
-// environment fields mapped to the vessel's inputs. Built once per loaded scenario, immutable afterwards (shared by
+// environment fields mapped to the variables the scenario binds them to (Scenario::environment). Built once per loaded scenario, immutable afterwards (shared by
 // the network thread without locks).
 #include <optional>
 #include <string>
@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "marops/core/scenario_sections.hpp"
 #include "marops/core/system.hpp"
 #include "marops/core/variable.hpp"
 #include "marops/protocol/client_messages.hpp"
@@ -34,8 +35,10 @@ class Catalogue {
  public:
   Catalogue() = default;
   // Every non-string variable of the system; operator inputs from the scenario's patterns (expanded by the caller
-  // or here with glob matching).
-  Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns);
+  // or here with glob matching); the environment fields the scenario binds (a binding to a variable the system lacks
+  // throws ProtocolError unsupported naming it: the scenario loader checks names first).
+  Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns,
+            const std::vector<EnvironmentBinding>& environment = {});
   // From explicit entries (tests).
   explicit Catalogue(std::vector<VariableInfo> variables);
 
@@ -49,8 +52,12 @@ class Catalogue {
   // Checks one set-point value; returns the catalogue index. Throws ProtocolError (unknown_variable,
   // not_operator_input, wrong_type, out_of_range) with field "values/<name>".
   std::size_t check_setpoint(const SetpointValue& value) const;
+  // Binds environment fields to catalogue variables (replaces earlier bindings). Throws like the constructor.
+  void set_environment(const std::vector<EnvironmentBinding>& environment);
+  // The environment fields this scenario supports, with the variables they set (welcome.environment).
+  const std::vector<EnvironmentBinding>& environment() const { return environment_; }
   // The (catalogue index, SI value) pairs an environment message sets. Throws ProtocolError unsupported naming the
-  // field when the scenario has no such variable, out_of_range for a value outside the variable's min/max.
+  // field when the scenario binds no variable to it, out_of_range for a value outside the variable's min/max.
   std::vector<std::pair<std::size_t, double>> environment_assignments(const Environment& environment) const;
 
   nlohmann::json variables_json() const;
@@ -60,9 +67,11 @@ class Catalogue {
   std::vector<VariableInfo> variables_;
   std::vector<std::string> operator_inputs_;
   std::unordered_map<std::string, std::size_t> index_;
+  std::vector<EnvironmentBinding> environment_;
+  std::vector<std::size_t> environment_index_;  // catalogue index of each binding's variable
 };
 
-// The vessel instance and input names environment fields map to (docs/protocol.md).
-inline constexpr const char* environment_instance = "vesselModel";
+// The field names of the environment message (what EnvironmentBinding::field may be; directions in rad).
+const std::vector<std::string>& environment_fields();
 
 }  // namespace marops::protocol

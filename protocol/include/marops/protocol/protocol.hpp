@@ -37,7 +37,7 @@ const char* to_string(ErrorCode code);
 // Throws std::invalid_argument for an unknown name.
 ErrorCode error_code_from_string(const std::string& name);
 
-// A refused message. field is a '/'-separated path into the message ("values/crane.x"), empty when none applies;
+// A refused message. field is a '/'-separated path into the message ("values/plant.x"), empty when none applies;
 // id is the message's id when it could be read (null otherwise), for the reply.
 class ProtocolError : public std::runtime_error {
  public:

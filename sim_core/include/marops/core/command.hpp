@@ -1,6 +1,8 @@
 #pragma once
-// Commands into a running execution, and the thread-safe queue that carries them. Any thread may push; the simulation
-// thread drains the queue at each step boundary (Execution::step), so a command takes effect at the next step.
+// Commands into a running execution, and the one thread-safe inbox that carries them. Any thread may push; the
+// simulation thread drains the inbox at each step boundary (Execution::step), so a command takes effect at the next
+// step. The inbox is tagged with a generation (the server's scenario generation): a push validated against another
+// generation is refused, so a set-point checked against one scenario never reaches the next.
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -20,9 +22,15 @@ struct Command {
   std::int64_t received_wall_ns = 0;
 };
 
-class CommandQueue {
+class CommandInbox {
  public:
+  // Queues commands for the current generation.
   void push(Command command);
+  // Queues all of them, or none (returns false) when generation is not the current one.
+  bool push(std::uint64_t generation, std::vector<Command>& commands);
+  // Starts a new generation: pending commands are dropped, later pushes tagged with an older one are refused.
+  void open(std::uint64_t generation);
+  std::uint64_t generation() const;
   // Moves every pending command into out (cleared first); out's capacity is reused, so a drain with nothing pending
   // allocates nothing.
   void drain(std::vector<Command>& out);
@@ -30,6 +38,7 @@ class CommandQueue {
 
  private:
   mutable std::mutex mutex_;
+  std::uint64_t generation_ = 0;
   std::vector<Command> pending_;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // The execution drives a built System with a fixed base step (Jacobi master):
-//   1. drain the command queue and apply the commands (each reported to the command listener with its step number),
+//   1. drain the command inbox and apply the commands (applied_commands() lists them until the next step),
 //   2. apply due timed events,
 //   3. step every due component (step multiple divides the step count) from the same input snapshot,
 //   4. transfer outputs to connected inputs (factor * value + offset), batched per component,
@@ -28,8 +28,8 @@ class Execution {
   // Validates events against the system (throws Error(config)). Call before initialize().
   void add_event(const TimedEvent& event);
   void add_observer(std::shared_ptr<Observer> observer);
-  // Called on the simulation thread for every command applied, with the step number at which it took effect.
-  void set_command_listener(std::function<void(std::int64_t step, const Command&)> listener);
+  // Takes commands from this inbox (shared with other threads, e.g. a server's) instead of its own. Before initialize().
+  void use_inbox(std::shared_ptr<CommandInbox> inbox);
 
   // Initializes every component, transfers initial outputs, starts the observers.
   void initialize();
@@ -51,7 +51,10 @@ class Execution {
 
   System& system() { return *system_; }
   const System& system() const { return *system_; }
-  CommandQueue& commands() { return commands_; }
+  CommandInbox& commands() { return *inbox_; }
+  // The commands applied at the start of the last step (step number step_count() - 1 after it, step_count() when the
+  // step failed), in application order. Observers read them (the command log is one).
+  const std::vector<Command>& applied_commands() const { return drained_; }
 
   // Direct access for the simulation thread (and tests). A set on a connected input is refused (Error config).
   double get_real(const VariableHandle& h) const;
@@ -77,9 +80,8 @@ class Execution {
   bool terminated_ = false;
   std::string failure_message_;
 
-  CommandQueue commands_;
+  std::shared_ptr<CommandInbox> inbox_;
   std::vector<Command> drained_;
-  std::function<void(std::int64_t, const Command&)> command_listener_;
 
   struct EventState {
     TimedEvent event;

@@ -3,6 +3,7 @@
 // out of a running simulation (commands are the only door in).
 #include <cstdint>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -73,18 +74,22 @@ class CsvRecorder : public Observer {
   std::int64_t rows_ = 0;
 };
 
-// Keeps the latest values of selected variables; snapshot() may be called from any thread.
+// Keeps the latest values of selected variables: the one place a running simulation publishes its values to other
+// threads. latest() and value() may be called from any thread.
 class LastValueObserver : public Observer {
  public:
   explicit LastValueObserver(std::vector<std::string> patterns);
   void on_start(const Execution& execution) override;
-  void on_step(const Execution& execution) override;
+  void on_step(const Execution& execution) override;  // copies into a buffer kept from on_start: allocates nothing
   struct Snapshot {
     time_ns time = 0;
     std::int64_t step = 0;
-    std::vector<std::string> names;
-    std::vector<double> values;
+    std::vector<double> values;  // in the order of names()
   };
+  // The variables observed (full names); fixed once started.
+  const std::vector<std::string>& names() const { return reader_.names(); }
+  // An immutable copy of the latest values (one allocation, made by the caller's thread).
+  std::shared_ptr<const Snapshot> latest() const;
   Snapshot snapshot() const;
   double value(const std::string& full_name) const;  // throws Error(usage) if not observed
 

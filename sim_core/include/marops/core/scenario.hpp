@@ -15,6 +15,7 @@
 
 #include "marops/core/execution.hpp"
 #include "marops/core/registry.hpp"
+#include "marops/core/scenario_sections.hpp"
 
 namespace marops {
 
@@ -39,6 +40,8 @@ struct Scenario {
   std::vector<std::string> record_patterns;
   int record_decimation = 1;
   std::vector<std::string> operator_inputs;  // patterns of inputs an operator may set (server)
+  std::vector<EnvironmentBinding> environment;
+  std::vector<AlarmSpec> alarms;
   std::unique_ptr<Execution> execution;      // set up, parameters applied, events added; not yet initialized
 };
 
