@@ -21,7 +21,7 @@ class FakeClock : public Clock {
   time_point now_{std::chrono::seconds(1000)};
 };
 
-protocol::VariableInfo variable(const std::string& name, bool operator_input, std::size_t reference) {
+protocol::VariableInfo variable(const std::string& name, bool operator_input, value_ref reference) {
   protocol::VariableInfo v;
   v.name = name;
   v.causality = operator_input ? Causality::input : Causality::output;
@@ -52,7 +52,7 @@ class SessionTest : public ::testing::Test {
     SessionConfig c;
     c.server_name = "marops test";
     c.limits.max_messages_per_s = 10.0;
-    c.limits.message_burst = 3.0;
+    c.limits.message_burst = 20.0;
     c.limits.deadman_timeout_s = 0.5;
     c.limits.max_clients = 2;
     return c;
@@ -212,8 +212,8 @@ TEST_F(SessionTest, DeadmanZeroesAtItsTimeoutNotBefore) {
 
 TEST_F(SessionTest, RateLimitDropsBeyondTheBurstAndRefills) {
   const ClientId a = open();
-  // The burst (3) passes at one instant; the 4th is dropped with one rate_limited error.
-  for (int i = 0; i < 2; ++i) EXPECT_EQ(send(a, json{{"type", "ping"}}).size(), 1u);  // hello_required errors
+  // The burst (20) passes at one instant; the 21st is dropped with one rate_limited error.
+  for (int i = 0; i < 19; ++i) EXPECT_EQ(send(a, json{{"type", "ping"}}).size(), 1u);  // hello_required errors
   only(a, json{{"type", "hello"}, {"protocol", "marops.v1"}, {"client", "a"}});
   EXPECT_EQ(only(a, json{{"type", "ping"}})["code"], "rate_limited");
   EXPECT_TRUE(send(a, json{{"type", "ping"}}).empty());  // dropped silently within the second
@@ -224,8 +224,10 @@ TEST_F(SessionTest, RateLimitDropsBeyondTheBurstAndRefills) {
 
 TEST_F(SessionTest, SustainedFloodClosesTheConnection) {
   const ClientId a = greeted("a");
-  // More than 10 x rate + burst (103) messages within two seconds.
-  for (int i = 0; i < 110 && last_.close_for_flood.empty(); ++i) send(a, json{{"type", "ping"}});
+  // More than 10 x rate + burst (120) messages within two seconds.
+  int sent = 1;  // the hello
+  for (; sent < 130 && last_.close_for_flood.empty(); ++sent) send(a, json{{"type", "ping"}});
+  EXPECT_EQ(sent, 121);
   ASSERT_EQ(last_.close_for_flood.size(), 1u);
   EXPECT_EQ(last_.close_for_flood[0], a);
 }

@@ -107,8 +107,7 @@ int main(int argc, char** argv) {
       a.request(json{{"type", "sim"}, {"command", "step"}, {"steps", 3}}, "step");
       a.request(json{{"type", "sim"}, {"command", "set_rtf"}, {"rtf", 2.0}}, "rtf");
       a.request(json{{"type", "sim"}, {"command", "resume"}}, "resume");
-      a.request(json{{"type", "sim"}, {"command", "reset"}}, "reset");
-      a.wait("scenario");
+      a.request(json{{"type", "sim"}, {"command", "reset"}}, "reset");  // the scenario message comes before the ack
       a.request(json{{"type", "sim"}, {"command", "load"}, {"scenario", "server_test"}}, "load");
       a.request(json{{"type", "control_release"}}, "rel");
       a.client.send(std::string("{not json"));
