@@ -57,7 +57,11 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   Execution& execution = *run->scenario.execution;
   auto loaded = std::make_shared<LoadedScenario>();
   loaded->generation = generation_ + 1;
-  loaded->catalogue = protocol::Catalogue(execution.system(), run->scenario.operator_inputs, run->scenario.environment);
+  try {
+    loaded->catalogue = protocol::Catalogue(execution.system(), run->scenario.operator_inputs, run->scenario.environment);
+  } catch (const protocol::ProtocolError& e) {
+    throw_config(file + ": /environment/" + e.field() + ": " + e.what());  // the loader checks names first
+  }
   loaded->info.name = run->scenario.name;
   loaded->info.file = file;
   loaded->info.description = run->scenario.description;
@@ -133,6 +137,8 @@ HostStatus SimulationHost::status() const {
     std::lock_guard<std::mutex> lock(mutex_);
     s = status_;
   }
+  s.time = time_.load(std::memory_order_relaxed);
+  s.step = step_.load(std::memory_order_relaxed);
   s.pacer = pacer_.statistics();  // thread-safe in the pacer
   return s;
 }
@@ -150,8 +156,8 @@ void SimulationHost::publish_state() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (run_) {
       const Execution& e = *run_->scenario.execution;
-      status_.time = e.time();
-      status_.step = e.step_count();
+      time_.store(e.time(), std::memory_order_relaxed);
+      step_.store(e.step_count(), std::memory_order_relaxed);
       status_.scenario = run_->loaded->info.name;
       status_.run_id = run_->loaded->info.run_id;
       status_.state = run_->failed ? SimState::failed : (paused_ ? SimState::paused : SimState::running);
@@ -198,11 +204,8 @@ void SimulationHost::publish_frame() {
   frame->generation = run_->loaded->generation;
   frame->values = run_->values->latest();
   run_->alarms->take_events(frame->alarms);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    status_.time = frame->values->time;
-    status_.step = frame->values->step;
-  }
+  time_.store(frame->values->time, std::memory_order_relaxed);  // the status' clock, without a lock per step
+  step_.store(frame->values->step, std::memory_order_relaxed);
   if (on_frame_) on_frame_(frame);
 }
 

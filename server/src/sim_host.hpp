@@ -126,7 +126,9 @@ class SimulationHost {
   std::vector<std::pair<protocol::SimCommand, Done>> requests_;
   std::shared_ptr<const LoadedScenario> scenario_;
   std::shared_ptr<const LastValueObserver> values_;  // the current run's
-  HostStatus status_;
+  HostStatus status_;  // but time and step:
+  std::atomic<time_ns> time_{0};
+  std::atomic<std::int64_t> step_{0};
   std::thread thread_;
   bool started_ = false;
 };
