@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "marops/config/json_reader.hpp"
-#include "marops/config/scenario_sections.hpp"
+#include "marops/core/scenario_sections.hpp"
 #include "marops/core/system.hpp"
 
 namespace marops::config {

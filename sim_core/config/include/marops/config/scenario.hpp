@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "marops/config/scenario_sections.hpp"
+#include "marops/core/scenario_sections.hpp"
 #include "marops/core/execution.hpp"
 #include "marops/core/registry.hpp"
 
