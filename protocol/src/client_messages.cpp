@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "marops/config/json_reader.hpp"
+
 namespace marops::protocol {
 
 using nlohmann::json;
@@ -10,61 +12,46 @@ namespace {
 
 constexpr double two_pi = 6.283185307179586476925;
 
-const char* json_kind(const json& v) {
-  if (v.is_null()) return "null";
-  if (v.is_boolean()) return "a boolean";
-  if (v.is_number()) return "a number";
-  if (v.is_string()) return "a string";
-  if (v.is_array()) return "an array";
-  return "an object";
+using config::JsonProblem;
+using Reader = config::JsonReader;
+
+// The field of a ProtocolError: the JSON pointer without its leading '/' ("values/crane.x"), empty for the message.
+std::string field_of(const std::string& pointer) { return pointer.empty() ? pointer : pointer.substr(1); }
+
+ErrorCode code_of(JsonProblem problem) {
+  switch (problem) {
+    case JsonProblem::syntax: return ErrorCode::bad_json;
+    case JsonProblem::wrong_type: return ErrorCode::wrong_type;
+    case JsonProblem::not_finite: return ErrorCode::not_finite;
+    case JsonProblem::out_of_range: return ErrorCode::out_of_range;
+    case JsonProblem::missing:
+    case JsonProblem::unknown_key:
+    case JsonProblem::invalid: return ErrorCode::bad_message;
+  }
+  return ErrorCode::bad_message;
 }
 
-[[noreturn]] void fail(ErrorCode code, const std::string& message, const std::string& field) {
-  throw ProtocolError(code, message, field);
+// A refusal of the protocol's own (not a JSON shape): "<type>: <pointer>: <what>", the field the value's path.
+[[noreturn]] void fail(ErrorCode code, const Reader& at, const std::string& what) {
+  throw ProtocolError(code, at.where() + ": " + what, field_of(at.pointer()));
 }
 
-// Field readers: each names the field in its error.
-const json* optional_field(const json& object, const char* key) {
-  const auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
+std::optional<double> optional_number(const Reader& m, const std::string& key) {
+  if (const auto v = m.find(key)) return v->number();
+  return std::nullopt;
 }
 
-const json& required_field(const json& object, const char* key) {
-  const json* v = optional_field(object, key);
-  if (!v) fail(ErrorCode::bad_message, std::string("missing required field '") + key + "'", key);
-  return *v;
-}
-
-double finite_number(const json& v, const std::string& field) {
-  if (!v.is_number()) fail(ErrorCode::wrong_type, "'" + field + "' must be a number, got " + json_kind(v), field);
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) fail(ErrorCode::not_finite, "'" + field + "' must be finite", field);
-  return x;
-}
-
-std::string string_field(const json& v, const std::string& field) {
-  if (!v.is_string()) fail(ErrorCode::wrong_type, "'" + field + "' must be a string, got " + json_kind(v), field);
-  return v.get<std::string>();
-}
-
-std::optional<double> optional_number(const json& object, const char* key) {
-  const json* v = optional_field(object, key);
-  if (!v) return std::nullopt;
-  return finite_number(*v, key);
-}
-
-std::optional<double> non_negative(const json& object, const char* key) {
-  auto x = optional_number(object, key);
-  if (x && *x < 0) fail(ErrorCode::out_of_range, std::string("'") + key + "' must be >= 0", key);
-  return x;
+std::optional<double> non_negative(const Reader& m, const std::string& key) {
+  if (const auto v = m.find(key)) return v->non_negative();
+  return std::nullopt;
 }
 
 // A direction given as "<base>_rad" or "<base>_deg" (one of them), returned in rad wrapped to [0, 2 pi).
-std::optional<double> direction(const json& object, const std::string& base) {
+std::optional<double> direction(const Reader& m, const std::string& base) {
   const std::string rad_key = base + "_rad", deg_key = base + "_deg";
-  auto rad = optional_number(object, rad_key.c_str());
-  auto deg = optional_number(object, deg_key.c_str());
-  if (rad && deg) fail(ErrorCode::bad_message, "give either '" + rad_key + "' or '" + deg_key + "', not both", deg_key);
+  auto rad = optional_number(m, rad_key);
+  auto deg = optional_number(m, deg_key);
+  if (rad && deg) fail(ErrorCode::bad_message, m.at(deg_key), "give either '" + rad_key + "' or '" + deg_key + "', not both");
   if (!rad && !deg) return std::nullopt;
   double r = rad ? *rad : *deg * (two_pi / 360.0);
   r = std::fmod(r, two_pi);
@@ -73,68 +60,66 @@ std::optional<double> direction(const json& object, const std::string& base) {
   return r;
 }
 
-Hello decode_hello(const json& m) {
+Hello decode_hello(const Reader& m) {
   Hello h;
-  h.protocol = string_field(required_field(m, "protocol"), "protocol");
+  const Reader protocol = m.at("protocol");
+  h.protocol = protocol.string();
   if (h.protocol != protocol_version) {
-    fail(ErrorCode::unsupported_protocol,
-         "protocol '" + h.protocol + "' is not supported; this server speaks " + protocol_version, "protocol");
+    fail(ErrorCode::unsupported_protocol, protocol,
+         "protocol '" + h.protocol + "' is not supported; this server speaks " + protocol_version);
   }
-  if (const json* c = optional_field(m, "client")) {
-    h.client = string_field(*c, "client");
-    if (h.client.size() > 64) fail(ErrorCode::out_of_range, "'client' is longer than 64 characters", "client");
+  if (const auto c = m.find("client")) {
+    h.client = c->string();
+    if (h.client.size() > 64) c->expected("at most 64 characters", JsonProblem::out_of_range);
   }
-  if (const json* t = optional_field(m, "token")) h.token = string_field(*t, "token");
+  if (const auto t = m.find("token")) h.token = t->string();
   return h;
 }
 
-Subscribe decode_subscribe(const json& m) {
+Subscribe decode_subscribe(const Reader& m) {
   Subscribe s;
-  const json& vars = required_field(m, "variables");
-  if (!vars.is_array()) fail(ErrorCode::wrong_type, std::string("'variables' must be an array, got ") + json_kind(vars), "variables");
-  if (vars.empty() || vars.size() > 1024) fail(ErrorCode::out_of_range, "'variables' must hold 1 to 1024 names", "variables");
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    const std::string field = "variables/" + std::to_string(i);
-    s.variables.push_back(string_field(vars[i], field));
-    if (s.variables.back().empty()) fail(ErrorCode::bad_message, "an empty variable name", field);
+  const Reader vars = m.at("variables");
+  s.variables = vars.strings("a variable name or pattern");
+  if (s.variables.empty() || s.variables.size() > 1024) {
+    fail(ErrorCode::out_of_range, vars, "expected 1 to 1024 names, got " + std::to_string(s.variables.size()));
   }
-  s.rate_hz = optional_number(m, "rate_hz");
-  if (s.rate_hz && !(*s.rate_hz > 0)) fail(ErrorCode::out_of_range, "'rate_hz' must be > 0", "rate_hz");
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    if (s.variables[i].empty()) vars.at(i).expected("a variable name or pattern", JsonProblem::invalid);
+  }
+  if (const auto rate = m.find("rate_hz")) s.rate_hz = rate->positive("a rate > 0");
   return s;
 }
 
-Setpoint decode_setpoint(const json& m) {
+Setpoint decode_setpoint(const Reader& m) {
   Setpoint s;
-  const json& values = required_field(m, "values");
-  if (!values.is_object()) fail(ErrorCode::wrong_type, std::string("'values' must be an object, got ") + json_kind(values), "values");
-  if (values.empty() || values.size() > 64) fail(ErrorCode::out_of_range, "'values' must hold 1 to 64 variables", "values");
-  for (const auto& item : values.items()) {
-    const std::string field = "values/" + item.key();
+  const Reader values = m.at("values");
+  const auto members = values.members();
+  if (members.empty() || members.size() > 64) {
+    fail(ErrorCode::out_of_range, values, "expected 1 to 64 variables, got " + std::to_string(members.size()));
+  }
+  for (const auto& [name, value] : members) {
     SetpointValue v;
-    v.variable = item.key();
-    if (item.value().is_boolean()) {
-      v.value = item.value().get<bool>() ? 1.0 : 0.0;
+    v.variable = name;
+    if (value.json().is_boolean()) {
+      v.value = value.boolean() ? 1.0 : 0.0;
       v.was_boolean = true;
-    } else if (item.value().is_number()) {
-      v.value = item.value().get<double>();
-      if (!std::isfinite(v.value)) fail(ErrorCode::not_finite, item.key() + ": the value must be finite", field);
     } else {
-      fail(ErrorCode::wrong_type, item.key() + ": expected a number or a boolean, got " + json_kind(item.value()), field);
+      v.value = value.number("a number or a boolean for " + name);
     }
     s.values.push_back(std::move(v));
   }
   return s;
 }
 
-Environment decode_environment(const json& m) {
+Environment decode_environment(const Reader& m) {
   static const char* const known[] = {"wave_height_m", "peak_period_s", "wave_direction_rad", "wave_direction_deg",
                                       "current_speed_m_per_s", "current_direction_rad", "current_direction_deg",
                                       "wind_speed_m_per_s", "wind_direction_rad", "wind_direction_deg"};
-  for (const auto& item : m.items()) {
-    if (item.key() == "type" || item.key() == "id") continue;
+  for (const auto& [key, value] : m.members()) {
+    if (key == "type" || key == "id") continue;
     bool ok = false;
-    for (const char* k : known) ok = ok || item.key() == k;
-    if (!ok) fail(ErrorCode::bad_message, "unknown environment field '" + item.key() + "' (units go in the name, e.g. wave_direction_deg)", item.key());
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) fail(ErrorCode::bad_message, value, "unknown environment field '" + key + "' (units go in the name, e.g. wave_direction_deg)");
   }
   Environment e;
   e.wave_height_m = non_negative(m, "wave_height_m");
@@ -146,39 +131,66 @@ Environment decode_environment(const json& m) {
   e.wind_direction_rad = direction(m, "wind_direction");
   if (!e.wave_height_m && !e.peak_period_s && !e.wave_direction_rad && !e.current_speed_m_per_s &&
       !e.current_direction_rad && !e.wind_speed_m_per_s && !e.wind_direction_rad) {
-    fail(ErrorCode::bad_message, "an environment message needs at least one field", "");
+    fail(ErrorCode::bad_message, m, "an environment message needs at least one field");
   }
   return e;
 }
 
-SimCommand decode_sim(const json& m) {
+SimCommand decode_sim(const Reader& m) {
   SimCommand s;
-  const std::string command = string_field(required_field(m, "command"), "command");
+  const Reader c = m.at("command");
+  const std::string command = c.string();
   if (command == "pause") s.kind = SimCommand::Kind::pause;
   else if (command == "resume") s.kind = SimCommand::Kind::resume;
   else if (command == "step") s.kind = SimCommand::Kind::step;
   else if (command == "reset") s.kind = SimCommand::Kind::reset;
   else if (command == "set_rtf") s.kind = SimCommand::Kind::set_rtf;
   else if (command == "load") s.kind = SimCommand::Kind::load;
-  else fail(ErrorCode::bad_message, "unknown sim command '" + command + "' (pause, resume, step, reset, set_rtf, load)", "command");
+  else fail(ErrorCode::bad_message, c, "unknown sim command '" + command + "' (pause, resume, step, reset, set_rtf, load)");
   if (s.kind == SimCommand::Kind::step) {
-    if (const json* n = optional_field(m, "steps")) {
-      if (!n->is_number_integer()) fail(ErrorCode::wrong_type, std::string("'steps' must be an integer, got ") + json_kind(*n), "steps");
-      s.steps = n->get<std::int64_t>();
-      if (s.steps < 1 || s.steps > 100000) fail(ErrorCode::out_of_range, "'steps' must be 1 to 100000", "steps");
+    if (const auto n = m.find("steps")) {
+      s.steps = n->integer();
+      if (s.steps < 1 || s.steps > 100000) n->expected("1 to 100000 steps", JsonProblem::out_of_range);
     }
   }
   if (s.kind == SimCommand::Kind::set_rtf) {
-    s.rtf = finite_number(required_field(m, "rtf"), "rtf");
-    if (s.rtf < 0 || s.rtf > 1000) fail(ErrorCode::out_of_range, "'rtf' must be 0 (as fast as possible) to 1000", "rtf");
+    const Reader rtf = m.at("rtf");
+    s.rtf = rtf.number();
+    if (s.rtf < 0 || s.rtf > 1000) rtf.expected("0 (as fast as possible) to 1000", JsonProblem::out_of_range);
   }
   if (s.kind == SimCommand::Kind::load) {
-    s.scenario = string_field(required_field(m, "scenario"), "scenario");
+    const Reader name = m.at("scenario");
+    s.scenario = name.string();
     if (!is_safe_scenario_name(s.scenario)) {
-      fail(ErrorCode::scenario_not_found, "'" + s.scenario + "' is not a scenario name (a name in the scenarios folder, never a path)", "scenario");
+      fail(ErrorCode::scenario_not_found, name,
+           "'" + s.scenario + "' is not a scenario name (a name in the scenarios folder, never a path)");
     }
   }
   return s;
+}
+
+ClientMessage decode_typed(const std::string& t, const Reader& m) {
+  if (t == "hello") return decode_hello(m);
+  if (t == "subscribe") return decode_subscribe(m);
+  if (t == "unsubscribe") return Unsubscribe{};
+  if (t == "setpoint") return decode_setpoint(m);
+  if (t == "environment") return decode_environment(m);
+  if (t == "control_acquire") {
+    ControlAcquire a;
+    if (const auto tok = m.find("token")) a.token = tok->string();
+    return a;
+  }
+  if (t == "control_release") return ControlRelease{};
+  if (t == "sim") return decode_sim(m);
+  if (t == "status") return StatusRequest{};
+  if (t == "ping") {
+    Ping p;
+    if (const auto payload = m.find("payload")) p.payload = payload->json();
+    return p;
+  }
+  fail(ErrorCode::unknown_type, m.at("type"),
+       "unknown message type '" + t + "' (hello, subscribe, unsubscribe, setpoint, environment, control_acquire, "
+       "control_release, sim, status, ping)");
 }
 
 }  // namespace
@@ -214,45 +226,21 @@ bool is_safe_scenario_name(const std::string& name) {
 }
 
 DecodedMessage decode_client_message(std::string_view text) {
-  json m;
-  try {
-    m = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    throw ProtocolError(ErrorCode::bad_json, std::string("invalid JSON: ") + e.what());
-  } catch (const json::exception& e) {
-    throw ProtocolError(ErrorCode::bad_json, std::string("invalid JSON: ") + e.what());
-  }
   DecodedMessage out;
   try {
-    if (!m.is_object()) fail(ErrorCode::bad_message, std::string("a message is a JSON object, got ") + json_kind(m), "");
-    if (const json* id = optional_field(m, "id")) {
-      if (!id->is_string() && !id->is_number_integer()) fail(ErrorCode::wrong_type, "'id' must be a string or an integer", "id");
-      out.id = *id;
+    const json m = config::parse_json(text, "message");
+    const Reader message(m, "message");
+    if (!m.is_object()) message.expected("a message (a JSON object)", JsonProblem::invalid);
+    if (const auto id = message.find("id")) {
+      if (!m["id"].is_string() && !m["id"].is_number_integer()) id->expected("a string or an integer");
+      out.id = m["id"];
     }
-    const json* type = optional_field(m, "type");
-    if (!type) fail(ErrorCode::bad_message, "missing required field 'type'", "type");
-    const std::string t = string_field(*type, "type");
-    if (t == "hello") out.message = decode_hello(m);
-    else if (t == "subscribe") out.message = decode_subscribe(m);
-    else if (t == "unsubscribe") out.message = Unsubscribe{};
-    else if (t == "setpoint") out.message = decode_setpoint(m);
-    else if (t == "environment") out.message = decode_environment(m);
-    else if (t == "control_acquire") {
-      ControlAcquire a;
-      if (const json* tok = optional_field(m, "token")) a.token = string_field(*tok, "token");
-      out.message = a;
-    } else if (t == "control_release") out.message = ControlRelease{};
-    else if (t == "sim") out.message = decode_sim(m);
-    else if (t == "status") out.message = StatusRequest{};
-    else if (t == "ping") {
-      Ping p;
-      if (const json* payload = optional_field(m, "payload")) p.payload = *payload;
-      out.message = p;
-    } else {
-      fail(ErrorCode::unknown_type,
-           "unknown message type '" + t + "' (hello, subscribe, unsubscribe, setpoint, environment, control_acquire, "
-           "control_release, sim, status, ping)", "type");
-    }
+    const std::string type = message.at("type").string("a message type");
+    out.message = decode_typed(type, Reader(m, type));
+  } catch (const config::JsonError& e) {
+    ProtocolError error(code_of(e.problem()), e.what(), field_of(e.pointer()));
+    error.set_id(out.id);
+    throw error;
   } catch (ProtocolError& e) {
     e.set_id(out.id);
     throw;

@@ -16,6 +16,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
 #include "ws_client.hpp"
 
@@ -47,45 +48,34 @@ std::vector<double> ConsoleProfile::values_at(double t_s) const {
 }
 
 ConsoleProfile load_console_profile(const std::string& path, const std::string& default_instance) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, "cannot open console profile '" + path + "'");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::exception& e) {
-    throw_config(path + ": invalid JSON: " + e.what());
-  }
-  const auto fail = [&](const std::string& where, const std::string& what) { throw_config(path + ": " + where + ": " + what); };
-  if (!doc.is_object()) fail("/", "expected an object");
+  const json doc = config::read_json_file(path, "console profile");
+  const config::JsonReader root(doc, path);
+  root.allow_keys({"description", "instance", "rate_hz", "interpolation", "keyframes"});
   ConsoleProfile p;
-  const std::string instance = doc.value("instance", default_instance);
-  p.description = doc.value("description", "");
-  if (doc.contains("rate_hz")) {
-    if (!doc["rate_hz"].is_number() || !(doc["rate_hz"].get<double>() > 0) || doc["rate_hz"].get<double>() > 1000) {
-      fail("/rate_hz", "expected a number in (0, 1000]");
-    }
-    p.rate_hz = doc["rate_hz"].get<double>();
+  const std::string instance = root.has("instance") ? root.at("instance").string("an instance name") : default_instance;
+  if (const auto d = root.find("description")) p.description = d->string();
+  if (const auto rate = root.find("rate_hz")) {
+    p.rate_hz = rate->positive("a number in (0, 1000]");
+    if (p.rate_hz > 1000) rate->expected("a number in (0, 1000]", config::JsonProblem::out_of_range);
   }
-  const std::string interpolation = doc.value("interpolation", "linear");
-  if (interpolation != "linear" && interpolation != "step") fail("/interpolation", "expected \"linear\" or \"step\"");
-  p.linear = interpolation == "linear";
-  if (!doc.contains("keyframes") || !doc["keyframes"].is_array() || doc["keyframes"].empty()) {
-    fail("/keyframes", "expected a non-empty array");
+  if (const auto i = root.find("interpolation")) {
+    const std::string interpolation = i->string("\"linear\" or \"step\"");
+    if (interpolation != "linear" && interpolation != "step") i->expected("\"linear\" or \"step\"", config::JsonProblem::out_of_range);
+    p.linear = interpolation == "linear";
   }
+  const auto keyframes = root.at("keyframes");
+  if (keyframes.elements().empty()) keyframes.expected("a non-empty array", config::JsonProblem::out_of_range);
   double last_t = -1.0;
-  for (std::size_t i = 0; i < doc["keyframes"].size(); ++i) {
-    const json& k = doc["keyframes"][i];
-    const std::string where = "/keyframes/" + std::to_string(i);
-    if (!k.is_object() || !k.contains("t_s") || !k["t_s"].is_number()) fail(where + "/t_s", "expected a number of seconds");
+  for (const auto& k : keyframes.elements()) {
+    k.allow_keys({"t_s", "values", "description"});
+    const auto t = k.at("t_s");
     ConsoleProfile::Keyframe frame;
-    frame.t_s = k["t_s"].get<double>();
-    if (!std::isfinite(frame.t_s) || frame.t_s < 0 || frame.t_s < last_t) fail(where + "/t_s", "times must be >= 0 and increasing");
+    frame.t_s = t.non_negative("a number of seconds >= 0");
+    if (frame.t_s < last_t) t.expected("a time >= the previous keyframe's (" + std::to_string(last_t) + " s)", config::JsonProblem::out_of_range);
     last_t = frame.t_s;
-    if (!k.contains("values") || !k["values"].is_object()) fail(where + "/values", "expected an object of variable: value");
-    for (const auto& item : k["values"].items()) {
-      if (!item.value().is_number() || !std::isfinite(item.value().get<double>())) fail(where + "/values/" + item.key(), "expected a finite number");
-      const std::string name = item.key().find('.') == std::string::npos ? instance + "." + item.key() : item.key();
-      frame.values[name] = item.value().get<double>();
+    for (const auto& [key, value] : k.at("values").members()) {
+      const std::string name = key.find('.') == std::string::npos ? instance + "." + key : key;
+      frame.values[name] = value.number("a finite number");
       if (std::find(p.variables.begin(), p.variables.end(), name) == p.variables.end()) p.variables.push_back(name);
     }
     p.keyframes.push_back(std::move(frame));

@@ -67,7 +67,7 @@ TEST(JsonReader, MissingAndUnknownKeys) {
   auto e = error_of([&] { root.at("nope"); });
   EXPECT_STREQ(e.what(), "f.json: /: missing required key \"nope\"");
   EXPECT_EQ(e.problem(), JsonProblem::missing);
-  EXPECT_EQ(e.pointer(), "");
+  EXPECT_EQ(e.pointer(), "/nope");  // where the key belongs
   e = error_of([&] { root.allow_keys({"a", "s", "neg", "object"}); });
   EXPECT_STREQ(e.what(), "f.json: /obj: unknown key \"obj\" (did you mean: object, a, s?)");
   EXPECT_EQ(e.problem(), JsonProblem::unknown_key);

@@ -192,3 +192,23 @@ TEST(ClientMessages, EncodeDecodeRoundTrip) {
     EXPECT_EQ(decode_client_message(encode(m)).message.index(), m.index()) << type_name(m);
   }
 }
+
+// The decoder reads through the config layer's JSON reader, so its messages name the message type (as a file would be
+// named), the path, the value and what was expected.
+TEST(ClientMessages, ErrorTextsNameTypePathValueAndExpectation) {
+  auto e = decode_error(R"({"type":"subscribe","variables":["a.*"],"rate_hz":-1})");
+  EXPECT_STREQ(e.what(), "subscribe: /rate_hz: expected a rate > 0, got number -1");
+  EXPECT_EQ(e.code(), ErrorCode::out_of_range);
+  EXPECT_EQ(e.field(), "rate_hz");
+  e = decode_error(R"({"type":"setpoint","values":{"crane.x":"fast"}})");
+  EXPECT_STREQ(e.what(), "setpoint: /values/crane.x: expected a number or a boolean for crane.x, got string \"fast\"");
+  e = decode_error(R"({"type":"sim","command":"step","steps":0})");
+  EXPECT_STREQ(e.what(), "sim: /steps: expected 1 to 100000 steps, got number 0");
+  EXPECT_EQ(e.field(), "steps");
+  e = decode_error(R"({"type":"hello"})");
+  EXPECT_STREQ(e.what(), "hello: /: missing required key \"protocol\"");
+  EXPECT_EQ(e.field(), "protocol");
+  e = decode_error(R"({"id":4})");
+  EXPECT_STREQ(e.what(), "message: /: missing required key \"type\"");
+  EXPECT_EQ(e.id(), 4);
+}

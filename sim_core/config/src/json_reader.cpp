@@ -61,7 +61,10 @@ template <class Json>
 BasicJsonReader<Json> BasicJsonReader<Json>::at(const std::string& key) const {
   require_object();
   const auto it = value_->find(key);
-  if (it == value_->end()) fail("missing required key \"" + key + "\"", JsonProblem::missing);
+  if (it == value_->end()) {
+    // The message names the object that lacks the key; the pointer is where the key belongs.
+    throw JsonError(JsonProblem::missing, where() + ": missing required key \"" + key + "\"", json_pointer_append(pointer_, key));
+  }
   return BasicJsonReader(*it, source_, json_pointer_append(pointer_, key));
 }
 

@@ -38,7 +38,8 @@ class JsonError : public Error {
   JsonError(JsonProblem problem, const std::string& message, std::string pointer)
       : Error(ErrorCategory::config, message), problem_(problem), pointer_(std::move(pointer)) {}
   JsonProblem problem() const noexcept { return problem_; }
-  const std::string& pointer() const noexcept { return pointer_; }  // "" for the whole document
+  // The JSON pointer of the refused value ("" for the whole document); for a missing key, where the key belongs.
+  const std::string& pointer() const noexcept { return pointer_; }
 
  private:
   JsonProblem problem_;
