@@ -10,6 +10,7 @@
 //    "keyframes": [{"t_s": 0, "values": {"craneSetPoint1[1]": 0.0, "winchSetPoint": 0.0}}, ...]}
 // Names without a '.' are prefixed with the instance. Between keyframes values are held ("step") or interpolated
 // ("linear"); the profile ends at the last keyframe, after which the console sends zeros once and releases control.
+// Unknown keys are errors (a typo must not be silently ignored).
 #include <cstdint>
 #include <iosfwd>
 #include <map>
