@@ -46,8 +46,11 @@ marops::Scenario reduced(const std::set<std::string>& keep, const nlohmann::json
   doc["components"] = components;
   doc["connections"] = connections;
   doc["events"] = nlohmann::json::array();
+  // The sections that name variables refer to instances this reduction may drop.
   doc.erase("recording");
   doc.erase("operator_inputs");
+  doc.erase("environment");
+  doc.erase("alarms");
   return marops::load_scenario_json(doc, scenario_path, marops::models::builtin_registry());
 }
 

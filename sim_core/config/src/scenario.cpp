@@ -56,7 +56,7 @@ void read_integrator(const JsonReader& in, double tolerance, SetupContext& conte
 // parameters for the resolved scenario.
 json add_component(const JsonReader& c, const Scenario& s, const fs::path& directory, const ComponentRegistry& registry,
                    System& system) {
-  // parameter_set_resolved_from: informational, in resolved scenarios written by marops run and serve.
+  // parameter_set_resolved_from: informational, in resolved scenarios (written next to the results of a run).
   c.allow_keys({"name", "type", "parameter_set", "parameters", "step_s", "integrator", "description",
                 "parameter_set_resolved_from"});
   const std::string name = c.at("name").string("an instance name");
