@@ -3,6 +3,7 @@
 add_library(marops_core
   src/error.cpp
   src/variable.cpp
+  src/declared_state.cpp
   src/native_component.cpp
   src/cvode_integrator.cpp
   src/continuous_component.cpp
@@ -12,6 +13,9 @@ add_library(marops_core
   src/pacer.cpp
   src/execution.cpp
   src/registry.cpp
+  src/math/dft.cpp
+  src/math/percentile.cpp
+  src/numeric_table.cpp
 )
 target_include_directories(marops_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -3,14 +3,13 @@
 #include <cmath>
 
 #include "marops/config/json_reader.hpp"
+#include "marops/core/math/angles.hpp"
 
 namespace marops::protocol {
 
 using nlohmann::json;
 
 namespace {
-
-constexpr double two_pi = 6.283185307179586476925;
 
 using config::JsonProblem;
 using Reader = config::JsonReader;
@@ -53,11 +52,7 @@ std::optional<double> direction(const Reader& m, const std::string& base) {
   auto deg = optional_number(m, deg_key);
   if (rad && deg) fail(ErrorCode::bad_message, m.at(deg_key), "give either '" + rad_key + "' or '" + deg_key + "', not both");
   if (!rad && !deg) return std::nullopt;
-  double r = rad ? *rad : *deg * (two_pi / 360.0);
-  r = std::fmod(r, two_pi);
-  if (r < 0) r += two_pi;
-  if (r >= two_pi) r = 0.0;
-  return r;
+  return math::wrap_to_two_pi(rad ? *rad : math::deg_to_rad(*deg));
 }
 
 Hello decode_hello(const Reader& m) {

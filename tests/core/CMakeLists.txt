@@ -2,11 +2,18 @@ marops_add_test(test_core
   SOURCES
     time_test.cpp
     native_component_test.cpp
+    declared_state_test.cpp
     cvode_integrator_test.cpp
     system_test.cpp
     execution_test.cpp
     observer_test.cpp
     pacer_test.cpp
+    math_constants_test.cpp
+    math_dft_test.cpp
+    math_angles_test.cpp
+    math_frames_test.cpp
+    math_percentile_test.cpp
+    numeric_table_test.cpp
   LIBS marops_models
   LABELS core)
 

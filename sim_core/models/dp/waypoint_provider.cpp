@@ -2,9 +2,11 @@
 
 #include <cmath>
 
-#include "marops/models/dp/angles.hpp"
+#include "marops/core/math/angles.hpp"
 
 namespace marops::models {
+
+using math::wrap_to_pi;
 
 WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP set-point: station keeping or waypoints") {
   integer("mode", &mode_, Causality::parameter, "0 station keeping at targetWP, 1 waypoint list").range(0, 1);
@@ -27,6 +29,8 @@ WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP s
   real("ref.east", &ref_east_, Causality::output, "m", "set-point east").depends_on({"targetWP.east"});
   real("ref.psi", &ref_psi_, Causality::output, "rad", "set-point heading").depends_on({"targetWP.yaw"});
   integer("active_waypoint", &active_, Causality::output, "current waypoint (1-based), 0 in mode 0");
+
+  state("time_inside", &time_inside_s_);
 }
 
 void WaypointProvider::on_initialize() {
@@ -65,12 +69,6 @@ void WaypointProvider::on_step(time_ns, time_ns dt) {
     }
   }
   update_outputs();
-}
-
-void WaypointProvider::save_internal(ComponentState& s) const { s.reals.push_back(time_inside_s_); }
-
-void WaypointProvider::restore_internal(const ComponentState& s, std::size_t& real_cursor, std::size_t&) {
-  time_inside_s_ = s.reals[real_cursor++];
 }
 
 }  // namespace marops::models
