@@ -210,9 +210,12 @@ void SimulationHost::publish_frame() {
 }
 
 void SimulationHost::handle(const SimCommand& command, const Done& done) {
-  const auto reply = [&](const std::optional<ProtocolError>& error) {
-    if (done) done(error);
-  };
+  const std::optional<ProtocolError> result = apply(command);
+  publish_state();  // before the answer: a client that asks for the status after the ack sees the new state
+  if (done) done(result);
+}
+
+std::optional<ProtocolError> SimulationHost::apply(const SimCommand& command) {
   Execution& execution = *run_->scenario.execution;
   switch (command.kind) {
     case SimCommand::Kind::pause:
@@ -220,35 +223,28 @@ void SimulationHost::handle(const SimCommand& command, const Done& done) {
         paused_ = true;
         pacer_.pause();
       }
-      reply(std::nullopt);
       break;
     case SimCommand::Kind::resume:
       if (run_->failed) {
-        reply(ProtocolError(ErrorCode::sim_failed, "the run failed: " + run_->failure + "; reset or load a scenario"));
-        return;
+        return ProtocolError(ErrorCode::sim_failed, "the run failed: " + run_->failure + "; reset or load a scenario");
       }
       if (paused_) {
         paused_ = false;
         pacer_.resume(execution.time());
       }
-      reply(std::nullopt);
       break;
     case SimCommand::Kind::step:
       if (run_->failed) {
-        reply(ProtocolError(ErrorCode::sim_failed, "the run failed: " + run_->failure + "; reset or load a scenario"));
-        return;
+        return ProtocolError(ErrorCode::sim_failed, "the run failed: " + run_->failure + "; reset or load a scenario");
       }
       if (!paused_) {
-        reply(ProtocolError(ErrorCode::bad_message, "single steps are only possible while paused", "command"));
-        return;
+        return ProtocolError(ErrorCode::bad_message, "single steps are only possible while paused", "command");
       }
       for (std::int64_t i = 0; i < command.steps && !run_->failed; ++i) step_once();
-      reply(std::nullopt);
       break;
     case SimCommand::Kind::set_rtf:
       pacer_.set_target_factor(command.rtf, execution.time());
       if (paused_) pacer_.pause();
-      reply(std::nullopt);
       break;
     case SimCommand::Kind::reset:
     case SimCommand::Kind::load: {
@@ -256,9 +252,8 @@ void SimulationHost::handle(const SimCommand& command, const Done& done) {
       if (command.kind == SimCommand::Kind::load) {
         const auto resolved = resolve_scenario_name(command.scenario);
         if (!resolved) {
-          reply(ProtocolError(ErrorCode::scenario_not_found,
-                              "no scenario '" + command.scenario + "' in the scenarios folder", "scenario"));
-          return;
+          return ProtocolError(ErrorCode::scenario_not_found,
+                               "no scenario '" + command.scenario + "' in the scenarios folder", "scenario");
         }
         file = *resolved;
       }
@@ -266,8 +261,7 @@ void SimulationHost::handle(const SimCommand& command, const Done& done) {
       try {
         next = load_scenario(file, registry());
       } catch (const std::exception& e) {
-        reply(ProtocolError(ErrorCode::scenario_invalid, e.what(), command.kind == SimCommand::Kind::load ? "scenario" : ""));
-        return;
+        return ProtocolError(ErrorCode::scenario_invalid, e.what(), command.kind == SimCommand::Kind::load ? "scenario" : "");
       }
       end_run();
       try {
@@ -280,17 +274,14 @@ void SimulationHost::handle(const SimCommand& command, const Done& done) {
         } catch (const std::exception&) {
         }
         if (!run_) throw;  // nothing to run at all: the thread ends (reported by the caller)
-        reply(ProtocolError(ErrorCode::scenario_invalid, message, "scenario"));
-        publish_state();
-        return;
+        return ProtocolError(ErrorCode::scenario_invalid, message, "scenario");
       }
       pacer_.start(run_->scenario.execution->time());
       if (paused_) pacer_.pause();
-      reply(std::nullopt);
       break;
     }
   }
-  publish_state();
+  return std::nullopt;
 }
 
 void SimulationHost::thread_main(bool paused) {

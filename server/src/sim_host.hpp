@@ -99,6 +99,7 @@ class SimulationHost {
   struct Run;  // one execution and its run folder
   void thread_main(bool paused);
   void handle(const protocol::SimCommand& command, const Done& done);
+  std::optional<protocol::ProtocolError> apply(const protocol::SimCommand& command);
   void step_once();
   void begin_run(Scenario scenario, const std::string& file);
   void end_run();
