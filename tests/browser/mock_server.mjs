@@ -15,8 +15,10 @@ const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/cs
 const VM = 'vesselModel.cgShipMotion';
 // The crane's geometry and mount as the real crane's catalogue gives them: parameters and inputs with start values
 // from its parameter set (the panel draws the crane from these).
-const CRANE_SET = JSON.parse(fs.readFileSync(path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..',
-  'scenarios', 'parameters', 'palfinger_pk65002.json'), 'utf8')).parameters;
+const readSet = (file) => JSON.parse(fs.readFileSync(path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..',
+  'scenarios', 'parameters', file), 'utf8')).parameters;
+// The crane instance takes both files, the geometry block first (as gunnerus_crane.json lists them).
+const CRANE_SET = { ...readSet('palfinger_pk65002_geometry.json'), ...readSet('palfinger_pk65002.json') };
 const crane_geometry = ['a', 'b', 'c', 'l0', 'l1', 'l2', 'l3'].map((k) => ({ name: `crane.${k}`, causality: 'parameter', unit: 'm', start: CRANE_SET[k] }));
 const crane_mount = ['input_x_rel_ap', 'input_y_rel_cl', 'input_z_rel_bl'].map((k) => ({ name: `crane.${k}`, causality: 'input', unit: 'm', start: CRANE_SET[k] }));
 // The scenario's environment bindings (welcome.environment), as gunnerus_crane.json declares them.

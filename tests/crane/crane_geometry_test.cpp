@@ -71,27 +71,33 @@ TEST(CraneGeometry, BothRefuseAnInvertedStroke) {
   }
 }
 
-TEST(CraneGeometry, ScenarioGivesTheTipControllerTheCranesBlock) {
+TEST(CraneGeometry, TheBlockLivesInOneFileThatCraneAndTipControllerBothRead) {
   const auto geometry = read("scenarios/parameters/palfinger_pk65002_geometry.json").at("parameters");
   const auto crane = read("scenarios/parameters/palfinger_pk65002.json").at("parameters");
-  // The geometry file holds exactly the block (arrays count once per element).
+  // The geometry file holds exactly the block (arrays count once per element), and the crane's own file none of it.
   std::size_t values = 0;
   for (const auto& [key, value] : geometry.items()) {
     values += value.is_array() ? value.size() : 1;
-    ASSERT_TRUE(crane.contains(key)) << key;
-    EXPECT_EQ(crane.at(key), value) << key << ": palfinger_pk65002.json and palfinger_pk65002_geometry.json differ";
+    EXPECT_FALSE(crane.contains(key)) << key << ": palfinger_pk65002.json repeats the geometry block";
   }
   EXPECT_EQ(values, block.size());
-  // The tip controller takes the block from the geometry file and repeats none of it.
+  // The crane lists the geometry file first, the tip controller takes it as its set; neither repeats a value.
   const auto scenario = read("scenarios/gunnerus_crane.json");
-  bool found = false;
+  int found = 0;
   for (const auto& c : scenario.at("components")) {
-    if (c.at("type") != "TipController") continue;
-    found = true;
-    EXPECT_EQ(c.at("parameter_set"), "parameters/palfinger_pk65002_geometry.json");
+    if (c.at("type") == "TipController") {
+      ++found;
+      EXPECT_EQ(c.at("parameter_set"), "parameters/palfinger_pk65002_geometry.json");
+    } else if (c.at("type") == "Crane") {
+      ++found;
+      EXPECT_EQ(c.at("parameter_set"), nlohmann::json::array({"parameters/palfinger_pk65002_geometry.json",
+                                                               "parameters/palfinger_pk65002.json"}));
+    } else {
+      continue;
+    }
     if (c.contains("parameters")) {
       for (const auto& [key, value] : c.at("parameters").items()) EXPECT_FALSE(geometry.contains(key)) << key;
     }
   }
-  EXPECT_TRUE(found);
+  EXPECT_EQ(found, 2);
 }

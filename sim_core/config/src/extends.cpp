@@ -77,9 +77,17 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
   const fs::path own_dir = fs::path(file).parent_path();
   if (base.contains("components") && base["components"].is_array()) {
     for (auto& c : base["components"]) {
-      if (c.is_object() && c.contains("parameter_set") && c["parameter_set"].is_string()) {
-        const fs::path target = (base_dir / c["parameter_set"].get<std::string>()).lexically_normal();
-        c["parameter_set"] = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
+      if (!c.is_object() || !c.contains("parameter_set")) continue;
+      const auto rebase = [&](json& name) {
+        if (!name.is_string()) return;
+        const fs::path target = (base_dir / name.get<std::string>()).lexically_normal();
+        name = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
+      };
+      json& sets = c["parameter_set"];
+      if (sets.is_array()) {
+        for (json& name : sets) rebase(name);
+      } else {
+        rebase(sets);
       }
     }
   }

@@ -89,16 +89,25 @@ json add_component(const JsonReader& c, const Scenario& s, const fs::path& direc
   if (const auto in = c.find("integrator")) read_integrator(*in, s.tolerance, context);
   component->setup(context);
 
-  // Parameter set file first, then the scenario's own values override it.
+  // Parameter set files first (one name, or a list applied in order: a later file overrides an earlier one), then the
+  // scenario's own values override them.
   json merged = json::object();
   if (const auto ref = c.find("parameter_set")) {
-    const fs::path set_path = directory / ref->string("a parameter set file (relative to the scenario)");
-    const json set = config::read_json_file(set_path.string(), ref->where());
-    const JsonReader set_root(set, set_path.string());
-    set_root.allow_keys({"description", "source", "parameters", "notes"});
-    const JsonReader set_params = set_root.at("parameters");
-    config::apply_parameters(*component, name, set_params);
-    merged = set_params.json();
+    std::vector<JsonReader> files;
+    if (ref->json().is_array()) {
+      for (const auto& f : ref->elements()) files.push_back(f);
+    } else {
+      files.push_back(*ref);
+    }
+    for (const JsonReader& file : files) {
+      const fs::path set_path = directory / file.string("a parameter set file (relative to the scenario)");
+      const json set = config::read_json_file(set_path.string(), file.where());
+      const JsonReader set_root(set, set_path.string());
+      set_root.allow_keys({"description", "source", "parameters", "notes"});
+      const JsonReader set_params = set_root.at("parameters");
+      config::apply_parameters(*component, name, set_params);
+      for (const auto& [k, v] : set_params.json().items()) merged[k] = v;
+    }
   }
   if (const auto params = c.find("parameters")) {
     config::apply_parameters(*component, name, *params);
