@@ -5,7 +5,7 @@
 
 #include "alarms.hpp"
 #include "marops/core/error.hpp"
-#include "marops/core/scenario.hpp"
+#include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::server {
