@@ -1,6 +1,7 @@
 // marops: co-simulation of marine operations. `marops --help` lists the commands.
 #include <CLI/CLI.hpp>
 
+#include "cli_hydro.hpp"
 #include "cli_plot.hpp"
 #include "cli_run.hpp"
 #include "cli_sweep.hpp"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   marops::app::add_inspect_command(app, exit_code);
   marops::app::add_plot_command(app, exit_code);
   marops::app::add_sweep_command(app, exit_code);
+  marops::app::add_hydro_command(app, exit_code);
   marops::app::add_server_commands(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -16,3 +16,6 @@ endif()
 # The SVG plot module of the applications (server/apps/plot), on its own; its output is parsed with pugixml.
 find_package(pugixml REQUIRED)
 marops_add_test(test_plot SOURCES plot_svg_test.cpp LIBS marops_app pugixml::pugixml LABELS cli)
+
+# The committed Gunnerus hydrodynamic database against a recomputation (server/apps/cli_hydro: the same settings).
+marops_add_test(test_hydro_cli SOURCES hydro_database_test.cpp LIBS marops_app LABELS cli)
