@@ -189,3 +189,32 @@ TEST(Cli, SweepStatisticsMatchAnIndependentCalculation) {
   EXPECT_TRUE(fs::exists(dir / "out" / "boxplot.svg"));
   fs::remove_all(dir);
 }
+
+TEST(Cli, HydroCachesByContentHashAndRoundTripsWamit) {
+  const fs::path dir = temp_dir("hydro");
+  fs::create_directories(dir);
+  const std::string db = (dir / "db.txt").string();
+  const std::string common = source("scenarios/data/gunnerus_hull_offsets.csv") + " --draught 2.786" +
+                           " --frequencies 3 --omega-min 0.4 --omega-max 1.2 --heading-step-deg 90 --panels 12" +
+                           " --out " + db;
+  const std::string args = common + " --kg 2.79";
+  const Result first = run("hydro " + args + " --wamit " + (dir / "w").string() + " --plot " + (dir / "plot").string());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("computed 3 frequencies x 4 headings"), std::string::npos) << first.output;
+  for (const char* f : {"w.1", "w.3", "w.hst", "plot/added_mass.svg", "plot/damping.svg", "plot/excitation.svg"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(dir / "plot/motion_rao.svg"));  // no radii of gyration without a parameter set
+  const Result second = run("hydro " + args);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_NE(second.output.find("is up to date"), std::string::npos) << second.output;
+  const Result changed = run("hydro " + common + " --kg 2.5");
+  EXPECT_NE(changed.output.find("computed"), std::string::npos) << changed.output;
+  const Result imported = run("hydro --from-wamit " + (dir / "w").string() + " --wamit-length 35.38 --out " +
+                              (dir / "imported.txt").string());
+  ASSERT_EQ(imported.exit_code, 0) << imported.output;
+  EXPECT_NE(imported.output.find("3 frequencies, 4 headings"), std::string::npos) << imported.output;
+  const Result missing = run("hydro --out " + db);
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  fs::remove_all(dir);
+}
