@@ -39,8 +39,8 @@ std::string term(const char* symbol, int i, int j) {
 
 // The diagonal and the couplings that a port/starboard symmetric hull has: 1-5 (surge-pitch), 2-4, 2-6, 3-5, 4-6.
 const std::vector<std::pair<int, int>>& plotted_terms() {
-  static const std::vector<std::pair<int, int>> terms = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5},
-                                                         {1, 3}, {1, 5}, {2, 4}, {3, 5}};
+  static const std::vector<std::pair<int, int>> terms = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4},
+                                                         {5, 5}, {1, 3}, {1, 5}, {2, 4}, {3, 5}};
   return terms;
 }
 
@@ -74,7 +74,8 @@ std::vector<plot::LinePanel> matrix_panels(const sk::HydroDatabase& db, bool dam
     p.title = term(symbol, i, j) + " (" + sk::dof_name(i) + "-" + sk::dof_name(j) + ")";
     p.y_label = term(symbol, i, j) + " [" + matrix_unit(i, j, damping ? "/s" : "") + "]";
     plot::LineSeries s{term(symbol, i, j) + "(w)", db.frequencies_rad_s, {}, false};
-    for (std::size_t f = 0; f < db.frequency_count(); ++f) s.y.push_back((damping ? db.damping : db.added_mass)[f](i, j));
+    for (std::size_t f = 0; f < db.frequency_count(); ++f)
+      s.y.push_back((damping ? db.damping : db.added_mass)[f](i, j));
     p.series.push_back(s);
     if (!damping && db.added_mass_infinite) {
       const double a = (*db.added_mass_infinite)(i, j);
@@ -146,8 +147,8 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
     s.kg_m = o.kg_m.value_or(number_at(params, "vcg_rel_bl"));
     const sk::Hydrostatics raw = sk::compute_hydrostatics(s.hull, s.draught_m);
     // The aft perpendicular Lpp aft of the forward end of the design waterline (docs/models/hull.md).
-    s.ap_from_aft_end_m = o.ap_from_aft_end_m.value_or(raw.waterline_fwd_m -
-                                                       number_at(params, "length_between_perpendiculars"));
+    s.ap_from_aft_end_m =
+        o.ap_from_aft_end_m.value_or(raw.waterline_fwd_m - number_at(params, "length_between_perpendiculars"));
     s.lcg_rel_ap_m = o.lcg_rel_ap_m.value_or(number_at(params, "lcg_rel_ap"));
     sk::RestoringParameters r;
     r.draught_m = number_at(params, "draught");
@@ -159,11 +160,12 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
     r.water_density_kg_m3 = s.water_density_kg_m3;
     r.gravity_m_s2 = s.gravity_m_s2;
     s.targets = sk::targets_from_restoring(r);
-    s.radii_of_gyration_m = Eigen::Vector3d(number_at(params, "radius_of_gyration_roll"),
-                                            number_at(params, "radius_of_gyration_pitch"),
-                                            number_at(params, "radius_of_gyration_yaw"));
+    s.radii_of_gyration_m =
+        Eigen::Vector3d(number_at(params, "radius_of_gyration_roll"), number_at(params, "radius_of_gyration_pitch"),
+                        number_at(params, "radius_of_gyration_yaw"));
   } else {
-    if (!o.draught_m || !o.kg_m) throw_config("marops hydro: --draught and --kg are required without --scale-to-parameters");
+    if (!o.draught_m || !o.kg_m)
+      throw_config("marops hydro: --draught and --kg are required without --scale-to-parameters");
     s.draught_m = *o.draught_m;
     s.kg_m = *o.kg_m;
     s.ap_from_aft_end_m = o.ap_from_aft_end_m.value_or(0.0);
@@ -200,14 +202,17 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "hydro", "Compute a hull's hydrodynamic database by strip theory (cached by content hash), or import WAMIT files");
+      "hydro",
+      "Compute a hull's hydrodynamic database by strip theory (cached by content hash), or import WAMIT files");
   cmd->add_option("HULL", o->hydro.hull, "Hull offsets table (CSV, docs/models/hull.md)");
   cmd->add_option("--draught", o->draught, "Draught above the baseline, m (default: the parameter set's)");
   cmd->add_option("--kg", o->kg, "Centre of gravity above the baseline, m (default: the parameter set's vcg_rel_bl)");
-  cmd->add_option("--lcg", o->lcg, "Centre of gravity forward of the AP, m (default: the parameter set's lcg_rel_ap, "
-                                   "without one above the centre of buoyancy)");
-  cmd->add_option("--ap", o->ap, "Aft perpendicular forward of the table's x = 0, m (default: Lpp aft of the forward "
-                                 "end of the waterline with a parameter set, else 0)");
+  cmd->add_option("--lcg", o->lcg,
+                  "Centre of gravity forward of the AP, m (default: the parameter set's lcg_rel_ap, "
+                  "without one above the centre of buoyancy)");
+  cmd->add_option("--ap", o->ap,
+                  "Aft perpendicular forward of the table's x = 0, m (default: Lpp aft of the forward "
+                  "end of the waterline with a parameter set, else 0)");
   cmd->add_option("--scale-to-parameters", o->hydro.parameters,
                   "Vessel parameter set (JSON): scale the hull to its volume, waterplane and centres, take mass "
                   "distribution, rho and g from it");
@@ -227,7 +232,8 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--reference-point", o->reference_point,
                   "With --from-wamit: the WAMIT body origin as x,y,z (m forward of the AP, to starboard, above the "
                   "baseline; default 0,0,0)")
-      ->delimiter(',')->expected(3);
+      ->delimiter(',')
+      ->expected(3);
   cmd->callback([o, &exit_code] {
     try {
       if (!o->from_wamit.empty()) {

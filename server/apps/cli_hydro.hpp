@@ -13,10 +13,10 @@ namespace marops::app {
 void add_hydro_command(CLI::App& app, int& exit_code);
 
 struct HydroOptions {
-  std::string hull;                         // offsets CSV
-  std::optional<double> draught_m, kg_m;    // default: from the parameters file
+  std::string hull;                       // offsets CSV
+  std::optional<double> draught_m, kg_m;  // default: from the parameters file
   std::optional<double> lcg_rel_ap_m, ap_from_aft_end_m;
-  std::string parameters;                   // vessel parameter set to scale to (optional)
+  std::string parameters;  // vessel parameter set to scale to (optional)
   std::size_t frequencies = 40;
   double omega_min = 0.2, omega_max = 3.0, heading_step_deg = 10.0;
   int panels = 24;

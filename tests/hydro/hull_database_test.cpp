@@ -1,15 +1,16 @@
 // The hull database pipeline: axis, heading and reference-point conversion from strip theory into the database, the
 // long-wave limits in the database's body axes, and the content hash.
+#include "marops/models/hydro/hull_database.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 
 #include "marops/core/error.hpp"
-#include "marops/models/hydro/hull_database.hpp"
 #include "marops/models/hydro/strip_theory.hpp"
-#include "marops/models/seakeeping/hull_sections.hpp"
 #include "marops/models/seakeeping/hull_offsets.hpp"
+#include "marops/models/seakeeping/hull_sections.hpp"
 
 namespace hydro = marops::models::hydro;
 namespace sk = marops::models::seakeeping;
@@ -91,7 +92,7 @@ TEST(HullDatabase, ConversionMatchesStripTheoryTermByTerm) {
   const double tol = 1e-9 * xo.norm();
   EXPECT_NEAR(std::abs(xg(kSway) + xo(kSway)), 0.0, tol);
   EXPECT_NEAR(std::abs(xg(kHeave) + xo(kHeave)), 0.0, tol);
-  EXPECT_NEAR(std::abs(xg(kRoll) - (xo(kRoll) + zc * xo(kSway))), 0.0, tol);   // (r x F)_x = -zc F_y
+  EXPECT_NEAR(std::abs(xg(kRoll) - (xo(kRoll) + zc * xo(kSway))), 0.0, tol);     // (r x F)_x = -zc F_y
   EXPECT_NEAR(std::abs(xg(kPitch) + (xo(kPitch) - zc * xo(kSurge))), 0.0, tol);  // surge is zero in strip theory
   EXPECT_NEAR(std::abs(xg(kYaw) + xo(kYaw)), 0.0, tol);
   // Added mass: A24 changes sign with y; roll about G: A44_G = A44_O + 2 zc A24_O + zc^2 A22_O (WAMIT axes).
@@ -101,8 +102,7 @@ TEST(HullDatabase, ConversionMatchesStripTheoryTermByTerm) {
   const double ta = 1e-9 * ao.norm();
   EXPECT_NEAR(ag(kSway, kSway), ao(kSway, kSway), ta);
   EXPECT_NEAR(ag(kSway, kRoll), -(ao(kSway, kRoll) + zc * ao(kSway, kSway)), ta);
-  EXPECT_NEAR(ag(kRoll, kRoll),
-              ao(kRoll, kRoll) + zc * 2.0 * ao(kSway, kRoll) + zc * zc * ao(kSway, kSway), ta);
+  EXPECT_NEAR(ag(kRoll, kRoll), ao(kRoll, kRoll) + zc * 2.0 * ao(kSway, kRoll) + zc * zc * ao(kSway, kSway), ta);
 
   EXPECT_NEAR(ag(kHeave, kPitch), ao(kHeave, kPitch), ta);
   EXPECT_NEAR((ag - ag.transpose()).norm(), 0.0, ta);

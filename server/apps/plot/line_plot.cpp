@@ -49,8 +49,9 @@ void write_line_plot(const std::vector<LinePanel>& panels, const std::string& ti
     auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * plot_w; };
     auto Y = [&](double y) { return y_top + panel_h - (y - lo) / (hi - lo) * panel_h; };
     svg.text(left, y_top - 4, p.title, {{"font-weight", "bold"}});
-    svg.element("rect", {{"x", left}, {"y", y_top}, {"width", plot_w}, {"height", panel_h}, {"fill", "none"},
-                         {"stroke", "#888"}});
+    svg.element(
+        "rect",
+        {{"x", left}, {"y", y_top}, {"width", plot_w}, {"height", panel_h}, {"fill", "none"}, {"stroke", "#888"}});
     for (double y : ticks(lo, hi, 4)) {
       svg.element("line", {{"x1", left}, {"x2", left + plot_w}, {"y1", Y(y)}, {"y2", Y(y)}, {"stroke", "#eee"}});
       svg.text(left - 6, Y(y) + 4, tick_label(y), {{"text-anchor", "end"}});
@@ -72,8 +73,12 @@ void write_line_plot(const std::vector<LinePanel>& panels, const std::string& ti
         svg.polyline(points, {{"stroke", colour}, {"stroke-width", 1.2}});
       }
       const double legend_y = y_top + 12 + 14 * static_cast<double>(s);
-      svg.element("line", {{"x1", left + plot_w + 10}, {"x2", left + plot_w + 30}, {"y1", legend_y - 4},
-                           {"y2", legend_y - 4}, {"stroke", colour}, {"stroke-width", 2.0}});
+      svg.element("line", {{"x1", left + plot_w + 10},
+                           {"x2", left + plot_w + 30},
+                           {"y1", legend_y - 4},
+                           {"y2", legend_y - 4},
+                           {"stroke", colour},
+                           {"stroke-width", 2.0}});
       svg.text(left + plot_w + 34, legend_y, line.name);
     }
   }

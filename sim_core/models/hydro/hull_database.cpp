@@ -143,7 +143,8 @@ seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
 
   // Strip theory about O = (x_cg, 0, waterline), WAMIT axes; headings beta = -psi.
   StripTheoryInput in;
-  for (const auto& st : seakeeping::station_contours(hull, s.draught_m)) in.stations.push_back({st.x_m - x_cg, st.contour});
+  for (const auto& st : seakeeping::station_contours(hull, s.draught_m))
+    in.stations.push_back({st.x_m - x_cg, st.contour});
   in.rho = s.water_density_kg_m3;
   in.g = s.gravity_m_s2;
   in.panels_per_section = s.panels_per_section;

@@ -12,13 +12,12 @@
 //   - restoring: seakeeping::restoring_matrix of the (scaled) hull about the CG, for a weight equal to rho V;
 //   - motion RAOs (when radii of gyration are given): rigid-body mass rho V about the CG, no viscous damping.
 // The content hash covers the offsets file's bytes and canonical_settings_text(settings).
+#include <Eigen/Core>
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "marops/models/seakeeping/hull_scaling.hpp"
 #include "marops/models/seakeeping/hydro_database.hpp"
@@ -26,12 +25,12 @@
 namespace marops::models::hydro {
 
 struct HullDatabaseSettings {
-  seakeeping::HullOffsets hull;       // the offsets table as read
-  std::string hull_bytes;             // the offsets file's bytes (hashed; e.g. seakeeping::read_file_bytes)
-  double draught_m = 0.0;             // above the baseline
-  double kg_m = 0.0;                  // centre of gravity above the baseline
-  double ap_from_aft_end_m = 0.0;     // aft perpendicular, forward of the table's x = 0
-  std::optional<double> lcg_rel_ap_m; // CG forward of the AP; empty: above the (scaled) centre of buoyancy
+  seakeeping::HullOffsets hull;        // the offsets table as read
+  std::string hull_bytes;              // the offsets file's bytes (hashed; e.g. seakeeping::read_file_bytes)
+  double draught_m = 0.0;              // above the baseline
+  double kg_m = 0.0;                   // centre of gravity above the baseline
+  double ap_from_aft_end_m = 0.0;      // aft perpendicular, forward of the table's x = 0
+  std::optional<double> lcg_rel_ap_m;  // CG forward of the AP; empty: above the (scaled) centre of buoyancy
   std::optional<seakeeping::HydrostaticTargets> targets;  // scale the table to these first (x from the aft end)
   seakeeping::ScalingMode scaling = seakeeping::ScalingMode::proportional;
   double water_density_kg_m3 = 1025.0;
