@@ -2,9 +2,9 @@
 #   src/     marops_server  the real-time server library: simulation host, session rules, transport, HTTP, telemetry,
 #                           alarms (no CLI, no model by name)
 #   client/  marops_client  the C++ WebSocket client library for marops.v1 (scripts, the console, tests)
-#   apps/    marops         the command-line applications (run, inspect, sweep, plot, replay, console, serve);
+#   apps/    marops         the command-line applications (run, inspect, sweep, plot, hydro, replay, console, serve);
 #                           marops_app is every application but main.cpp, so tests link the same code; apps/plot/
-#                           is the one SVG writer and the figures (time plots, box plots)
+#                           is the one SVG writer and the figures (time plots, box plots, line plots)
 file(GLOB marops_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(marops_server STATIC ${marops_server_sources})
 target_include_directories(marops_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <pugixml.hpp>
 
+#include "marops/core/error.hpp"
 #include "plot/box_plot.hpp"
+#include "plot/line_plot.hpp"
 #include "plot/svg.hpp"
 #include "plot/time_plot.hpp"
 
@@ -107,3 +109,26 @@ TEST(Svg, BoxPlotIsWellFormedAndEscapesLabels) {
 }
 
 }  // namespace
+
+TEST(Svg, LinePlotHasOnePolylinePerSeriesAndUnitLabels) {
+  std::vector<LinePanel> panels(2);
+  panels[0] = {"A33 (heave-heave)", "A33 [kg]", {{"A33(w)", {0.2, 1.0, 3.0}, {5e5, 4e5, 6e5}, false},
+                                                 {"A(inf)", {0.2, 3.0}, {7e5, 7e5}, true}}};
+  panels[1] = {hostile, "B33 [kg/s]", {{hostile, {0.2, 1.0, 3.0}, {0.0, 2e5, std::nan("")}, false}}};
+  const std::string path = ::testing::TempDir() + "line_plot.svg";
+  write_line_plot(panels, "title", "wave frequency w [rad/s]", path);
+  const auto doc = parse_file(path);
+  EXPECT_EQ(count(doc, "polyline"), 3u);
+  std::size_t x_labels = 0, units = 0, hostile_texts = 0;
+  for (const auto& t : doc.select_nodes("//text")) {
+    const std::string s = t.node().child_value();
+    x_labels += s == "wave frequency w [rad/s]";
+    units += s == "A33 [kg]" || s == "B33 [kg/s]";
+    hostile_texts += s == hostile;
+  }
+  EXPECT_EQ(x_labels, 2u);
+  EXPECT_EQ(units, 2u);
+  EXPECT_EQ(hostile_texts, 2u);  // panel title and legend, escaped and read back as given
+  std::remove(path.c_str());
+  EXPECT_THROW(write_line_plot({}, "t", "x", path), marops::Error);
+}

@@ -1,7 +1,7 @@
 #pragma once
 // The one SVG writer of the command-line applications (marops plot, marops run --plot, marops sweep): a document
 // built element by element, every attribute value and every text escaped for XML, numbers written in the C++ stream's
-// default form, plus the axis helpers both figures use. The figures themselves are in time_plot and box_plot.
+// default form, plus the axis helpers the figures use. The figures themselves are in time_plot, box_plot and line_plot.
 #include <initializer_list>
 #include <sstream>
 #include <string>
