@@ -16,6 +16,7 @@ add_library(marops_core
   src/math/dft.cpp
   src/math/percentile.cpp
   src/numeric_table.cpp
+  src/number_text.cpp
 )
 target_include_directories(marops_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include

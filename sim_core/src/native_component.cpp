@@ -25,6 +25,20 @@ std::string format_number(double v) {
   s << v;
   return s.str();
 }
+
+// One list of bound variables of type T as one saved-state member, each value kept in `column` of ComponentState.
+template <typename T, typename Bindings, typename Column>
+DeclaredState::Member bound_values(const char* name, const Bindings* list, StateKind kind, Column column) {
+  return DeclaredState::Member{
+      name, kind, [list] { return list->size(); },
+      [list, column](ComponentState& s) {
+        for (const auto& b : *list) (s.*column).push_back(*static_cast<const T*>(b.member));
+      },
+      [list, column](const ComponentState& s, std::size_t offset) {
+        for (std::size_t i = 0; i < list->size(); ++i)
+          *static_cast<T*>((*list)[i].member) = static_cast<T>((s.*column)[offset + i]);
+      }};
+}
 }  // namespace
 
 NativeComponent::NativeComponent(std::string type_name, std::string description)
@@ -32,39 +46,13 @@ NativeComponent::NativeComponent(std::string type_name, std::string description)
   description_.type_name = std::move(type_name);
   description_.description = std::move(description);
   // The bound variables and the lifecycle state come first in every saved state.
-  auto values = [](const std::vector<Binding>* list, StateKind kind, auto store, auto load) {
-    return DeclaredState::Member{
-        "", kind, [list] { return list->size(); },
-        [list, store](ComponentState& s) {
-          for (const auto& b : *list) store(s, b.member);
-        },
-        [list, load](const ComponentState& s, std::size_t offset) {
-          for (std::size_t i = 0; i < list->size(); ++i) load(s, offset + i, (*list)[i].member);
-        }};
-  };
-  auto member = values(&reals_, StateKind::real,
-                       [](ComponentState& s, const void* m) { s.reals.push_back(*static_cast<const double*>(m)); },
-                       [](const ComponentState& s, std::size_t i, void* m) { *static_cast<double*>(m) = s.reals[i]; });
-  member.name = "real variables";
-  state_members_.add(std::move(member));
-  member = values(
-      &integers_, StateKind::integer,
-      [](ComponentState& s, const void* m) { s.integers.push_back(*static_cast<const std::int64_t*>(m)); },
-      [](const ComponentState& s, std::size_t i, void* m) { *static_cast<std::int64_t*>(m) = s.integers[i]; });
-  member.name = "integer variables";
-  state_members_.add(std::move(member));
-  member = values(
-      &booleans_, StateKind::integer,
-      [](ComponentState& s, const void* m) { s.integers.push_back(*static_cast<const bool*>(m) ? 1 : 0); },
-      [](const ComponentState& s, std::size_t i, void* m) { *static_cast<bool*>(m) = s.integers[i] != 0; });
-  member.name = "boolean variables";
-  state_members_.add(std::move(member));
-  member = values(
-      &strings_, StateKind::text,
-      [](ComponentState& s, const void* m) { s.strings.push_back(*static_cast<const std::string*>(m)); },
-      [](const ComponentState& s, std::size_t i, void* m) { *static_cast<std::string*>(m) = s.strings[i]; });
-  member.name = "string variables";
-  state_members_.add(std::move(member));
+  state_members_.add(bound_values<double>("real variables", &reals_, StateKind::real, &ComponentState::reals));
+  state_members_.add(
+      bound_values<std::int64_t>("integer variables", &integers_, StateKind::integer, &ComponentState::integers));
+  state_members_.add(
+      bound_values<bool>("boolean variables", &booleans_, StateKind::integer, &ComponentState::integers));
+  state_members_.add(
+      bound_values<std::string>("string variables", &strings_, StateKind::text, &ComponentState::strings));
   state_members_.add("lifecycle state", &state_, 1);
 }
 

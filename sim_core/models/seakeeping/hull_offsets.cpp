@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/number_text.hpp"
 
 namespace marops::models::seakeeping {
 namespace {
@@ -34,17 +35,9 @@ std::vector<std::string> split_cells(const std::string& line) {
 }
 
 double parse_number(const std::string& cell, const std::string& source, int line, int column, const char* what) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(cell, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != cell.size() || !std::isfinite(value)) {
-    fail_at(source, line, column, std::string("expected ") + what + ", found '" + cell + "'");
-  }
-  return value;
+  const auto value = parse_finite_number(cell);
+  if (!value) fail_at(source, line, column, std::string("expected ") + what + ", found '" + cell + "'");
+  return *value;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/number_text.hpp"
 
 namespace marops::models::seakeeping {
 namespace {
@@ -27,6 +28,19 @@ void put_matrix(std::string& out, const Matrix6d& m) {
       put(out, m(i, j));
     }
     out += '\n';
+  }
+}
+
+// A keyword, then one 6x6 matrix per frequency, each after a comment naming its frequency.
+void put_matrix_per_frequency(std::string& out, const char* keyword, const HydroDatabase& db,
+                              const std::vector<Matrix6d>& per_frequency) {
+  out += keyword;
+  out += '\n';
+  for (std::size_t f = 0; f < db.frequency_count(); ++f) {
+    out += "# w = ";
+    put(out, db.frequencies_rad_s[f]);
+    out += '\n';
+    put_matrix(out, per_frequency[f]);
   }
 }
 
@@ -72,16 +86,9 @@ class Tokens {
   double number(const char* what) {
     std::string t;
     if (!next(t)) fail(std::string("unexpected end of file, expected ") + what);
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(t, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != t.size() || used == 0 || !std::isfinite(v))
-      fail(std::string("expected ") + what + ", found '" + t + "'");
-    return v;
+    const auto v = parse_finite_number(t);
+    if (!v) fail(std::string("expected ") + what + ", found '" + t + "'");
+    return *v;
   }
   std::size_t count(const char* what) {
     const double v = number(what);
@@ -146,20 +153,8 @@ std::string format_hydro_database(const HydroDatabase& db) {
     out += "added_mass_infinite\n";
     put_matrix(out, *db.added_mass_infinite);
   }
-  out += "added_mass\n";
-  for (std::size_t f = 0; f < db.frequency_count(); ++f) {
-    out += "# w = ";
-    put(out, db.frequencies_rad_s[f]);
-    out += '\n';
-    put_matrix(out, db.added_mass[f]);
-  }
-  out += "damping\n";
-  for (std::size_t f = 0; f < db.frequency_count(); ++f) {
-    out += "# w = ";
-    put(out, db.frequencies_rad_s[f]);
-    out += '\n';
-    put_matrix(out, db.damping[f]);
-  }
+  put_matrix_per_frequency(out, "added_mass", db, db.added_mass);
+  put_matrix_per_frequency(out, "damping", db, db.damping);
   out += "excitation\n# one line per heading (outer) and frequency (inner): Re, Im for surge ... yaw\n";
   put_complex_rows(out, db, db.excitation);
   if (!db.mean_drift.empty()) {

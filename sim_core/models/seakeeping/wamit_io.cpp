@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/number_text.hpp"
 #include "marops/models/seakeeping/hydro_database_io.hpp"
 
 namespace marops::models::seakeeping {
@@ -66,19 +67,13 @@ std::vector<Row> numeric_rows(const std::string& text, const std::string& source
     int col = 0;
     while (ws >> tok) {
       ++col;
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(tok, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != tok.size() || !std::isfinite(v)) {
+      const auto v = parse_finite_number(tok);
+      if (!v) {
         if (col == 1 && rows.empty()) break;  // a header line before the data
         throw_config(std::string("WAMIT ") + what + ": " + source + ":" + std::to_string(n) + ": column " +
                      std::to_string(col) + ": expected a number, found '" + tok + "'");
       }
-      r.v.push_back(v);
+      r.v.push_back(*v);
     }
     if (r.v.empty()) continue;
     if (r.v.size() < min_cols || r.v.size() > max_cols)
