@@ -78,6 +78,11 @@ NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::max(double v
   description_.variables[index_].max = v;
   return *this;
 }
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::file_path() {
+  description_.variables[index_].file_path = true;
+  return *this;
+}
+
 NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::variability(Variability v) {
   description_.variables[index_].variability = v;
   return *this;

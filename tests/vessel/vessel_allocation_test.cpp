@@ -29,3 +29,20 @@ TEST(VesselAllocation, StepsDoNotAllocate) {
   h.run(20.0);
   EXPECT_EQ(marops::testing::heap_allocations() - before, 0);
 }
+
+TEST(VesselAllocation, StepsWithTheHydroDatabaseDoNotAllocate) {
+  // Cummins' equation: the fluid-memory states, the precomputed (M_RB + A(inf))^-1 and the database's tables.
+  Harness h(1, MAROPS_SOURCE_DIR "/scenarios");
+  h.set_text("hydro_database", "data/gunnerus_hydro.txt");
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 1.0);
+  h.initialize();
+  h.run(1.0);
+  const auto dir_ref = h.variable("wave_direction").reference;
+  const double direction = 1.0;
+  const long before = marops::testing::heap_allocations();
+  h.run(5.0);
+  h.model->set_real(&dir_ref, 1, &direction);  // cross-fade and coefficient refresh at the new heading
+  h.run(15.0);
+  EXPECT_EQ(marops::testing::heap_allocations() - before, 0);
+}

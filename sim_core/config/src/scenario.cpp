@@ -96,9 +96,20 @@ json add_component(const JsonReader& c, const Scenario& s, const fs::path& direc
     const json set = config::read_json_file(set_path.string(), ref->where());
     const JsonReader set_root(set, set_path.string());
     set_root.allow_keys({"description", "source", "parameters", "notes"});
-    const JsonReader set_params = set_root.at("parameters");
+    // File parameters in the set are relative to the set's file: rewrite them relative to the scenario's directory
+    // (the model resolves them against it).
+    json set_values = set_root.at("parameters").json();
+    for (auto& [key, value] : set_values.items()) {
+      const VariableDescription* v = component->description().find(key);
+      if (!v || !v->file_path || !value.is_string() || value.get<std::string>().empty()) continue;
+      const fs::path file(value.get<std::string>());
+      if (file.is_absolute()) continue;
+      const fs::path target = (set_path.parent_path() / file).lexically_normal();
+      value = target.lexically_relative(directory.empty() ? fs::path(".") : directory).generic_string();
+    }
+    const JsonReader set_params(set_values, set_path.string(), "/parameters");
     config::apply_parameters(*component, name, set_params);
-    merged = set_params.json();
+    merged = set_values;
   }
   if (const auto params = c.find("parameters")) {
     config::apply_parameters(*component, name, *params);

@@ -51,8 +51,9 @@ void VesselModel::derivatives(double t, const double* x, double* xdot) {
   compute_wind(t, x, last_wind_);
   // Linear restoring about the calm-water equilibrium (down = 0, level).
   const double z = x[2], roll = angles[0], pitch = angles[1];
-  const double restoring[6] = {0.0, 0.0, restoring_[2] * z + restoring_heave_pitch_ * pitch, restoring_[3] * roll,
-                               restoring_[4] * pitch + restoring_heave_pitch_ * z, 0.0};
+  double restoring[6] = {0.0, 0.0, restoring_[2] * z + restoring_heave_pitch_ * pitch, restoring_[3] * roll,
+                         restoring_[4] * pitch + restoring_heave_pitch_ * z, 0.0};
+  if (use_database_) restoring_from_database(x, restoring);
   // Linear seakeeping convention: wave, wind and hydrostatic forces are computed in the heading-aligned level frame
   // and applied as body-axis forces without a roll/pitch rotation (small angles). Rotating the vertical forces by
   // the wave-frequency roll would give second-order mean sway forces (sin(phi) F3) that linear theory does not have.
@@ -85,6 +86,13 @@ void VesselModel::derivatives(double t, const double* x, double* xdot) {
   damping[3] += quadratic_damping_[2] * std::fabs(w[0]) * w[0];
   damping[5] += quadratic_damping_[3] * std::fabs(w[2]) * w[2];
 
+  if (use_database_) {
+    double rhs[6], current_rate[3];
+    for (int k = 0; k < 6; ++k) rhs[k] = tau[k] - coriolis[k] - damping[k];
+    for (int k = 0; k < 3; ++k) current_rate[k] = ac[k] - wxvc[k];
+    cummins_accelerations(x, nu_r, rhs, current_rate, xdot);
+    return;
+  }
   for (int k = 0; k < 3; ++k) {
     const double rhs = tau[k] - coriolis[k] - damping[k] +
                        added_mass_[k] * (ac[k] - wxvc[k]);
@@ -98,7 +106,7 @@ void VesselModel::derivatives(double t, const double* x, double* xdot) {
 }
 
 void VesselModel::update_outputs(double t, const double* x) {
-  derivatives(t, x, xdot_scratch_);
+  derivatives(t, x, xdot_scratch_.data());
   for (int k = 0; k < 3; ++k) {
     ned_[k] = x[k];
     angles_[k] = x[3 + k];

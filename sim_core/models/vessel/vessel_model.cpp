@@ -136,11 +136,18 @@ VesselModel::VesselModel()
   real("jonswap_gamma", &jonswap_gamma_, Causality::parameter, "", "JONSWAP peak enhancement gamma").range(1.0, 10.0);
   real("wave_spreading_s", &wave_spreading_s_, Causality::parameter, "", "cos-2s spreading exponent s").range(0.5, 100.0);
   string("spectrum_file", &spectrum_file_, Causality::parameter,
-         "CSV omega_rad_s, density_m2s_per_rad for wave_spectrum 4 (relative to the scenario file)");
+         "CSV omega_rad_s, density_m2s_per_rad for wave_spectrum 4 (relative to the file that sets it)")
+      .file_path();
   string("wave_series_file", &wave_series_file_, Causality::parameter,
-         "CSV time_s, elevation_m (even steps) for wave_spectrum 5 (relative to the scenario file)");
+         "CSV time_s, elevation_m (even steps) for wave_spectrum 5 (relative to the file that sets it)")
+      .file_path();
   string("rao_file", &rao_file_, Causality::parameter,
-         "force RAO CSV (relative to the scenario file); empty: the built-in equivalent-box Froude-Krylov table");
+         "force RAO CSV (relative to the file that sets it); empty: the built-in equivalent-box Froude-Krylov table")
+      .file_path();
+  string("hydro_database", &hydro_database_file_, Causality::parameter,
+         "hydrodynamic database (own format, relative to the file that sets it); empty: the manoeuvring model with "
+         "rao_file; set: Cummins' equation with its A(inf), fluid memory, restoring, excitation and drift")
+      .file_path();
   real("wave_force_scale", &wave_force_scale_, Causality::parameter, "", "factor on the first-order wave forces").range(0.0, 10.0);
   real("wave_drift_scale", &wave_drift_scale_, Causality::parameter, "", "factor on the mean wave drift").range(0.0, 10.0);
   real("environment_ramp_time", &environment_ramp_time_, Causality::parameter, "s",
@@ -192,6 +199,7 @@ VesselModel::VesselModel()
       [this](const std::string& name, auto... member) { state("environment." + name, member...); });
   state("coefficient_heading", &coefficient_heading_);
   state("drift_body", drift_body_, 2);
+  state("drift_yaw", &drift_yaw_);
   state("drift_ramp_was_active", &drift_ramp_was_active_);
   state("external_body", external_body_, 6);
 }

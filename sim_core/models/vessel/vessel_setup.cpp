@@ -42,19 +42,27 @@ void VesselModel::initialize_model() {
   restoring_[2] = rg * waterplane_area_;
   restoring_[3] = rg * displaced_volume_ * gm_transverse_;
   restoring_[4] = rg * displaced_volume_ * gm_longitudinal_;
-  for (int d = 0; d < 6; ++d) damping_linear_total_[d] = linear_damping_[d];
-  for (int k = 0; k < 3; ++k) {
-    const int d = ratio_dof_index(k);
-    damping_linear_total_[d] += 2.0 * damping_ratio_[k] * std::sqrt(restoring_[d] * mass_total_[static_cast<std::size_t>(d)]);
-  }
-
   // Data files, relative to the scenario's directory.
   auto resolve = [&](const std::string& file) {
     std::filesystem::path p(file);
     if (p.is_relative() && !context().data_directory.empty()) p = std::filesystem::path(context().data_directory) / p;
     return p.string();
   };
-  if (!rao_file_.empty()) {
+  // With a database: its A(inf), C, excitation and fluid memory replace the parameters' (restoring_ and mass_total_
+  // then hold its diagonals, which the damping ratios refer to).
+  use_database_ = false;
+  memory_state_count_ = 0;
+  memory_.clear();
+  if (!hydro_database_file_.empty()) load_hydro_database(resolve(hydro_database_file_));
+  for (int d = 0; d < 6; ++d) damping_linear_total_[d] = linear_damping_[d];
+  for (int k = 0; k < 3; ++k) {
+    const int d = ratio_dof_index(k);
+    damping_linear_total_[d] += 2.0 * damping_ratio_[k] * std::sqrt(restoring_[d] * mass_total_[static_cast<std::size_t>(d)]);
+  }
+
+  if (use_database_) {
+    if (!rao_file_.empty()) fail_parameter("rao_file", "must be empty when hydro_database is set (it has the excitation)");
+  } else if (!rao_file_.empty()) {
     try {
       rao_ = load_force_rao_csv(resolve(rao_file_));
     } catch (const Error& e) {
@@ -123,6 +131,7 @@ void VesselModel::initialize_model() {
 
   const std::size_t capacity = std::max<std::size_t>({static_cast<std::size_t>(wave_components_), settings.measured.size(), 1});
   for (auto& c : coefficients_) c.assign(capacity * 12, 0.0);
+  xdot_scratch_.assign(state_size(), 0.0);
 
   cg_x_rel_ap_ = lcg_rel_ap_;
   cg_y_rel_cl_ = tcg_rel_cl_;
@@ -153,7 +162,7 @@ void VesselModel::initial_state(double* x) {
   x[3] = initial_roll_;
   x[4] = initial_pitch_;
   x[5] = initial_heading_;
-  for (int k = 6; k < 12; ++k) x[k] = 0.0;
+  for (std::size_t k = 6; k < state_size(); ++k) x[k] = 0.0;
   x[6] = initial_surge_velocity_;
 }
 

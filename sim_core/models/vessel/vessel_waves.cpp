@@ -48,6 +48,7 @@ void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
   const double depth = displaced_volume_ / waterplane_area_;
   const bool coherent = environment_.coherent();
   drift_body_[0] = drift_body_[1] = 0.0;
+  drift_yaw_ = 0.0;
   for (int s = 0; s < (coherent ? 1 : 2); ++s) {
     const auto& comps = environment_.components(s);
     const auto& other = environment_.components(1);
@@ -57,6 +58,14 @@ void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
       double amplitude = weights[s] * comps[i].amplitude;
       if (coherent && w_origin != 0.0 && i < other.size()) amplitude += w_origin * other[i].amplitude;
       const double beta = comps[i].direction + pi - coefficient_heading_;
+      if (!drift_table_.empty()) {
+        // The database's mean drift per amplitude^2 (surge, sway, yaw).
+        const double a2 = wave_drift_scale_ * amplitude * amplitude;
+        drift_body_[0] += a2 * mean_drift_of(comps[i].omega, beta, 0);
+        drift_body_[1] += a2 * mean_drift_of(comps[i].omega, beta, 1);
+        drift_yaw_ += a2 * mean_drift_of(comps[i].omega, beta, 5);
+        continue;
+      }
       const double reflection = 1.0 - std::exp(-2.0 * comps[i].wavenumber * depth);
       const double cb = std::cos(beta), sb = std::sin(beta);
       const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (beam_ * std::fabs(cb) + length * std::fabs(sb));
@@ -70,6 +79,7 @@ void VesselModel::compute_waves(double t, const double* x, double* tau) const {
   for (int d = 0; d < 6; ++d) tau[d] = 0.0;
   tau[0] = drift_body_[0];
   tau[1] = drift_body_[1];
+  tau[5] = drift_yaw_;
   double w_target, w_origin;
   environment_.wave_weights(t, w_target, w_origin);
   const double north = x[0], east = x[1];

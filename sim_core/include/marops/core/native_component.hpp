@@ -69,6 +69,8 @@ class NativeComponent : public Component {
     VariableBuilder& variability(Variability v);
     // For outputs: inputs this output depends on without delay (for the algebraic-loop check).
     VariableBuilder& depends_on(std::initializer_list<const char*> input_names);
+    // For string parameters: the value names a file (see VariableDescription::file_path).
+    VariableBuilder& file_path();
 
    private:
     ModelDescription& description_;

@@ -31,6 +31,9 @@ struct VariableDescription {
   std::optional<double> min;
   std::optional<double> max;
   std::string description;
+  // For string parameters naming a file: a relative value in a parameter set file is relative to that file (the
+  // scenario loader rewrites it relative to the scenario file, which the model resolves against).
+  bool file_path = false;
   // For outputs: the inputs (by name) this output depends on without delay (FMI ModelStructure). Used only for the
   // algebraic-loop check; an empty list means the output is computed from state alone.
   std::vector<std::string> direct_dependencies;

@@ -44,7 +44,12 @@
 //   2 NORSOK), wind_gust_components,
 //   waves: wave_components, wave_min_frequency, wave_max_frequency (rad/s), jonswap_gamma, wave_spreading (0 long-
 //   crested, 1 cos^2, 2 cos-2s), wave_spreading_s, spectrum_file, wave_series_file, rao_file (CSV, relative to the
-//   scenario file; "" = the built-in box-hull table), wave_force_scale, wave_drift_scale, environment_ramp_time (s).
+//   scenario file; "" = the built-in box-hull table), wave_force_scale, wave_drift_scale, environment_ramp_time (s),
+//   hydro_database (own-format database file, relative to the scenario file; "" = the manoeuvring model above with
+//   rao_file). With a database the seakeeping part is Cummins' equation about the CG instead:
+//     (M_RB + A(inf)) nu_dot + mu + C eta = tau (the same manoeuvring, damping, wind and current terms),
+//   A(inf), the fluid memory mu (fitted state-space models appended to the state), C and the wave excitation and mean
+//   drift from the database; added_mass_* then only fill the diagonal entries the database leaves at zero (surge).
 //  outputs
 //   cg_x_rel_ap, cg_y_rel_cl, cg_z_rel_bl (m)
 //   cgShipMotion.ned.{north,east,down} (m), cgShipMotion.angularDisplacement.{roll,pitch,yaw} (rad)
@@ -60,6 +65,8 @@
 #include <vector>
 
 #include "marops/core/continuous_component.hpp"
+#include "marops/models/seakeeping/hydro_database.hpp"
+#include "marops/models/seakeeping/radiation_state_space.hpp"
 #include "marops/models/ocean/environment.hpp"
 #include "marops/models/vessel/force_rao.hpp"
 
@@ -77,12 +84,21 @@ class VesselModel : public ContinuousComponent {
   double linear_damping_total(int dof) const { return damping_linear_total_[dof]; }
   const ForceRaoTable& force_rao() const { return rao_; }
   const ocean::Environment& environment() const { return environment_; }
+  // With hydro_database (valid after initialize): the database as the model uses it (about the CG, headings over
+  // [0, 2 pi), the zero diagonal added masses filled from added_mass_*), the rigid-body mass matrix at the CG, the
+  // fitted fluid memory, and the viscous damping matrix of the frequency domain: the linear damping plus the
+  // quadratic roll term linearised at a roll amplitude (8 / (3 pi)) w phi_a B44q.
+  bool uses_hydro_database() const { return use_database_; }
+  const seakeeping::HydroDatabase& hydro_database() const { return database_; }
+  seakeeping::Matrix6d rigid_body_mass() const;
+  const seakeeping::RadiationModel& fluid_memory() const { return memory_model_; }
+  seakeeping::Matrix6d viscous_damping(double omega_rad_s, double roll_amplitude_rad) const;
 
   static constexpr int body_force_count = 4;
   static constexpr int ned_force_count = 2;
 
  protected:
-  std::size_t state_size() const override { return 12; }
+  std::size_t state_size() const override { return 12 + memory_state_count_; }
   void initial_state(double* x) override;
   void derivatives(double t, const double* x, double* xdot) override;
   void update_outputs(double t, const double* x) override;
@@ -101,6 +117,12 @@ class VesselModel : public ContinuousComponent {
   void compute_waves(double t, const double* x, double* tau) const;
   void refresh_wave_coefficients(double t, double heading_rad);
   void rebuild_wave_coefficients(double heading_rad);
+  void load_hydro_database(const std::string& path);  // sets the members of the database mode below
+  // Cummins' equation: restoring C eta, the memory states' derivatives and nu_dot = (M_RB + A(inf))^-1 rhs.
+  void restoring_from_database(const double* x, double* restoring) const;
+  void cummins_accelerations(const double* x, const double* nu_r, const double* rhs_without_memory,
+                             const double* current_rate, double* xdot) const;
+  double mean_drift_of(double omega, double beta, int dof) const;
   ocean::EnvironmentTarget environment_target() const;
   void check_environment_inputs() const;  // throws Error(model) naming the input
   static int ratio_dof_index(int k) { return k + 2; }  // damping_ratio_ = heave, roll, pitch
@@ -127,6 +149,7 @@ class VesselModel : public ContinuousComponent {
   double wave_min_frequency_ = 0.2, wave_max_frequency_ = 3.0, jonswap_gamma_ = 3.3, wave_spreading_s_ = 10.0;
   std::string spectrum_file_, wave_series_file_, rao_file_;
   double wave_force_scale_ = 1.0, wave_drift_scale_ = 1.0, environment_ramp_time_ = 10.0;
+  std::string hydro_database_file_;
 
   // ---- inputs ----
   PointForce body_force_[body_force_count];
@@ -157,6 +180,7 @@ class VesselModel : public ContinuousComponent {
   // Mean drift force (surge, sway, body axes) for this macro step.
   std::vector<double> coefficients_[2];  // [component][dof][re, im] = 12 per component
   double drift_body_[2] = {0, 0};
+  double drift_yaw_ = 0.0;  // mean yaw moment (database drift only)
   // The RAO coefficients are refreshed when the sets change or the heading moved by more than 0.002 rad since the
   // last refresh (the RAO changes by < 0.2 % of its magnitude over that: below the table's interpolation error).
   std::uint64_t coefficient_generation_ = ~std::uint64_t{0};
@@ -164,7 +188,23 @@ class VesselModel : public ContinuousComponent {
   bool drift_ramp_was_active_ = false;
   // Forces of the last right-hand-side evaluation (for the outputs) and scratch for the accelerations.
   double last_wave_[6] = {0}, last_wind_[6] = {0};
-  double xdot_scratch_[12] = {0};
+  std::vector<double> xdot_scratch_;  // state_size()
+
+  // ---- database mode (hydro_database set; docs/models/vessel.md "Cummins' equation") ----
+  struct MemoryKernel {
+    int row = 0, col = 0, order = 0;
+    std::size_t offset = 0;        // first state in x (after the 12 rigid-body states)
+    std::vector<double> a, b, c;   // row-major order x order, order, order
+  };
+  bool use_database_ = false;
+  seakeeping::HydroDatabase database_;
+  seakeeping::RadiationModel memory_model_;
+  std::vector<MemoryKernel> memory_;
+  std::size_t memory_state_count_ = 0;
+  double mass_inverse_[36] = {0};      // (M_RB + A(inf))^-1 at the CG, row-major
+  double added_mass_infinite_[36] = {0};
+  double restoring_matrix_[36] = {0};  // C at the CG, row-major
+  ForceRaoTable drift_table_;          // mean drift per amplitude^2 in the re parts; empty: the built-in drift
 };
 
 }  // namespace marops::models

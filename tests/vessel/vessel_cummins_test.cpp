@@ -1,0 +1,321 @@
+// The vessel model with a hydrodynamic database (Cummins' equation, docs/models/vessel.md "Verification"): regular-
+// wave RAOs from time-domain runs against the frequency-domain RAOs of the same database, long-wave limits, decay
+// periods against the frequency-domain natural periods, the fluid memory's stability and passivity.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "marops/models/seakeeping/motion_rao.hpp"
+#include "marops/models/seakeeping/radiation_fit.hpp"
+#include "vessel_harness.hpp"
+
+using namespace vessel_test;
+namespace sk = marops::models::seakeeping;
+
+namespace {
+
+const char* const scenario_dir = MAROPS_SOURCE_DIR "/scenarios";
+const char* const database_file = "data/gunnerus_hydro.txt";
+enum { kSurge, kSway, kHeave, kRoll, kPitch, kYaw };
+
+bool database_present() { return std::filesystem::exists(std::string(scenario_dir) + "/" + database_file); }
+
+// The default Gunnerus with the database, as scenarios/parameters/gunnerus_vessel.json sets it: no extra linear
+// heave and pitch damping (radiation damps them). The manoeuvring drag (quadratic surge, sway, yaw) and the mean
+// drift are switched off for the RAO comparison: the frequency-domain model is linear and has neither.
+void configure(Harness& h, bool linear) {
+  h.set_text("hydro_database", database_file);
+  h.set("damping_ratio_heave", 0.0);
+  h.set("damping_ratio_pitch", 0.0);
+  if (linear) {
+    h.set("quadratic_damping_surge", 0.0);
+    h.set("quadratic_damping_sway", 0.0);
+    h.set("quadratic_damping_yaw", 0.0);
+    h.set("wave_drift_scale", 0.0);
+  }
+}
+
+// Linear interpolation of the database in frequency at one tabulated heading (as the model's tables do).
+struct FrequencyPoint {
+  sk::Matrix6d a, b;
+  sk::Vector6cd x;
+};
+FrequencyPoint at_frequency(const sk::HydroDatabase& db, double w, std::size_t heading) {
+  const auto& f = db.frequencies_rad_s;
+  std::size_t i = 0;
+  while (i + 2 < f.size() && f[i + 1] < w) ++i;
+  const double s = std::clamp((w - f[i]) / (f[i + 1] - f[i]), 0.0, 1.0);
+  FrequencyPoint p;
+  p.a = (1 - s) * db.added_mass[i] + s * db.added_mass[i + 1];
+  p.b = (1 - s) * db.damping[i] + s * db.damping[i + 1];
+  p.x = (1 - s) * db.excitation[db.at(heading, i)] + s * db.excitation[db.at(heading, i + 1)];
+  return p;
+}
+std::size_t heading_index(const sk::HydroDatabase& db, double beta) {
+  for (std::size_t h = 0; h < db.heading_count(); ++h)
+    if (std::fabs(db.headings_rad[h] - beta) < 1e-6) return h;
+  throw std::runtime_error("heading not tabulated");
+}
+
+// Frequency-domain RAO with the quadratic roll damping linearised at the roll amplitude (fixed-point iteration).
+sk::Vector6cd frequency_domain_rao(const marops::models::VesselModel& m, double w, double beta, double wave_amp) {
+  const auto& db = m.hydro_database();
+  const FrequencyPoint p = at_frequency(db, w, heading_index(db, beta));
+  double roll_amp = 0.0;
+  sk::Vector6cd x;
+  for (int it = 0; it < 50; ++it) {
+    x = sk::solve_motion(w, m.rigid_body_mass(), p.a, p.b + m.viscous_damping(w, roll_amp), db.restoring, p.x);
+    const double next = std::abs(x[kRoll]) * wave_amp;
+    if (std::fabs(next - roll_amp) < 1e-9) break;
+    roll_amp = next;
+  }
+  return x;
+}
+
+// Amplitude of the harmonic at w of a signal by least squares on (1, cos, sin) over the samples.
+double harmonic_amplitude(const std::vector<double>& t, const std::vector<double>& x, double w) {
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(t.size()), 3);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(t.size()));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    a(r, 0) = 1.0;
+    a(r, 1) = std::cos(w * t[i]);
+    a(r, 2) = std::sin(w * t[i]);
+    y(r) = x[i];
+  }
+  const Eigen::Vector3d c = a.colPivHouseholderQr().solve(y);
+  return std::hypot(c(1), c(2));
+}
+
+// Time-domain response amplitudes per metre of wave amplitude: heave, roll, pitch. Regular wave of amplitude
+// wave_amp with relative heading beta (propagation relative to the bow: the ship heads north, the waves come from
+// pi - beta... i.e. direction = beta + pi with heading 0). The environment ramps in over 10 s; the responses settle
+// for `settle` s (more than 6 decay time constants of the least damped mode, roll: 1 / (zeta w) about 15 s), then
+// `periods` whole periods are fitted.
+struct TimeDomainRao {
+  double heave = 0, roll = 0, pitch = 0;
+};
+TimeDomainRao time_domain_rao(double period, double beta, double wave_amp, double settle, int periods,
+                              double quadratic_roll = 0.0) {
+  Harness h(1, scenario_dir);
+  configure(h, true);
+  if (quadratic_roll > 0.0) h.set("quadratic_damping_roll", quadratic_roll);
+  h.set("wave_spectrum", 3);
+  h.set("wave_height", 2.0 * wave_amp);
+  h.set("peak_period", period);
+  h.set("wave_direction", std::fmod(beta + pi, 2 * pi));
+  h.initialize();
+  const double dt = 0.05;
+  h.run(10.0 + settle, dt);
+  std::vector<double> t, z, phi, theta;
+  h.run(periods * period, dt, [&](double tt) {
+    t.push_back(tt);
+    z.push_back(h.get("cgShipMotion.ned.down"));
+    phi.push_back(h.get("cgShipMotion.angularDisplacement.roll"));
+    theta.push_back(h.get("cgShipMotion.angularDisplacement.pitch"));
+  });
+  const double w = 2 * pi / period;
+  return {harmonic_amplitude(t, z, w) / wave_amp, harmonic_amplitude(t, phi, w) / wave_amp,
+          harmonic_amplitude(t, theta, w) / wave_amp};
+}
+
+#define REQUIRE_DATABASE()                                                                                  \
+  if (!database_present()) GTEST_FAIL() << "scenarios/" << database_file << " is missing (the default Gunnerus " \
+                                                                            "database)"
+
+}  // namespace
+
+TEST(VesselCummins, UsesTheDatabaseAboutTheCg) {
+  REQUIRE_DATABASE();
+  Harness h(1, scenario_dir);
+  configure(h, false);
+  h.initialize();
+  const auto& m = *h.model;
+  ASSERT_TRUE(m.uses_hydro_database());
+  // The database is about the CG: C35 there is -rho g A_wp (x_F - x_G) (pitch bow up, z down), C44 = rho g V GM_T.
+  const auto& c = m.hydro_database().restoring;
+  EXPECT_NEAR(c(2, 4), c(4, 2), 1e-9 * std::fabs(c(2, 2)));
+  EXPECT_GT(c(3, 3), 0.0);
+  EXPECT_GT(c(4, 4), 0.0);
+  // The state grew by the fluid memory's states; old rigid-body state first.
+  EXPECT_GT(m.fluid_memory().state_count(), 0);
+  std::printf("fluid memory: %zu kernels, %d states\n", m.fluid_memory().kernels.size(), m.fluid_memory().state_count());
+  for (const auto& k : m.fluid_memory().kernels) {
+    std::printf("  %s-%s order %d fit error %.4f\n", sk::dof_name(k.row), sk::dof_name(k.col), k.model.order(),
+                k.fit_error);
+  }
+}
+
+TEST(VesselCummins, FluidMemoryIsStableAndPassive) {
+  REQUIRE_DATABASE();
+  Harness h(1, scenario_dir);
+  configure(h, false);
+  h.initialize();
+  const auto& memory = h.model->fluid_memory();
+  const auto& db = h.model->hydro_database();
+  double b_max = 0.0;
+  for (const auto& b : db.damping) b_max = std::max(b_max, b.diagonal().cwiseAbs().maxCoeff());
+  for (const auto& k : memory.kernels) {
+    // Stable: every pole in the open left half-plane.
+    const Eigen::VectorXcd poles = k.model.a.eigenvalues();
+    for (Eigen::Index i = 0; i < poles.size(); ++i) EXPECT_LT(poles(i).real(), 0.0) << k.row << k.col;
+    // The fit error the identification reports (relative RMS of K(i w)); 5 % bounds what the RAO comparison can
+    // tolerate (the memory is part of the 3 % budget).
+    EXPECT_LT(k.fit_error, 0.05) << sk::dof_name(k.row) << "-" << sk::dof_name(k.col);
+  }
+  // Passive as a whole: the Hermitian part of the 6x6 K(i w) is positive semi-definite on a dense grid (energy only
+  // leaves the hull through radiation), to round-off relative to the largest damping.
+  for (int n = 0; n <= 400; ++n) {
+    const double w = 0.02 * std::pow(10.0, 3.0 * n / 400.0);
+    Eigen::Matrix<std::complex<double>, 6, 6> k = Eigen::Matrix<std::complex<double>, 6, 6>::Zero();
+    for (const auto& kernel : memory.kernels) k(kernel.row, kernel.col) += kernel.model.response(w);
+    const Eigen::Matrix<std::complex<double>, 6, 6> herm = 0.5 * (k + k.adjoint());
+    const double min_eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<std::complex<double>, 6, 6>>(herm)
+                               .eigenvalues()
+                               .minCoeff();
+    EXPECT_GT(min_eig, -1e-3 * b_max) << "w = " << w;
+  }
+}
+
+TEST(VesselCummins, RegularWaveRaosMatchTheFrequencyDomain) {
+  REQUIRE_DATABASE();
+  Harness ref(1, scenario_dir);
+  configure(ref, true);
+  ref.initialize();
+  const double wave_amp = 0.1;  // small: the kinematic and Coriolis nonlinearities stay below 0.1 %
+  int compared = 0;
+  double worst = 0.0;
+  for (double period : {4.0, 6.0, 8.0, 10.0, 12.0}) {
+    const double w = 2 * pi / period, k = w * w / 9.81;
+    for (double deg : {0.0, 45.0, 90.0, 135.0, 180.0}) {
+      const double beta = deg * pi / 180.0;
+      const sk::Vector6cd fd = frequency_domain_rao(*ref.model, w, beta, wave_amp);
+      const TimeDomainRao td = time_domain_rao(period, beta, wave_amp, 100.0, period < 7.0 ? 8 : 4);
+      // Non-negligible: at least 5 % of the response's natural scale (heave 1 m/m, roll and pitch the wave slope
+      // k rad/m). Below that the response sits in a cancellation of terms (or is zero by symmetry: roll in head and
+      // following seas), where both models' small absolute errors (linear interpolation of the excitation between
+      // the database's frequencies, the 2 % fit error of the memory) make a relative tolerance meaningless; there
+      // the difference must stay below 1 % of the scale instead.
+      const double scale[3] = {1.0, k, k};
+      const double fdv[3] = {std::abs(fd[kHeave]), std::abs(fd[kRoll]), std::abs(fd[kPitch])};
+      const double tdv[3] = {td.heave, td.roll, td.pitch};
+      const char* names[3] = {"heave", "roll", "pitch"};
+      for (int d = 0; d < 3; ++d) {
+        if (fdv[d] >= 0.05 * scale[d]) {
+          const double rel = tdv[d] / fdv[d] - 1.0;
+          worst = std::max(worst, std::fabs(rel));
+          ++compared;
+          std::printf("T %4.1f s beta %5.1f deg %-5s FD %.4f TD %.4f (%+.2f %%)\n", period, deg, names[d], fdv[d],
+                      tdv[d], 100 * rel);
+          EXPECT_NEAR(rel, 0.0, 0.03) << names[d] << " T " << period << " beta " << deg;
+        } else {
+          EXPECT_LT(std::fabs(tdv[d] - fdv[d]), 0.01 * scale[d]) << names[d] << " T " << period << " beta " << deg;
+        }
+      }
+    }
+  }
+  std::printf("compared %d cells, worst %.2f %%\n", compared, 100 * worst);
+}
+
+TEST(VesselCummins, QuadraticRollDampingMatchesItsEquivalentLinearisation) {
+  REQUIRE_DATABASE();
+  // Beam sea at the roll resonance, where the damping decides the amplitude: B44q |p| p in the time domain against
+  // (8 / 3 pi) w phi_a B44q in the frequency domain, iterated on the amplitude. B44q = 5e7 kg m^2 roughly doubles the
+  // damping at 0.3 m amplitude. The higher harmonics of |p| p carry 1/5 of the fundamental's work at 3 w, which
+  // the resonance filters out: 3 %.
+  const double b44q = 5e7, wave_amp = 0.3;
+  Harness ref(1, scenario_dir);
+  configure(ref, true);
+  ref.set("quadratic_damping_roll", b44q);
+  ref.initialize();
+  const double period = 2 * pi / std::sqrt(ref.model->hydro_database().restoring(kRoll, kRoll) /
+                                           ref.model->total_mass_diagonal()[kRoll]);
+  const sk::Vector6cd fd = frequency_domain_rao(*ref.model, 2 * pi / period, 0.5 * pi, wave_amp);
+  const sk::Vector6cd fd_linear = frequency_domain_rao(*ref.model, 2 * pi / period, 0.5 * pi, 0.0);
+  const TimeDomainRao td = time_domain_rao(period, 0.5 * pi, wave_amp, 100.0, 10, b44q);
+  std::printf("roll at T %.2f s: FD linearised %.4f, TD %.4f rad/m (linear part only: %.4f)\n", period,
+              std::abs(fd[kRoll]), td.roll, std::abs(fd_linear[kRoll]));
+  EXPECT_LT(std::abs(fd[kRoll]), 0.9 * std::abs(fd_linear[kRoll]));  // the term matters here
+  EXPECT_NEAR(td.roll / std::abs(fd[kRoll]), 1.0, 0.03);
+}
+
+TEST(VesselCummins, LongWaves) {
+  REQUIRE_DATABASE();
+  // w <= 0.3 rad/s (wavelength >= 680 m, 20 hull lengths): the hull follows the surface: heave RAO -> 1, pitch and
+  // roll -> the wave slope k times the heading's projection, which is below 0.01 rad/m in beam seas (k = 0.009).
+  for (double w : {0.25, 0.3}) {
+    const double period = 2 * pi / w;
+    for (double deg : {0.0, 90.0, 180.0}) {
+      if (w < 0.3 && deg != 90.0) continue;
+      const TimeDomainRao td = time_domain_rao(period, deg * pi / 180.0, 0.5, 60.0, 2);
+      std::printf("w %.2f beta %5.1f: heave %.4f m/m, pitch %.5f rad/m, roll %.5f rad/m\n", w, deg, td.heave, td.pitch,
+                  td.roll);
+      EXPECT_NEAR(td.heave, 1.0, 0.02) << w << " " << deg;
+      if (deg == 90.0) EXPECT_LT(td.pitch, 0.01) << w;
+    }
+  }
+}
+
+TEST(VesselCummins, DecayPeriodsMatchTheFrequencyDomainNaturalPeriods) {
+  REQUIRE_DATABASE();
+  // Free decay in calm water from an offset in one DOF. Theory: the undamped natural frequency of the uncoupled mode
+  // w_n = sqrt(C_ii / (M_ii + A_ii(w_n))) (fixed point), and the damped period T_n / sqrt(1 - zeta^2) with zeta
+  // from the logarithmic decrement of the same record. Tolerance 5 %: the frequency-dependent added mass and
+  // damping make the decay not quite a damped harmonic, and heave and pitch couple through C35 and A35.
+  struct Case {
+    const char* parameter;
+    double offset;
+    const char* output;
+    int dof;
+  };
+  const Case cases[3] = {{"initial_down_position", 0.2, "cgShipMotion.ned.down", kHeave},
+                         {"initial_roll", 0.1, "cgShipMotion.angularDisplacement.roll", kRoll},
+                         {"initial_pitch", 0.02, "cgShipMotion.angularDisplacement.pitch", kPitch}};
+  for (const Case& c : cases) {
+    Harness h(1, scenario_dir);
+    configure(h, true);
+    h.set(c.parameter, c.offset);
+    h.initialize();
+    const auto& db = h.model->hydro_database();
+    const double m = h.model->rigid_body_mass()(c.dof, c.dof), cc = db.restoring(c.dof, c.dof);
+    double wn = std::sqrt(cc / (m + db.added_mass.front()(c.dof, c.dof)));
+    for (int it = 0; it < 100; ++it) {
+      const auto p = at_frequency(db, wn, 0);
+      wn = std::sqrt(cc / (m + p.a(c.dof, c.dof)));
+    }
+    std::vector<double> t, x;
+    h.run(40.0, 0.01, [&](double tt) {
+      t.push_back(tt);
+      x.push_back(h.get(c.output));
+    });
+    // Upward zero crossings and the positive peaks between them.
+    std::vector<double> crossings, peaks;
+    double peak = 0.0;
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      peak = std::max(peak, x[i]);
+      if (x[i - 1] < 0.0 && x[i] >= 0.0) {
+        crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-x[i - 1]) / (x[i] - x[i - 1]));
+        peak = 0.0;
+      }
+      if (x[i - 1] > 0.0 && x[i] <= 0.0 && !crossings.empty()) peaks.push_back(peak);
+    }
+    ASSERT_GE(crossings.size(), 2u) << c.parameter;
+    const double td = crossings[1] - crossings[0];
+    double zeta = 0.0;
+    if (peaks.size() >= 2 && peaks[1] > 0.0) {
+      const double delta = std::log(peaks[0] / peaks[1]);
+      zeta = delta / std::sqrt(4 * pi * pi + delta * delta);
+    } else {
+      zeta = std::log(c.offset / peaks[0]) / (2 * pi);  // from the release to the first positive peak
+    }
+    const double tn_measured = td * std::sqrt(1 - zeta * zeta);
+    std::printf("%s: decay period %.3f s, zeta %.3f, undamped %.3f s; frequency domain %.3f s\n", sk::dof_name(c.dof), td,
+                zeta, tn_measured, 2 * pi / wn);
+    EXPECT_NEAR(tn_measured / (2 * pi / wn), 1.0, 0.05) << c.parameter;
+  }
+}
