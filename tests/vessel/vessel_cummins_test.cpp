@@ -256,7 +256,9 @@ TEST(VesselCummins, LongWaves) {
       std::printf("w %.2f beta %5.1f: heave %.4f m/m, pitch %.5f rad/m, roll %.5f rad/m\n", w, deg, td.heave, td.pitch,
                   td.roll);
       EXPECT_NEAR(td.heave, 1.0, 0.02) << w << " " << deg;
-      if (deg == 90.0) EXPECT_LT(td.pitch, 0.01) << w;
+      if (deg == 90.0) {
+        EXPECT_LT(td.pitch, 0.01) << w;
+      }
     }
   }
 }
