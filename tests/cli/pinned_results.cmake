@@ -4,12 +4,16 @@ cmake_minimum_required(VERSION 3.25)
 # adding or removing an unrelated variable does not move the pin). The hashes were taken with the code before the
 # refactoring of issue 9 (commit ea5ab3d); a change that alters the physics on purpose re-pins them and says why in its
 # commit message and docs/models/.
+# Re-pinned for issue 11 (the ship moves like Gunnerus): gunnerus_vessel.json now sets hydro_database, so the vessel
+# runs Cummins' equation with the strip-theory database (A(inf), fluid memory, restoring, excitation) instead of the
+# constant added mass, parameter restoring and box Froude-Krylov forces. Without hydro_database the old model is
+# unchanged (the old 120 s pin 8a628319... is reproduced with hydro_database cleared and the old damping ratios).
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|8a6283192aabcaeed93c94d25c20dca1d476c4efcaa7669ffba6d73f9a8f323e"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||bc72ccae7ec64b80c671ae15433ec0ea5706a62ecf38e3a1a92c8ac2546df4c0")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|451f8e91e9e4d43efa8028a5d20a35b230e4447f52cdd0d5426c4e52f480c064"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||0908fe92fac4968afa11f497321b8c78db28b2f210255c2b8b9b4a7f4cd66d35")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")
