@@ -61,7 +61,9 @@ FrequencyPoint at_frequency(const sk::HydroDatabase& db, double w, double beta) 
   FrequencyPoint p;
   p.a = (1 - s) * db.added_mass[i] + s * db.added_mass[i + 1];
   p.b = (1 - s) * db.damping[i] + s * db.damping[i + 1];
-  auto x_at = [&](std::size_t hh) { return (1 - s) * db.excitation[db.at(hh, i)] + s * db.excitation[db.at(hh, i + 1)]; };
+  auto x_at = [&](std::size_t hh) {
+    return (1 - s) * db.excitation[db.at(hh, i)] + s * db.excitation[db.at(hh, i + 1)];
+  };
   p.x = (1 - u) * x_at(j) + u * x_at(j1);
   return p;
 }
@@ -97,8 +99,8 @@ double harmonic_amplitude(const std::vector<double>& t, const std::vector<double
 }
 
 // Time-domain response amplitudes per metre of wave amplitude: heave, roll, pitch. Regular wave of amplitude
-// wave_amp with relative heading beta (propagation relative to the bow: the ship heads north, the waves come from
-// pi - beta... i.e. direction = beta + pi with heading 0). The environment ramps in over 10 s; the responses settle
+// wave_amp with relative heading beta (propagation relative to the bow): the ship heads north, so the waves come
+// from beta + pi. The environment ramps in over 10 s; the responses settle
 // for `settle` s (more than 6 decay time constants of the least damped mode, roll: 1 / (zeta w) about 15 s), then
 // `periods` whole periods are fitted.
 struct TimeDomainRao {
@@ -151,7 +153,8 @@ TEST(VesselCummins, UsesTheDatabaseAboutTheCg) {
   EXPECT_GT(c(4, 4), 0.0);
   // The state grew by the fluid memory's states; old rigid-body state first.
   EXPECT_GT(m.fluid_memory().state_count(), 0);
-  std::printf("fluid memory: %zu kernels, %d states\n", m.fluid_memory().kernels.size(), m.fluid_memory().state_count());
+  std::printf("fluid memory: %zu kernels, %d states\n", m.fluid_memory().kernels.size(),
+              m.fluid_memory().state_count());
   for (const auto& k : m.fluid_memory().kernels) {
     std::printf("  %s-%s order %d fit error %.4f\n", sk::dof_name(k.row), sk::dof_name(k.col), k.model.order(),
                 k.fit_error);
@@ -275,8 +278,8 @@ TEST(VesselCummins, LongWaves) {
 TEST(VesselCummins, DecayPeriodsMatchTheFrequencyDomainNaturalPeriods) {
   REQUIRE_DATABASE();
   // Free decay in calm water from an offset in one DOF. Theory: the undamped natural frequency
-  // w_n = sqrt(C / (M + A(w_n))) (fixed point; heave and pitch as their coupled 2x2 pair), and the damped period T_n / sqrt(1 - zeta^2) with zeta
-  // from the logarithmic decrement of the same record. Tolerances: roll (zeta 0.07) 2 %; heave and pitch (zeta 0.16
+  // w_n = sqrt(C / (M + A(w_n))) (fixed point; heave and pitch as their coupled 2x2 pair), and the damped period
+  // T_n / sqrt(1 - zeta^2) with zeta from the logarithmic decrement of the same record. Tolerances: roll (zeta 0.07) 2 %; heave and pitch (zeta 0.16
   // and 0.24, from radiation) 8 %: so heavily damped, the released hull swings through frequencies well above w_n,
   // where A33 and A55 are smaller, in its first cycle (the measured cycle comes out 6-7 % short); the
   // frequency-domain agreement of the same model (the RAO test, within 0.7 %) is the sharper check.
@@ -353,8 +356,8 @@ TEST(VesselCummins, DecayPeriodsMatchTheFrequencyDomainNaturalPeriods) {
       zeta = std::log(c.offset / peaks[0]) / (2 * pi);  // from the release to the first positive peak
     }
     const double tn_measured = td * std::sqrt(1 - zeta * zeta);
-    std::printf("%s: decay period %.3f s, zeta %.3f, undamped %.3f s; frequency domain %.3f s\n", sk::dof_name(c.dof), td,
-                zeta, tn_measured, 2 * pi / wn);
+    std::printf("%s: decay period %.3f s, zeta %.3f, undamped %.3f s; frequency domain %.3f s\n", sk::dof_name(c.dof),
+                td, zeta, tn_measured, 2 * pi / wn);
     EXPECT_NEAR(tn_measured / (2 * pi / wn), 1.0, c.dof == kRoll ? 0.02 : 0.08) << c.parameter;
   }
 }
