@@ -104,9 +104,20 @@ json add_component(const JsonReader& c, const Scenario& s, const fs::path& direc
       const json set = config::read_json_file(set_path.string(), file.where());
       const JsonReader set_root(set, set_path.string());
       set_root.allow_keys({"description", "source", "parameters", "notes"});
-      const JsonReader set_params = set_root.at("parameters");
+      // File parameters in the set are relative to the set's file: rewrite them relative to the scenario's directory
+      // (the model resolves them against it).
+      json set_values = set_root.at("parameters").json();
+      for (auto& [key, value] : set_values.items()) {
+        const VariableDescription* v = component->description().find(key);
+        if (!v || !v->file_path || !value.is_string() || value.get<std::string>().empty()) continue;
+        const fs::path data_file(value.get<std::string>());
+        if (data_file.is_absolute()) continue;
+        const fs::path target = (set_path.parent_path() / data_file).lexically_normal();
+        value = target.lexically_relative(directory.empty() ? fs::path(".") : directory).generic_string();
+      }
+      const JsonReader set_params(set_values, set_path.string(), "/parameters");
       config::apply_parameters(*component, name, set_params);
-      for (const auto& [k, v] : set_params.json().items()) merged[k] = v;
+      for (const auto& [k, v] : set_values.items()) merged[k] = v;
     }
   }
   if (const auto params = c.find("parameters")) {
