@@ -8,12 +8,13 @@ cmake_minimum_required(VERSION 3.25)
 # runs Cummins' equation with the strip-theory database (A(inf), fluid memory, restoring, excitation) instead of the
 # constant added mass, parameter restoring and box Froude-Krylov forces. Without hydro_database the old model is
 # unchanged (the old 120 s pin 8a628319... is reproduced with hydro_database cleared and the old damping ratios).
+# The database is scenarios/data/gunnerus_hydro.txt as `marops hydro` writes it (content hash 590d95f4191adfe1).
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|451f8e91e9e4d43efa8028a5d20a35b230e4447f52cdd0d5426c4e52f480c064"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||0908fe92fac4968afa11f497321b8c78db28b2f210255c2b8b9b4a7f4cd66d35")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|8fb8917c37a681769ad5239909700311efeceee5fe4a4e14506c78c06b289735"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||bbf940cbecb16fb0590f62a779d5636f8e12f9b9e2d060c18b2a3719fbb4597d")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")
