@@ -5,17 +5,12 @@
 
 #include "marops/core/error.hpp"
 #include "marops/models/hydro/multipole.hpp"
-#include "marops/models/hydro/section_bem.hpp"
-
-namespace hydro = marops::models::hydro;
-using hydro::kHeave;
-using hydro::kRoll;
-using hydro::kSway;
+#include "hydro_test_common.hpp"
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRho = 1025.0;
-constexpr double kG = 9.81;
+using hydro_test::kG;
+using hydro_test::kPi;
+using hydro_test::kRho;
 
 // Compare panel method and multipoles for all six coefficients in units of the section's natural scales rho b^2
 // (a22, a33), rho b^3 (a24), rho b^4 (a44), damping the same times omega. The tolerance: the panel method's

@@ -5,17 +5,12 @@
 #include <iostream>
 #include <vector>
 
-#include "marops/models/hydro/section_bem.hpp"
-
-namespace hydro = marops::models::hydro;
-using hydro::kHeave;
-using hydro::kRoll;
-using hydro::kSway;
+#include "hydro_test_common.hpp"
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRho = 1025.0;
-constexpr double kG = 9.81;
+using hydro_test::kG;
+using hydro_test::kPi;
+using hydro_test::kRho;
 
 hydro::SectionContour semicircle(double radius, int panels) {
   std::vector<Eigen::Vector2d> pts;
