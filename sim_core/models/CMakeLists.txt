@@ -4,6 +4,10 @@
 # marops_models links them all together with register_all.cpp.
 set(MAROPS_MODEL_AREAS "reference;ocean;vessel;dp;propulsion;power;crane;seakeeping;hydro" CACHE STRING
     "Model areas to build (a partial list builds a subset, e.g. for working on one area)")
+# The config layer meshes the scene's hull with seakeeping (components-free, core only), so it is always built.
+if(NOT "seakeeping" IN_LIST MAROPS_MODEL_AREAS)
+  list(APPEND MAROPS_MODEL_AREAS seakeeping)
+endif()
 add_library(marops_models register_all.cpp)
 target_include_directories(marops_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(marops_models PUBLIC marops_core)
