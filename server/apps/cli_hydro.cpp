@@ -9,10 +9,10 @@
 
 #include "cli_common.hpp"
 #include "marops/config/json_reader.hpp"
+#include "marops/config/scene.hpp"
 #include "marops/core/error.hpp"
 #include "marops/models/seakeeping/hull_offsets.hpp"
 #include "marops/models/seakeeping/hydro_database_io.hpp"
-#include "marops/models/seakeeping/hydrostatics.hpp"
 #include "marops/models/seakeeping/wamit_io.hpp"
 #include "plot/line_plot.hpp"
 
@@ -141,25 +141,18 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
   if (!o.parameters.empty()) {
     const nlohmann::json json = config::read_json_file(o.parameters);
     const config::JsonReader params = config::JsonReader(json, o.parameters).at("parameters");
-    s.water_density_kg_m3 = number_at(params, "water_density");
-    s.gravity_m_s2 = number_at(params, "gravity");
-    s.draught_m = o.draught_m.value_or(number_at(params, "draught"));
-    s.kg_m = o.kg_m.value_or(number_at(params, "vcg_rel_bl"));
-    const sk::Hydrostatics raw = sk::compute_hydrostatics(s.hull, s.draught_m);
-    // The aft perpendicular Lpp aft of the forward end of the design waterline (docs/models/hull.md).
-    s.ap_from_aft_end_m =
-        o.ap_from_aft_end_m.value_or(raw.waterline_fwd_m - number_at(params, "length_between_perpendiculars"));
-    s.lcg_rel_ap_m = o.lcg_rel_ap_m.value_or(number_at(params, "lcg_rel_ap"));
-    sk::RestoringParameters r;
-    r.draught_m = number_at(params, "draught");
-    r.volume_m3 = number_at(params, "displaced_volume");
-    r.restoring_heave_n_per_m = s.water_density_kg_m3 * s.gravity_m_s2 * number_at(params, "waterplane_area");
-    r.restoring_heave_pitch_n = number_at(params, "restoring_heave_pitch");
-    r.lcg_rel_ap_m = *s.lcg_rel_ap_m;
-    r.ap_from_aft_end_m = s.ap_from_aft_end_m;
-    r.water_density_kg_m3 = s.water_density_kg_m3;
-    r.gravity_m_s2 = s.gravity_m_s2;
-    s.targets = sk::targets_from_restoring(r);
+    sk::VesselParticulars vessel =
+        config::vessel_particulars([&](const std::string& name) { return params.at(name).number(); });
+    if (o.lcg_rel_ap_m) vessel.lcg_rel_ap_m = *o.lcg_rel_ap_m;
+    // The AP Lpp aft of the forward end of the design waterline (docs/models/hull.md), and the targets.
+    const sk::HullPlacement place = sk::place_hull(s.hull, vessel, o.ap_from_aft_end_m);
+    s.water_density_kg_m3 = vessel.water_density_kg_m3;
+    s.gravity_m_s2 = vessel.gravity_m_s2;
+    s.draught_m = o.draught_m.value_or(place.draught_m);
+    s.kg_m = o.kg_m.value_or(place.kg_m);
+    s.ap_from_aft_end_m = place.ap_from_aft_end_m;
+    s.lcg_rel_ap_m = place.lcg_rel_ap_m;
+    s.targets = place.targets;
     s.radii_of_gyration_m =
         Eigen::Vector3d(number_at(params, "radius_of_gyration_roll"), number_at(params, "radius_of_gyration_pitch"),
                         number_at(params, "radius_of_gyration_yaw"));

@@ -77,11 +77,19 @@ std::string health_json(const HostStatus& s, std::size_t clients) {
 }
 
 HttpResponse http_response(const std::string& resource, const std::string& web_dir, const HostStatus& status,
-                           std::size_t clients) {
+                           std::size_t clients, const std::string& hull_json) {
   if (resource == "/healthz") {
     HttpResponse r;
     r.content_type = "application/json";
     r.body = health_json(status, clients);
+    return r;
+  }
+  if (resource == "/hull.json") {
+    if (hull_json.empty()) return text(503, "no scenario loaded\n");
+    HttpResponse r;
+    r.content_type = "application/json";
+    r.body = hull_json;
+    r.no_cache = true;  // another scenario may be loaded
     return r;
   }
   std::error_code ec;

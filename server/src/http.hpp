@@ -1,6 +1,6 @@
 #pragma once
-// HTTP on the server's port: the panel's static files from a folder (or a built-in page when there is none) and
-// /healthz. No sockets here: a request path in, a response out.
+// HTTP on the server's port: the panel's static files from a folder (or a built-in page when there is none),
+// /healthz and /hull.json. No sockets here: a request path in, a response out.
 #include <optional>
 #include <string>
 
@@ -22,8 +22,9 @@ std::optional<std::string> static_file_path(const std::string& web_dir, const st
 // The /healthz body.
 std::string health_json(const HostStatus& status, std::size_t clients);
 
-// A GET of `resource` (query removed): /healthz from health, else a static file of web_dir.
+// A GET of `resource` (query removed): /healthz from health, /hull.json the loaded scenario's encoded hull
+// (`hull_json`; 503 while it is empty: no scenario loaded), else a static file of web_dir.
 HttpResponse http_response(const std::string& resource, const std::string& web_dir, const HostStatus& status,
-                           std::size_t clients);
+                           std::size_t clients, const std::string& hull_json);
 
 }  // namespace marops::server

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "hull_json.hpp"
 #include "marops/core/error.hpp"
 #include "marops/models/register.hpp"
 #include "run_record.hpp"
@@ -66,6 +67,7 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   loaded->info.file = file;
   loaded->info.description = run->scenario.description;
   loaded->info.base_step_s = to_seconds(execution.base_step());
+  loaded->hull_json = encode_hull_json(run->scenario.hull, run->scenario.name);
   std::vector<std::string> names;
   names.reserve(loaded->catalogue.variables().size());
   for (const auto& v : loaded->catalogue.variables()) names.push_back(v.name);

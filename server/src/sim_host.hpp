@@ -36,6 +36,7 @@ struct LoadedScenario {
   std::uint64_t generation = 0;
   protocol::ScenarioInfo info;
   protocol::Catalogue catalogue;
+  std::string hull_json;  // the body of GET /hull.json (hull_json.hpp), encoded once at load
 };
 
 // One step's publication: all catalogue values (same order as catalogue.variables()) from the last-value observer,

@@ -206,7 +206,10 @@ class WsServer::Impl {
 
   void on_http(Hdl h) {
     auto con = endpoint_.get_con_from_hdl(h);
-    const HttpResponse r = http_response(request_path(con), options_.web_dir, host_.status(), session_.clients());
+    static const std::string no_hull;
+    const auto scenario = host_.scenario();
+    const HttpResponse r = http_response(request_path(con), options_.web_dir, host_.status(), session_.clients(),
+                                         scenario ? scenario->hull_json : no_hull);
     con->set_status(static_cast<websocketpp::http::status_code::value>(r.status));
     con->replace_header("Content-Type", r.content_type);
     if (r.no_cache) con->replace_header("Cache-Control", "no-cache");

@@ -1,5 +1,6 @@
 // The operator panel in a real headless chromium against a real `marops serve` (default scenario, or
-// MAROPS_BROWSER_SCENARIO): loads without console errors, connects, telemetry advances, the slew slider slews the
+// MAROPS_BROWSER_SCENARIO): loads without console errors, connects, telemetry advances, the served hull is drawn
+// (a mesh with the served vertex and triangle counts, the box hidden), the slew slider slews the
 // crane, a sea-state preset changes Hs, the lease is taken and released, a second page without the lease cannot
 // drive, and a mocked navigator.getGamepads() drives the crane.
 import { after, before, describe, test } from 'node:test';
@@ -56,6 +57,21 @@ describe('browser operator panel', () => {
     assert.ok(view.ok ? view.rendered > 0 : view.fallback, JSON.stringify(view));
     assert.match(await a.page.textContent('#sim-time'), /^\d+\.\d\d s$/);
     await screenshot(a.page, 'panel_connected');
+  });
+
+  test('the 3-D view draws the served hull instead of the box', async (t) => {
+    const served = await (await fetch(`${server.url}/hull.json`)).json();
+    assert.ok(served.hull, 'the scenario declares a scene hull');
+    if (!(await a.page.evaluate(() => window.marops.scene_ok))) { t.skip('no WebGL: nothing is drawn'); return; }
+    const drawn = await until(() => a.page.evaluate(() => { const d = window.marops.hull_drawn(); return d && d.served ? d : null; }),
+      'the served hull in the scene');
+    assert.equal(drawn.vertices, served.hull.vertex_count);
+    assert.equal(drawn.triangles, served.hull.triangle_count);
+    assert.equal(drawn.normals, served.hull.vertex_count, 'a normal per vertex');
+    assert.equal(drawn.visible, true);
+    assert.equal(drawn.box_visible, false);
+    await screenshot(a.page, 'panel_served_hull');
+    assert.deepEqual(a.errors, []);
   });
 
   test('take control', async () => {

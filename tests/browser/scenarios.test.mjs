@@ -1,6 +1,6 @@
 // The panel against a scenario without vessel or crane (scenarios/examples/mass_spring_damper.json): it must load
-// without console errors, connect, show "n/a" for the missing views, plot the scenario's own outputs and offer its
-// operator inputs.
+// without console errors, connect, show "n/a" for the missing views (and keep the box: no scene hull), plot the
+// scenario's own outputs and offer its operator inputs.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
@@ -30,6 +30,11 @@ describe('panel with the mass-spring-damper example', () => {
     // The operator input push.offset gets a slider.
     assert.equal(await p.page.locator('#sp-push_offset').count(), 1);
     assert.match(await p.page.textContent('#readout'), /no vessel/);
+    // No scene hull: /hull.json says so and the view keeps its box.
+    assert.equal((await (await fetch(`${server.url}/hull.json`)).json()).hull, null);
+    await p.page.waitForFunction(() => (window.marops.hull_loaded || 0) > 0, null, { timeout: 10000 });
+    const drawn = await p.page.evaluate(() => window.marops.hull_drawn());
+    if (drawn) assert.deepEqual(drawn, { served: false, box_visible: true });
     await screenshot(p.page, 'panel_mass_spring_damper');
     assert.deepEqual(p.errors, []);
   });

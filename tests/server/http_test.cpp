@@ -1,4 +1,4 @@
-// HTTP on the WebSocket's port: /healthz, the static files of the web folder, refused paths.
+// HTTP on the WebSocket's port: /healthz, /hull.json, the static files of the web folder, refused paths.
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
@@ -6,6 +6,8 @@
 
 #include <fstream>
 
+#include "marops/config/scenario.hpp"
+#include "marops/models/register.hpp"
 #include "server_fixture.hpp"
 
 using namespace marops::testing;
@@ -76,4 +78,50 @@ TEST(Http, StaticFilePathMapping) {
   EXPECT_FALSE(static_file_path("/srv/web", "/../x"));
   EXPECT_FALSE(static_file_path("/srv/web", "/a/%2e%2e/x"));
   EXPECT_FALSE(static_file_path("/srv/web", std::string("/a\0b", 4)));
+}
+
+TEST(Http, HullJsonServesTheScenariosSceneHull) {
+  // Without a scene hull: 200 with "hull": null (the panel keeps its box).
+  {
+    TestServer s;
+    const std::string r = http_get(s.port(), "/hull.json");
+    EXPECT_EQ(status_of(r), 200);
+    EXPECT_NE(r.find("application/json"), std::string::npos);
+    const json body = json::parse(r.substr(r.find("\r\n\r\n") + 4));
+    EXPECT_TRUE(body["hull"].is_null());
+    EXPECT_EQ(body["scenario"], s.host().scenario()->info.name);
+  }
+  // gunnerus_dp.json declares one (paused: the test needs no stepping).
+  TestServer s({}, std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_dp.json", true);
+  const std::string r = http_get(s.port(), "/hull.json?x=1");
+  ASSERT_EQ(status_of(r), 200);
+  EXPECT_NE(r.find("Cache-Control: no-cache"), std::string::npos);
+  const json body = json::parse(r.substr(r.find("\r\n\r\n") + 4));
+  EXPECT_EQ(body["scenario"], "gunnerus_dp");
+  const json& hull = body["hull"];
+  ASSERT_TRUE(hull.is_object());
+  EXPECT_EQ(hull["instance"], "vesselModel");
+  EXPECT_EQ(hull["offsets"], "data/gunnerus_hull_offsets.csv");
+  EXPECT_EQ(hull["scaling"], "proportional");
+  EXPECT_NEAR(hull["draught_m"].get<double>(), 2.786, 1e-12);
+  EXPECT_NEAR(hull["waterline_z_m"].get<double>(), 2.79 - 2.786, 1e-12);  // KG - T in body axes (z down)
+  const std::size_t n_v = hull["vertex_count"], n_t = hull["triangle_count"];
+  EXPECT_EQ(n_v, 1514u);  // as tests/config/scene_test.cpp counts them
+  EXPECT_EQ(n_t, 3026u);
+  ASSERT_EQ(hull["vertices"].size(), 3 * n_v);
+  ASSERT_EQ(hull["triangles"].size(), 3 * n_t);
+  for (const auto& i : hull["triangles"]) {
+    ASSERT_TRUE(i.is_number_integer());
+    ASSERT_LT(i.get<std::size_t>(), n_v);
+  }
+  // The served numbers are the scenario loader's, to the last bit (JSON numbers round-trip).
+  const marops::Scenario loaded = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_dp.json",
+                                                       marops::models::builtin_registry());
+  ASSERT_TRUE(loaded.hull.has_value());
+  ASSERT_EQ(loaded.hull->vertices.size(), n_v);
+  for (std::size_t i = 0; i < n_v; ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      ASSERT_EQ(hull["vertices"][3 * i + k].get<double>(), loaded.hull->vertices[i][k]);
+    }
+  }
 }

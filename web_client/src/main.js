@@ -15,8 +15,10 @@ export const PRESETS = {
 
 const $ = (id) => document.getElementById(id);
 const VM = 'vesselModel.cgShipMotion';
-const VESSEL_VARS = [`${VM}.ned.north`, `${VM}.ned.east`, `${VM}.ned.down`,
-  `${VM}.angularDisplacement.roll`, `${VM}.angularDisplacement.pitch`, `${VM}.angularDisplacement.yaw`];
+// The pose of a vessel instance's CG (NED position, Euler angles): what places the 3-D vessel.
+const pose_vars = (m) => [`${m}.ned.north`, `${m}.ned.east`, `${m}.ned.down`,
+  `${m}.angularDisplacement.roll`, `${m}.angularDisplacement.pitch`, `${m}.angularDisplacement.yaw`];
+const VESSEL_VARS = pose_vars(VM);
 const CRANE_STATE = [1, 2, 3, 4].map((i) => `crane.state[${i}]`);
 const CRANE_JOINTS = ['crane.slewAngle', 'crane.mainBoomAngle', 'crane.outerBoomAngle', 'crane.telescopeExtension'];
 // Geometry parameters and mount inputs of the crane model: read from telemetry (the values in force), else the
@@ -95,9 +97,29 @@ $('plots-pause').addEventListener('click', () => {
 });
 $('plots-window').addEventListener('change', (e) => { plots.window_s = Math.max(5, Number(e.target.value) || 60); plots.draw(true); });
 
+// The scenario's hull (GET /hull.json): drawn instead of the box and posed by its instance's motion. Asked again on
+// every welcome and scenario message; an answer overtaken by a newer request is dropped.
+app.hull = null;
+app.hull_pose_vars = VESSEL_VARS;
+function load_hull() {
+  const request = (app.hull_requests = (app.hull_requests || 0) + 1);
+  fetch('/hull.json', { cache: 'no-store' })
+    .then((r) => (r.ok ? r.json() : { hull: null }), () => ({ hull: null }))
+    .then((body) => {
+      if (request !== app.hull_requests) return;
+      const hull = body && body.hull ? body.hull : null;
+      app.hull = hull && { instance: hull.instance, vertex_count: hull.vertex_count, triangle_count: hull.triangle_count };
+      app.hull_pose_vars = hull ? pose_vars(`${hull.instance}.cgShipMotion`) : VESSEL_VARS;
+      if (scene) scene.set_hull(hull);
+      app.hull_loaded = request;
+    }, (e) => { app.messages.push(`hull: ${e.message}`); });
+}
+app.hull_drawn = () => (scene ? scene.hull_drawn() : null);
+
 function configure(catalogue) {
   app.catalogue = catalogue;
   app.frame = null;
+  load_hull();
   // DP variables: the controller's enable and the set-point inputs, if the scenario lets the operator set them.
   const input = (...c) => c.flat().find((n) => catalogue.has(n) && catalogue.is_operator_input(n));
   const any = (axis) => catalogue.first(`waypointProvider.targetWP.${axis}`, ...catalogue.matching(new RegExp(`^(waypointProvider|dpController)\\..*\\.${axis}$`)));
@@ -260,7 +282,7 @@ $('sim-rtf-apply').addEventListener('click', () => report(conn.set_rtf(Math.max(
 
 // ---- per-frame update ----
 function vessel_pose() {
-  const v = VESSEL_VARS.map(value);
+  const v = app.hull_pose_vars.map(value);
   if (v.some((x) => x === undefined)) return null;
   return { north: v[0], east: v[1], down: v[2], roll: v[3], pitch: v[4], yaw: v[5] };
 }

@@ -1,6 +1,7 @@
-// The 3-D view: Gunnerus's hull, the knuckle-boom crane posed from telemetry, the wire and payload, the DP set-point
-// and the animated sea, in a NED world (x north, y east, z down) mapped into three.js's y-up frame. Creates nothing and
-// logs nothing when the browser has no WebGL: the caller shows a notice instead.
+// The 3-D view: the vessel's hull (the scenario's, served as /hull.json, else a Gunnerus-sized box), the knuckle-boom
+// crane posed from telemetry, the wire and payload, the DP set-point and the animated sea, in a NED world (x north,
+// y east, z down) mapped into three.js's y-up frame. Creates nothing and logs nothing when the browser has no WebGL: the
+// caller shows a notice instead.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { SeaSurface } from './sea.js';
@@ -103,13 +104,36 @@ function beam_negz(l, w, colour, z0 = 0, x = 0) {
   return m;
 }
 
+// The served hull (GET /hull.json, docs/protocol.md): vertices already in body axes, triangles wound outward. The
+// triangles below the design waterline (z down: every corner at or below waterline_z_m) come first and take the
+// antifouling red, the rest the topside blue, so the waterline shows as a colour edge against the sea.
+function served_hull_mesh(hull) {
+  const v = hull.vertices, t = hull.triangles, wl = hull.waterline_z_m;
+  const wet = [], dry = [];
+  for (let k = 0; k < t.length; k += 3) {
+    const a = t[k], b = t[k + 1], c = t[k + 2];
+    const below = v[3 * a + 2] >= wl && v[3 * b + 2] >= wl && v[3 * c + 2] >= wl;
+    (below ? wet : dry).push(a, b, c);
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
+  geometry.setIndex([...wet, ...dry]);
+  geometry.addGroup(0, wet.length, 0);
+  geometry.addGroup(wet.length, dry.length, 1);
+  geometry.computeVertexNormals();
+  const mesh = new THREE.Mesh(geometry, [new THREE.MeshLambertMaterial({ color: 0x9c2f22 }), new THREE.MeshLambertMaterial({ color: 0x1d3f8f })]);
+  mesh.name = 'served-hull';
+  return mesh;
+}
+
 function build_vessel() {
   const vessel = new THREE.Group();
-  const hull = new THREE.Mesh(hull_geometry(), new THREE.MeshLambertMaterial({ color: 0x1d3f8f, side: THREE.DoubleSide }));
-  vessel.add(hull);
-  // Red antifouling below the waterline band is approximated by a boot-top slab.
-  const deck = new THREE.Mesh(deck_geometry(), new THREE.MeshLambertMaterial({ color: 0x8a8f96, side: THREE.DoubleSide }));
-  vessel.add(deck);
+  // The drawn box (a generic Gunnerus-sized hull and deck) until the scenario serves its hull.
+  const box = new THREE.Group();
+  box.name = 'box-hull';
+  box.add(new THREE.Mesh(hull_geometry(), new THREE.MeshLambertMaterial({ color: 0x1d3f8f, side: THREE.DoubleSide })));
+  box.add(new THREE.Mesh(deck_geometry(), new THREE.MeshLambertMaterial({ color: 0x8a8f96, side: THREE.DoubleSide })));
+  vessel.add(box);
   const white = 0xeef1f4;
   // Deckhouse and bridge forward, funnel, A-frame over the stern.
   const deck_z = HULL.depth_m;
@@ -219,6 +243,24 @@ export class Scene3D {
     this.resize();
     this.resize_observer = new ResizeObserver(() => this.resize());
     this.resize_observer.observe(container);
+  }
+
+  // hull: the "hull" object of GET /hull.json (body axes, metres), or null: the scenario declares none and the box is
+  // drawn. The vessel group is posed by the vessel motion either way.
+  set_hull(hull) {
+    const old = this.vessel.getObjectByName('served-hull');
+    if (old) { this.vessel.remove(old); old.geometry.dispose(); old.material.forEach((m) => m.dispose()); }
+    if (hull) this.vessel.add(served_hull_mesh(hull));
+    this.vessel.getObjectByName('box-hull').visible = !hull;
+  }
+
+  // What the view draws as the hull (for the tests): the served mesh's vertex and triangle counts, or the box.
+  hull_drawn() {
+    const m = this.vessel.getObjectByName('served-hull');
+    if (!m) return { served: false, box_visible: this.vessel.getObjectByName('box-hull').visible };
+    return { served: true, box_visible: this.vessel.getObjectByName('box-hull').visible, visible: m.visible && this.vessel.visible,
+      vertices: m.geometry.attributes.position.count, triangles: m.geometry.index.count / 3,
+      normals: m.geometry.attributes.normal ? m.geometry.attributes.normal.count : 0 };
   }
 
   // geometry: {a, b, c, l0..l3} (m) of the crane model; mount: {from_ap_m, starboard_m, above_base_m}; both complete, or

@@ -59,8 +59,9 @@ void merge_alarms(json& merged, const JsonReader& alarms) {
 }  // namespace
 
 // Top-level scalars (name, description, steps, duration, seed, tolerance), recording and operator_inputs replace the
-// base's; connections and events are appended; components, environment and alarms merge as above. The base's
-// parameter_set paths are rewritten relative to the extending file. Chains are allowed, cycles are errors.
+// base's; connections and events are appended; components, environment and alarms merge as above; scene replaces the
+// base's. The base's parameter_set paths and its scene hull's offsets file are rewritten relative to the extending
+// file. Chains are allowed, cycles are errors.
 json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain) {
   if (!document.is_object() || !document.contains("extends")) return document;
   const JsonReader root(document, file);
@@ -75,14 +76,18 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
   if (!base.is_object()) JsonReader(base, base_file).expected("a scenario (an object)");
   const fs::path base_dir = fs::path(base_file).parent_path();
   const fs::path own_dir = fs::path(file).parent_path();
+  const auto rebase = [&](json& name) {
+    if (!name.is_string()) return;
+    const fs::path target = (base_dir / name.get<std::string>()).lexically_normal();
+    name = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
+  };
+  if (base.contains("scene") && base["scene"].is_object() && base["scene"].contains("hull") &&
+      base["scene"]["hull"].is_object() && base["scene"]["hull"].contains("offsets")) {
+    rebase(base["scene"]["hull"]["offsets"]);
+  }
   if (base.contains("components") && base["components"].is_array()) {
     for (auto& c : base["components"]) {
       if (!c.is_object() || !c.contains("parameter_set")) continue;
-      const auto rebase = [&](json& name) {
-        if (!name.is_string()) return;
-        const fs::path target = (base_dir / name.get<std::string>()).lexically_normal();
-        name = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
-      };
       json& sets = c["parameter_set"];
       if (sets.is_array()) {
         for (json& name : sets) rebase(name);

@@ -4,6 +4,7 @@
 
 #include "extends.hpp"
 #include "marops/config/json_reader.hpp"
+#include "marops/config/scene.hpp"
 #include "marops/core/error.hpp"
 #include "sections.hpp"
 #include "values.hpp"
@@ -181,7 +182,7 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   const JsonReader root(expanded, file);
   root.allow_keys({"name", "description", "base_step_s", "start_time_s", "duration_s", "seed", "tolerance",
                    "components", "connections", "events", "recording", "operator_inputs", "environment", "alarms",
-                   "notes"});
+                   "scene", "notes"});
   const fs::path directory = fs::path(file).parent_path();
 
   Scenario s;
@@ -252,6 +253,10 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   if (const auto ops = root.find("operator_inputs")) s.operator_inputs = config::parse_operator_inputs(*ops, assembled);
   if (const auto env = root.find("environment")) s.environment = config::parse_environment(*env, assembled);
   if (const auto alarms = root.find("alarms")) s.alarms = config::parse_alarms(*alarms, assembled);
+  if (const auto scene = root.find("scene")) {
+    scene->allow_keys({"hull", "description"});
+    if (const auto hull = scene->find("hull")) s.hull = config::parse_scene_hull(*hull, *execution, directory.string());
+  }
 
   s.resolved = std::move(resolved);
   s.execution = std::move(execution);

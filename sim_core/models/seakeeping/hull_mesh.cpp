@@ -59,7 +59,8 @@ class MeshBuilder {
     int& i = index_[(static_cast<std::size_t>(side) * n_w_ + static_cast<std::size_t>(w)) * n_s_ + s];
     if (i < 0) {
       i = static_cast<int>(mesh_.vertices.size());
-      mesh_.vertices.emplace_back(hull_.stations_m[s], side == 0 ? y : -y, hull_.waterlines_m[static_cast<std::size_t>(w)]);
+      const double z = hull_.waterlines_m[static_cast<std::size_t>(w)];
+      mesh_.vertices.emplace_back(hull_.stations_m[s], side == 0 ? y : -y, z);
     }
     return i;
   }

@@ -2,7 +2,8 @@
 
 namespace marops::models::seakeeping {
 
-HullPlacement place_hull(const HullOffsets& hull, const VesselParticulars& v, std::optional<double> ap_from_aft_end_m) {
+HullPlacement place_hull(const HullOffsets& hull, const VesselParticulars& v,
+                         std::optional<double> ap_from_aft_end_m) {
   HullPlacement p;
   p.draught_m = v.draught_m;
   p.kg_m = v.kg_m;

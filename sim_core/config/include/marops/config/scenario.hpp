@@ -1,9 +1,9 @@
 #pragma once
 // Scenario files (JSON; the format is documented in docs/scenarios.md): name, base step, duration, seed, components
 // (instance name, type, parameter sets and parameters, step size, integrator), connections, events, recording,
-// operator inputs, the environment map and alarms. A component's "parameter_set" names a JSON file (relative to the
-// scenario) whose values the component's "parameters" override; "extends" starts from another scenario. Errors name
-// the file, the JSON path and what was expected:
+// operator inputs, the environment map, alarms and the scene (the hull to draw). A component's "parameter_set" names
+// a JSON file (relative to the scenario) whose values the component's "parameters" override; "extends" starts from
+// another scenario. Errors name the file, the JSON path and what was expected:
 //   scenarios/x.json: /components/2/parameters/m: expected a number, got string "heavy"
 #include <cstdint>
 #include <memory>
@@ -52,6 +52,7 @@ struct Scenario {
   std::vector<std::string> operator_inputs;       // patterns of inputs an operator may set
   std::vector<EnvironmentBinding> environment;    // environment field -> the variable it sets
   std::vector<AlarmSpec> alarms;
+  std::optional<SceneHull> hull;                  // scene.hull: the mesh the server serves for drawing
   std::unique_ptr<Execution> execution;      // set up, parameters applied, events added; not yet initialized
 };
 

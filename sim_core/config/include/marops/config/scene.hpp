@@ -1,0 +1,27 @@
+#pragma once
+// The scenario's `scene` section (docs/scenarios.md, "Scene"): the hull the server serves for drawing, declared as
+// data: an offsets table, the scaling it gets and the vessel instance whose particulars place and scale it and whose
+// motion moves it. The particulars are read from that instance's parameters in force (after parameter sets and
+// overrides), the same parameter names `marops hydro --scale-to-parameters` reads from a parameter set, so no fact is
+// copied into the scene.
+#include <functional>
+#include <string>
+
+#include "marops/config/json_reader.hpp"
+#include "marops/core/execution.hpp"
+#include "marops/core/scenario_sections.hpp"
+#include "marops/models/seakeeping/hull_placement.hpp"
+
+namespace marops::config {
+
+// The vessel parameters (VesselModel names: draught, vcg_rel_bl, lcg_rel_ap, length_between_perpendiculars,
+// displaced_volume, waterplane_area, restoring_heave_pitch, water_density, gravity) through `parameter(name)`, which
+// throws naming where a value is missing.
+models::seakeeping::VesselParticulars vessel_particulars(const std::function<double(const std::string&)>& parameter);
+
+// "scene.hull": reads the offsets file (relative to `directory`), places and scales it with the particulars of the
+// named instance of the assembled (not yet initialized) execution, and meshes it in that instance's body axes.
+// Errors name the JSON path (and the file for a malformed table).
+SceneHull parse_scene_hull(const JsonReader& hull, const Execution& execution, const std::string& directory);
+
+}  // namespace marops::config
