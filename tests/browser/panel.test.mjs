@@ -62,7 +62,10 @@ describe('browser operator panel', () => {
   test('the 3-D view draws the served hull instead of the box', async (t) => {
     const served = await (await fetch(`${server.url}/hull.json`)).json();
     assert.ok(served.hull, 'the scenario declares a scene hull');
-    if (!(await a.page.evaluate(() => window.marops.scene_ok))) { t.skip('no WebGL: nothing is drawn'); return; }
+    const view = await a.page.evaluate(() => ({ ok: window.marops.scene_ok, error: window.marops.scene_error,
+      webgl: !!document.createElement('canvas').getContext('webgl') }));
+    assert.ok(view.ok || !view.webgl, `the browser has WebGL but the 3-D view failed: ${view.error}`);
+    if (!view.ok) { t.skip('no WebGL: nothing is drawn'); return; }
     const drawn = await until(() => a.page.evaluate(() => { const d = window.marops.hull_drawn(); return d && d.served ? d : null; }),
       'the served hull in the scene');
     assert.equal(drawn.vertices, served.hull.vertex_count);

@@ -76,7 +76,7 @@ function subscription(catalogue) {
 // ---- 3-D view ----
 let scene = null;
 if (webgl_available()) {
-  try { scene = new Scene3D($('scene')); } catch (e) { scene = null; }
+  try { scene = new Scene3D($('scene')); } catch (e) { scene = null; app.scene_error = String((e && e.stack) || e); } // for the tests
 }
 if (!scene) $('scene-fallback').hidden = false;
 app.scene_ok = !!scene;

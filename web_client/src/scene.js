@@ -105,23 +105,26 @@ function beam_negz(l, w, colour, z0 = 0, x = 0) {
 }
 
 // The served hull (GET /hull.json, docs/protocol.md): vertices already in body axes, triangles wound outward. The
-// triangles below the design waterline (z down: every corner at or below waterline_z_m) come first and take the
-// antifouling red, the rest the topside blue, so the waterline shows as a colour edge against the sea.
+// triangles below the design waterline (z down: every corner at or below waterline_z_m) take the antifouling red, so
+// the waterline shows as a colour edge against the sea; the decks (facing up, -z) grey, the rest the topside blue.
 function served_hull_mesh(hull) {
   const v = hull.vertices, t = hull.triangles, wl = hull.waterline_z_m;
-  const wet = [], dry = [];
+  const parts = [[], [], []]; // wet, topside, deck
+  const p = (i) => new THREE.Vector3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
   for (let k = 0; k < t.length; k += 3) {
     const a = t[k], b = t[k + 1], c = t[k + 2];
     const below = v[3 * a + 2] >= wl && v[3 * b + 2] >= wl && v[3 * c + 2] >= wl;
-    (below ? wet : dry).push(a, b, c);
+    const n = p(b).sub(p(a)).cross(p(c).sub(p(a))).normalize();
+    parts[below ? 0 : n.z < -0.9 ? 2 : 1].push(a, b, c);
   }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
-  geometry.setIndex([...wet, ...dry]);
-  geometry.addGroup(0, wet.length, 0);
-  geometry.addGroup(wet.length, dry.length, 1);
+  geometry.setIndex(parts.flat());
+  let start = 0;
+  parts.forEach((part, material) => { geometry.addGroup(start, part.length, material); start += part.length; });
   geometry.computeVertexNormals();
-  const mesh = new THREE.Mesh(geometry, [new THREE.MeshLambertMaterial({ color: 0x9c2f22 }), new THREE.MeshLambertMaterial({ color: 0x1d3f8f })]);
+  const colours = [0x9c2f22, 0x1d3f8f, 0x8a8f96];
+  const mesh = new THREE.Mesh(geometry, colours.map((color) => new THREE.MeshLambertMaterial({ color })));
   mesh.name = 'served-hull';
   return mesh;
 }
@@ -129,11 +132,11 @@ function served_hull_mesh(hull) {
 function build_vessel() {
   const vessel = new THREE.Group();
   // The drawn box (a generic Gunnerus-sized hull and deck) until the scenario serves its hull.
-  const box = new THREE.Group();
-  box.name = 'box-hull';
-  box.add(new THREE.Mesh(hull_geometry(), new THREE.MeshLambertMaterial({ color: 0x1d3f8f, side: THREE.DoubleSide })));
-  box.add(new THREE.Mesh(deck_geometry(), new THREE.MeshLambertMaterial({ color: 0x8a8f96, side: THREE.DoubleSide })));
-  vessel.add(box);
+  const box_hull = new THREE.Group();
+  box_hull.name = 'box-hull';
+  box_hull.add(new THREE.Mesh(hull_geometry(), new THREE.MeshLambertMaterial({ color: 0x1d3f8f, side: THREE.DoubleSide })));
+  box_hull.add(new THREE.Mesh(deck_geometry(), new THREE.MeshLambertMaterial({ color: 0x8a8f96, side: THREE.DoubleSide })));
+  vessel.add(box_hull);
   const white = 0xeef1f4;
   // Deckhouse and bridge forward, funnel, A-frame over the stern.
   const deck_z = HULL.depth_m;
