@@ -1,6 +1,7 @@
-// The 3-D view: Gunnerus's hull, the knuckle-boom crane posed from telemetry, the wire and payload, the DP set-point
-// and the animated sea, in a NED world (x north, y east, z down) mapped into three.js's y-up frame. Creates nothing and
-// logs nothing when the browser has no WebGL: the caller shows a notice instead.
+// The 3-D view: the vessel's hull (the scenario's, served as /hull.json, else a Gunnerus-sized box), the knuckle-boom
+// crane posed from telemetry, the wire and payload, the DP set-point and the animated sea, in a NED world (x north,
+// y east, z down) mapped into three.js's y-up frame. Creates nothing and logs nothing when the browser has no WebGL: the
+// caller shows a notice instead.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { SeaSurface } from './sea.js';
@@ -103,13 +104,39 @@ function beam_negz(l, w, colour, z0 = 0, x = 0) {
   return m;
 }
 
+// The served hull (GET /hull.json, docs/protocol.md): vertices already in body axes, triangles wound outward. The
+// triangles below the design waterline (z down: every corner at or below waterline_z_m) take the antifouling red, so
+// the waterline shows as a colour edge against the sea; the decks (facing up, -z) grey, the rest the topside blue.
+function served_hull_mesh(hull) {
+  const v = hull.vertices, t = hull.triangles, wl = hull.waterline_z_m;
+  const parts = [[], [], []]; // wet, topside, deck
+  const p = (i) => new THREE.Vector3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+  for (let k = 0; k < t.length; k += 3) {
+    const a = t[k], b = t[k + 1], c = t[k + 2];
+    const below = v[3 * a + 2] >= wl && v[3 * b + 2] >= wl && v[3 * c + 2] >= wl;
+    const n = p(b).sub(p(a)).cross(p(c).sub(p(a))).normalize();
+    parts[below ? 0 : n.z < -0.9 ? 2 : 1].push(a, b, c);
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
+  geometry.setIndex(parts.flat());
+  let start = 0;
+  parts.forEach((part, material) => { geometry.addGroup(start, part.length, material); start += part.length; });
+  geometry.computeVertexNormals();
+  const colours = [0x9c2f22, 0x1d3f8f, 0x8a8f96];
+  const mesh = new THREE.Mesh(geometry, colours.map((color) => new THREE.MeshLambertMaterial({ color })));
+  mesh.name = 'served-hull';
+  return mesh;
+}
+
 function build_vessel() {
   const vessel = new THREE.Group();
-  const hull = new THREE.Mesh(hull_geometry(), new THREE.MeshLambertMaterial({ color: 0x1d3f8f, side: THREE.DoubleSide }));
-  vessel.add(hull);
-  // Red antifouling below the waterline band is approximated by a boot-top slab.
-  const deck = new THREE.Mesh(deck_geometry(), new THREE.MeshLambertMaterial({ color: 0x8a8f96, side: THREE.DoubleSide }));
-  vessel.add(deck);
+  // The drawn box (a generic Gunnerus-sized hull and deck) until the scenario serves its hull.
+  const box_hull = new THREE.Group();
+  box_hull.name = 'box-hull';
+  box_hull.add(new THREE.Mesh(hull_geometry(), new THREE.MeshLambertMaterial({ color: 0x1d3f8f, side: THREE.DoubleSide })));
+  box_hull.add(new THREE.Mesh(deck_geometry(), new THREE.MeshLambertMaterial({ color: 0x8a8f96, side: THREE.DoubleSide })));
+  vessel.add(box_hull);
   const white = 0xeef1f4;
   // Deckhouse and bridge forward, funnel, A-frame over the stern.
   const deck_z = HULL.depth_m;
@@ -219,6 +246,24 @@ export class Scene3D {
     this.resize();
     this.resize_observer = new ResizeObserver(() => this.resize());
     this.resize_observer.observe(container);
+  }
+
+  // hull: the "hull" object of GET /hull.json (body axes, metres), or null: the scenario declares none and the box is
+  // drawn. The vessel group is posed by the vessel motion either way.
+  set_hull(hull) {
+    const old = this.vessel.getObjectByName('served-hull');
+    if (old) { this.vessel.remove(old); old.geometry.dispose(); old.material.forEach((m) => m.dispose()); }
+    if (hull) this.vessel.add(served_hull_mesh(hull));
+    this.vessel.getObjectByName('box-hull').visible = !hull;
+  }
+
+  // What the view draws as the hull (for the tests): the served mesh's vertex and triangle counts, or the box.
+  hull_drawn() {
+    const m = this.vessel.getObjectByName('served-hull');
+    if (!m) return { served: false, box_visible: this.vessel.getObjectByName('box-hull').visible };
+    return { served: true, box_visible: this.vessel.getObjectByName('box-hull').visible, visible: m.visible && this.vessel.visible,
+      vertices: m.geometry.attributes.position.count, triangles: m.geometry.index.count / 3,
+      normals: m.geometry.attributes.normal ? m.geometry.attributes.normal.count : 0 };
   }
 
   // geometry: {a, b, c, l0..l3} (m) of the crane model; mount: {from_ap_m, starboard_m, above_base_m}; both complete, or
