@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "marops/core/error.hpp"
+#include "marops/models/hydro/roll_damping.hpp"
 #include "marops/models/hydro/strip_theory.hpp"
 #include "marops/models/seakeeping/hull_sections.hpp"
 #include "marops/models/seakeeping/hydrostatics.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 // Bump when the computation changes in a way that changes results for the same inputs (invalidates caches).
-constexpr int kMethodVersion = 1;
+constexpr int kMethodVersion = 2;  // 2: viscous roll damping
 
 std::string number(double v) {
   char buf[40];
@@ -51,6 +52,13 @@ void check_settings(const HullDatabaseSettings& s) {
     }
   }
   if (s.panels_per_section < 0) throw_config("hull database: panels per section must be >= 0");
+  if (s.roll_damping) {
+    if (!s.radii_of_gyration_m) throw_config("hull database: viscous roll damping needs the radii of gyration");
+    if (!(s.roll_damping->kinematic_viscosity_m2_s > 0.0) || !(s.roll_damping->reference_amplitude_rad > 0.0))
+      throw_config("hull database: roll damping needs a kinematic viscosity > 0 and a reference amplitude > 0, got " +
+                   number(s.roll_damping->kinematic_viscosity_m2_s) + " m^2/s and " +
+                   number(s.roll_damping->reference_amplitude_rad) + " rad");
+  }
 }
 
 // xi_O = T xi_G for the origin O and the reference point G = O + r: T = [I, S(r); 0, I].
@@ -119,6 +127,12 @@ std::string canonical_settings_text(const HullDatabaseSettings& s) {
   } else {
     t += "radii_of_gyration_m none\n";
   }
+  if (s.roll_damping) {
+    t += "roll_damping " + number(s.roll_damping->kinematic_viscosity_m2_s) + " " +
+         number(s.roll_damping->reference_amplitude_rad) + "\n";
+  } else {
+    t += "roll_damping none\n";
+  }
   return t;
 }
 
@@ -129,6 +143,38 @@ std::string hull_database_hash(const HullDatabaseSettings& s) {
 seakeeping::HullOffsets database_hull(const HullDatabaseSettings& s) {
   if (s.targets) return seakeeping::scale_hull_to_targets(s.hull, *s.targets, s.scaling).hull;
   return seakeeping::with_waterline(s.hull, s.draught_m);
+}
+
+RollDampingInput hull_roll_damping_input(const HullDatabaseSettings& s) {
+  RollDampingInput in;
+  in.stations = seakeeping::station_contours(database_hull(s), s.draught_m);
+  in.roll_axis_depth_m = s.draught_m - s.kg_m;
+  in.water_density_kg_m3 = s.water_density_kg_m3;
+  in.kinematic_viscosity_m2_s = s.roll_damping ? s.roll_damping->kinematic_viscosity_m2_s : 1.19e-6;
+  return in;
+}
+
+double natural_roll_frequency(const seakeeping::HydroDatabase& db, double roll_inertia_kg_m2) {
+  const auto& f = db.frequencies_rad_s;
+  const auto a44 = [&](double w) {
+    if (f.size() == 1 || w <= f.front()) return db.added_mass.front()(3, 3);
+    if (w >= f.back()) return db.added_mass.back()(3, 3);
+    std::size_t i = 0;
+    while (f[i + 1] < w) ++i;
+    const double u = (w - f[i]) / (f[i + 1] - f[i]);
+    return (1.0 - u) * db.added_mass[i](3, 3) + u * db.added_mass[i + 1](3, 3);
+  };
+  const double c44 = db.restoring(3, 3);
+  if (!(c44 > 0.0) || !(roll_inertia_kg_m2 > 0.0))
+    throw_config("hull database: no natural roll frequency for C44 " + number(c44) + " N m and I44 " +
+                 number(roll_inertia_kg_m2) + " kg m^2");
+  double w = std::sqrt(c44 / roll_inertia_kg_m2);
+  for (int it = 0; it < 200; ++it) {
+    const double next = std::sqrt(c44 / (roll_inertia_kg_m2 + a44(w)));
+    if (std::abs(next - w) < 1e-12 * w) return next;
+    w = next;
+  }
+  return w;
 }
 
 seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
@@ -193,6 +239,12 @@ seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
     const Eigen::Matrix3d inertia = (mass * k.cwiseProduct(k)).asDiagonal();
     const Matrix6d m = seakeeping::rigid_body_mass_matrix(mass, Eigen::Vector3d::Zero(), inertia);
     db.motion_rao = seakeeping::motion_raos(db, m, Matrix6d::Zero());
+    if (s.roll_damping) {
+      const RollDamping rd = ikeda_roll_damping(hull_roll_damping_input(s));
+      const double wn = natural_roll_frequency(db, inertia(0, 0));
+      const double friction = rd.friction(wn, s.roll_damping->reference_amplitude_rad);
+      db.viscous_roll_damping = seakeeping::ViscousRollDamping{friction, rd.eddy_quadratic_kg_m2};
+    }
   }
   db.validate("hull database");
   return db;

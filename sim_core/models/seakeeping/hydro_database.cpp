@@ -60,6 +60,11 @@ void HydroDatabase::validate(const std::string& what) const {
   if (!motion_rao.empty() && motion_rao.size() != nw) fail("motion RAO: headings x frequencies entries expected");
   for (const auto& r : motion_rao)
     if (!finite_complex(r)) fail("motion RAO not finite");
+  if (viscous_roll_damping) {
+    const double l = viscous_roll_damping->linear_n_m_s, q = viscous_roll_damping->quadratic_kg_m2;
+    if (!(l >= 0.0 && q >= 0.0 && std::isfinite(l) && std::isfinite(q)))
+      fail("viscous roll damping must be finite and >= 0");
+  }
 }
 
 std::string content_hash(const std::vector<std::string>& parts) {

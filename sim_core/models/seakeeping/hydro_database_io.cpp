@@ -173,6 +173,13 @@ std::string format_hydro_database(const HydroDatabase& db) {
     out += "motion_rao\n";
     put_complex_rows(out, db, db.motion_rao);
   }
+  if (db.viscous_roll_damping) {
+    out += "# roll moment -(linear p + quadratic |p| p): N m s, kg m^2\nviscous_roll_damping ";
+    put(out, db.viscous_roll_damping->linear_n_m_s);
+    out += ' ';
+    put(out, db.viscous_roll_damping->quadratic_kg_m2);
+    out += '\n';
+  }
   out += "end\n";
   return out;
 }
@@ -246,11 +253,16 @@ HydroDatabase parse_hydro_database(const std::string& text, const std::string& s
     } else if (word == "motion_rao") {
       need_dims(word);
       complex_rows(db.motion_rao, "a motion RAO Re or Im");
+    } else if (word == "viscous_roll_damping") {
+      ViscousRollDamping v;
+      v.linear_n_m_s = t.number("the linear viscous roll damping in N m s");
+      v.quadratic_kg_m2 = t.number("the quadratic viscous roll damping in kg m^2");
+      db.viscous_roll_damping = v;
     } else {
       t.fail("unknown keyword '" + word +
              "' (expected water_density_kg_m3, gravity_m_s2, length_reference_m, reference_point_m, content_hash, "
              "frequencies_rad_s, headings_rad, restoring, added_mass_zero, added_mass_infinite, added_mass, damping, "
-             "excitation, mean_drift, motion_rao or end)");
+             "excitation, mean_drift, motion_rao, viscous_roll_damping or end)");
     }
   }
   if (!ended) t.fail("missing 'end' (file truncated?)");

@@ -10,7 +10,10 @@
 //   - heading: the database's psi (propagation direction clockwise from the bow, 0 following) is strip theory's
 //     beta = -psi (anticlockwise, 0 following); the wave phase refers to the CG's horizontal position in both;
 //   - restoring: seakeeping::restoring_matrix of the (scaled) hull about the CG, for a weight equal to rho V;
-//   - motion RAOs (when radii of gyration are given): rigid-body mass rho V about the CG, no viscous damping.
+//   - motion RAOs (when radii of gyration are given): rigid-body mass rho V about the CG, no viscous damping;
+//   - viscous roll damping (when roll_damping is set; needs the radii): Ikeda's friction and eddy components of the
+//     (scaled) stations about the CG's axis (roll_damping.hpp): the friction as a linear term at the natural roll
+//     frequency and the reference amplitude, the eddy term as the quadratic coefficient.
 // The content hash covers the offsets file's bytes and canonical_settings_text(settings).
 #include <Eigen/Core>
 #include <cstddef>
@@ -19,10 +22,16 @@
 #include <string>
 #include <vector>
 
+#include "marops/models/hydro/roll_damping.hpp"
 #include "marops/models/seakeeping/hull_scaling.hpp"
 #include "marops/models/seakeeping/hydro_database.hpp"
 
 namespace marops::models::hydro {
+
+struct RollDampingSettings {
+  double kinematic_viscosity_m2_s = 1.19e-6;     // sea water, 15 deg C (ITTC)
+  double reference_amplitude_rad = 3.0 * 0.017453292519943295;  // the friction's linear term is taken here
+};
 
 struct HullDatabaseSettings {
   seakeeping::HullOffsets hull;        // the offsets table as read
@@ -39,6 +48,7 @@ struct HullDatabaseSettings {
   std::vector<double> headings_rad = default_headings();          // database convention, increasing in [0, 2 pi)
   int panels_per_section = 24;
   std::optional<Eigen::Vector3d> radii_of_gyration_m;  // roll, pitch, yaw about the CG: fills motion_rao
+  std::optional<RollDampingSettings> roll_damping;      // fills viscous_roll_damping (needs the radii)
   // Called after each frequency with (done, total); not part of the hash.
   std::function<void(std::size_t, std::size_t)> progress;
 
@@ -56,6 +66,14 @@ std::string hull_database_hash(const HullDatabaseSettings& settings);
 
 // The table the database is computed from: scaled to the targets when given, with the draught as a waterline.
 seakeeping::HullOffsets database_hull(const HullDatabaseSettings& settings);
+
+// Ikeda's input for the database hull: its stations (scaled when targets are given) at the draught, the roll axis
+// through the CG (depth draught - KG below the waterline), rho and the viscosity of roll_damping (default without).
+RollDampingInput hull_roll_damping_input(const HullDatabaseSettings& settings);
+
+// The undamped natural roll frequency of a database about its reference point for the roll inertia I44 (kg m^2):
+// w = sqrt(C44 / (I44 + A44(w))), A44 linear between the database's frequencies (clamped), by fixed-point iteration.
+double natural_roll_frequency(const seakeeping::HydroDatabase& db, double roll_inertia_kg_m2);
 
 // Throws Error(config) for invalid settings (naming the item) and what the scaling or strip theory throw.
 seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& settings);

@@ -16,6 +16,14 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
 
+// Viscous (non-radiation) roll damping about the reference point's longitudinal axis: the roll moment
+// -(linear p + quadratic |p| p) for the roll rate p. A hull database computes it by Ikeda's method
+// (hydro/roll_damping.hpp); panel codes do not give it.
+struct ViscousRollDamping {
+  double linear_n_m_s = 0.0;
+  double quadratic_kg_m2 = 0.0;
+};
+
 struct HydroDatabase {
   double water_density_kg_m3 = 1025.0;
   double gravity_m_s2 = 9.81;
@@ -38,6 +46,7 @@ struct HydroDatabase {
   std::vector<Vector6cd> excitation;
   std::vector<Vector6d> mean_drift;   // optional (empty): mean second-order force per amplitude^2, N/m^2
   std::vector<Vector6cd> motion_rao;  // optional (empty): m/m and rad/m
+  std::optional<ViscousRollDamping> viscous_roll_damping;  // optional; kept as is by move_reference_point
   std::string content_hash;           // identifies the inputs it was computed from (empty: unknown)
 
   std::size_t frequency_count() const { return frequencies_rad_s.size(); }
