@@ -361,3 +361,45 @@ TEST(VesselCummins, DecayPeriodsMatchTheFrequencyDomainNaturalPeriods) {
     EXPECT_NEAR(tn_measured / (2 * pi / wn), 1.0, c.dof == kRoll ? 0.02 : 0.08) << c.parameter;
   }
 }
+
+TEST(VesselCummins, RollDecayLosesTheEnergyOfTheEquivalentLinearDamping) {
+  REQUIRE_DATABASE();
+  // Free roll decay of the default Gunnerus (gunnerus_vessel.json: no extra linear roll damping; the database's
+  // viscous roll damping from Ikeda: friction linear, eddy B_q |p| p). Energy balance per cycle at amplitude phi:
+  // the logarithmic decrement ln(phi_k / phi_k+1) = pi B_eq(w, phi) / (w (I44 + A44)), with B_eq the radiation B44(w)
+  // plus the equivalent linear viscous damping (linear + (8 / 3 pi) w phi B_q) at the geometric mean of the two peaks.
+  // Tolerance 4 %: the amplitude falls by up to 25 % within a cycle (the linearisation holds for a steady amplitude)
+  // and the fluid memory's 1.6 % fit error enters B44.
+  Harness h(1, scenario_dir);
+  configure(h, true);
+  h.set("linear_damping_roll", 0.0);
+  h.set("initial_roll", 8.0 * pi / 180.0);
+  h.initialize();
+  const auto& m = *h.model;
+  ASSERT_TRUE(m.hydro_database().viscous_roll_damping.has_value());
+  const double bq = m.hydro_database().viscous_roll_damping->quadratic_kg_m2;
+  ASSERT_GT(bq, 0.0);
+  const auto& db = m.hydro_database();
+  const double i44 = m.rigid_body_mass()(kRoll, kRoll);
+  double wn = 1.2;
+  for (int it = 0; it < 100; ++it) {
+    wn = std::sqrt(db.restoring(kRoll, kRoll) / (i44 + at_frequency(db, wn, 0.0).a(kRoll, kRoll)));
+  }
+  const FrequencyPoint p = at_frequency(db, wn, 0.0);
+  std::vector<double> x;
+  h.run(40.0, 0.01, [&](double) { x.push_back(h.get("cgShipMotion.angularDisplacement.roll")); });
+  std::vector<double> peaks;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i)
+    if (x[i] > 0.0 && x[i] >= x[i - 1] && x[i] > x[i + 1]) peaks.push_back(x[i]);
+  ASSERT_GE(peaks.size(), 4u);
+  for (std::size_t k = 0; k + 1 < 4; ++k) {
+    const double phi = std::sqrt(peaks[k] * peaks[k + 1]);
+    const double b_eq = p.b(kRoll, kRoll) + m.viscous_damping(wn, phi)(kRoll, kRoll);
+    const double predicted = pi * b_eq / (wn * (i44 + p.a(kRoll, kRoll)));
+    const double measured = std::log(peaks[k] / peaks[k + 1]);
+    const double without_eddy = pi * (b_eq - 8.0 / (3.0 * pi) * wn * phi * bq) / (wn * (i44 + p.a(kRoll, kRoll)));
+    std::printf("roll decay cycle %zu: amplitude %.2f deg, decrement %.4f, predicted %.4f (without the eddy term %.4f)\n",
+                k, phi * 180.0 / pi, measured, predicted, without_eddy);
+    EXPECT_NEAR(measured / predicted, 1.0, 0.04) << k;
+  }
+}

@@ -78,7 +78,7 @@ void VesselModel::derivatives(double t, const double* x, double* xdot) {
   for (int d = 0; d < 6; ++d) damping[d] = damping_linear_total_[d] * nu_r[d];
   damping[0] += quadratic_damping_[0] * std::fabs(vr[0]) * vr[0];
   damping[1] += quadratic_damping_[1] * std::fabs(vr[1]) * vr[1];
-  damping[3] += quadratic_damping_[2] * std::fabs(w[0]) * w[0];
+  damping[3] += quadratic_roll_total_ * std::fabs(w[0]) * w[0];
   damping[5] += quadratic_damping_[3] * std::fabs(w[2]) * w[2];
 
   if (use_database_) {

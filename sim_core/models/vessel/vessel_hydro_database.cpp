@@ -30,7 +30,7 @@ seakeeping::Matrix6d VesselModel::viscous_damping(double omega, double roll_ampl
   seakeeping::Matrix6d b = seakeeping::Matrix6d::Zero();
   for (int d = 0; d < 6; ++d) b(d, d) = damping_linear_total_[d];
   // Equivalent linearisation of B44q |p| p for p = w phi_a sin(w t): the same energy per cycle.
-  b(3, 3) += 8.0 / (3.0 * pi) * omega * roll_amplitude * quadratic_damping_[2];
+  b(3, 3) += 8.0 / (3.0 * pi) * omega * roll_amplitude * quadratic_roll_total_;
   return b;
 }
 

@@ -59,6 +59,13 @@ void VesselModel::initialize_model() {
     const int d = ratio_dof_index(k);
     damping_linear_total_[d] += 2.0 * damping_ratio_[k] * std::sqrt(restoring_[d] * mass_total_[static_cast<std::size_t>(d)]);
   }
+  // The database's viscous roll damping (Ikeda's, from the hull) adds to the parameters' (which then mean extra
+  // damping, e.g. of bilge keels).
+  quadratic_roll_total_ = quadratic_damping_[2];
+  if (use_database_ && database_.viscous_roll_damping) {
+    damping_linear_total_[3] += database_.viscous_roll_damping->linear_n_m_s;
+    quadratic_roll_total_ += database_.viscous_roll_damping->quadratic_kg_m2;
+  }
 
   if (use_database_) {
     if (!rao_file_.empty()) fail_parameter("rao_file", "must be empty when hydro_database is set (it has the excitation)");

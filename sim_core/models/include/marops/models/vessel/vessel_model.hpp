@@ -173,6 +173,7 @@ class VesselModel : public ContinuousComponent {
   double inertia_[3] = {0, 0, 0};
   double restoring_[6] = {0};
   double damping_linear_total_[6] = {0};
+  double quadratic_roll_total_ = 0.0;  // quadratic_damping_roll plus the database's viscous roll damping
   double external_body_[6] = {0};  // external forces of this macro step, body axes at the CG
   ForceRaoTable rao_;
   ocean::Environment environment_;
