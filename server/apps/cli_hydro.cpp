@@ -163,6 +163,7 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
     s.radii_of_gyration_m =
         Eigen::Vector3d(number_at(params, "radius_of_gyration_roll"), number_at(params, "radius_of_gyration_pitch"),
                         number_at(params, "radius_of_gyration_yaw"));
+    s.roll_damping = hy::RollDampingSettings{o.kinematic_viscosity_m2_s, o.roll_amplitude_deg * kPi / 180.0};
   } else {
     if (!o.draught_m || !o.kg_m)
       throw_config("marops hydro: --draught and --kg are required without --scale-to-parameters");
@@ -221,6 +222,11 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--omega-max", o->hydro.omega_max, "Highest frequency, rad/s (default 3)");
   cmd->add_option("--heading-step-deg", o->hydro.heading_step_deg, "Heading step from 0 to 360 deg (default 10)");
   cmd->add_option("--panels", o->hydro.panels, "Panels per half section (default 24)");
+  cmd->add_option("--viscosity", o->hydro.kinematic_viscosity_m2_s,
+                  "With --scale-to-parameters: kinematic viscosity of the water for the viscous roll damping, m^2/s "
+                  "(default 1.19e-6, sea water at 15 deg C)");
+  cmd->add_option("--roll-amplitude-deg", o->hydro.roll_amplitude_deg,
+                  "With --scale-to-parameters: roll amplitude at which the skin friction is linearised (default 3)");
   cmd->add_option("--out", o->out, "Database file to write (the project's format, docs/models/hydro_database.md)")
       ->required();
   cmd->add_option("--wamit", o->wamit, "Also write WAMIT files PREFIX.1, PREFIX.3, PREFIX.hst");
@@ -290,6 +296,10 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
       write_database_files(db, o->out, o->wamit, o->plot);
       std::printf("computed %zu frequencies x %zu headings in %.1f s -> %s (content hash %s)\n", db.frequency_count(),
                   db.heading_count(), seconds, o->out.c_str(), hash.c_str());
+      if (db.viscous_roll_damping) {
+        std::printf("viscous roll damping (Ikeda, zero speed, no bilge keels): friction %.4g N m s, eddy %.4g kg m^2\n",
+                    db.viscous_roll_damping->linear_n_m_s, db.viscous_roll_damping->quadratic_kg_m2);
+      }
       exit_code = 0;
     } catch (const Error& e) {
       std::cerr << "marops hydro: " << to_string(e.category()) << ": " << e.what() << "\n";

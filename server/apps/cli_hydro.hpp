@@ -20,11 +20,15 @@ struct HydroOptions {
   std::size_t frequencies = 40;
   double omega_min = 0.2, omega_max = 3.0, heading_step_deg = 10.0;
   int panels = 24;
+  // Viscous roll damping (Ikeda), with a parameter set only (it needs the radii of gyration).
+  double kinematic_viscosity_m2_s = 1.19e-6;
+  double roll_amplitude_deg = 3.0;
 };
 
 // The settings the command computes with (the hull read, the targets from the parameter set: draught, displaced
 // volume, waterplane area, restoring_heave_pitch, lcg_rel_ap, the AP Lpp aft of the forward end of the design
-// waterline, water density, gravity, vcg_rel_bl, radii of gyration). Throws marops::Error naming file and item.
+// waterline, water density, gravity, vcg_rel_bl, radii of gyration; with them the viscous roll damping). Throws
+// marops::Error naming file and item.
 models::hydro::HullDatabaseSettings hydro_settings(const HydroOptions& options);
 
 // Draws added_mass.svg, damping.svg, excitation.svg and (when the database has them) motion_rao.svg into dir;

@@ -33,6 +33,11 @@ void expect_identical(const HydroDatabase& a, const HydroDatabase& b) {
   EXPECT_EQ(a.mean_drift, b.mean_drift);
   EXPECT_EQ(a.motion_rao, b.motion_rao);
   EXPECT_EQ(a.content_hash, b.content_hash);
+  ASSERT_EQ(a.viscous_roll_damping.has_value(), b.viscous_roll_damping.has_value());
+  if (a.viscous_roll_damping) {
+    EXPECT_EQ(a.viscous_roll_damping->linear_n_m_s, b.viscous_roll_damping->linear_n_m_s);
+    EXPECT_EQ(a.viscous_roll_damping->quadratic_kg_m2, b.viscous_roll_damping->quadratic_kg_m2);
+  }
 }
 
 std::string error_of(const std::string& text) {
@@ -52,6 +57,14 @@ TEST(HydroDatabaseFormat, RoundTripIsBitExact) {
     const auto back = parse_hydro_database(format_hydro_database(db), "memory");
     expect_identical(db, back);
   }
+}
+
+TEST(HydroDatabaseFormat, ViscousRollDampingRoundTripAndValidation) {
+  auto db = fixture::sample_database(false);
+  db.viscous_roll_damping = ViscousRollDamping{8472.6, 258400.0 / 3.0};
+  expect_identical(db, parse_hydro_database(format_hydro_database(db), "memory"));
+  db.viscous_roll_damping->quadratic_kg_m2 = -1.0;
+  EXPECT_THROW(db.validate("test"), marops::Error);
 }
 
 TEST(HydroDatabaseFormat, FileRoundTrip) {
