@@ -9,12 +9,17 @@ cmake_minimum_required(VERSION 3.25)
 # constant added mass, parameter restoring and box Froude-Krylov forces. Without hydro_database the old model is
 # unchanged (the old 120 s pin 8a628319... is reproduced with hydro_database cleared and the old damping ratios).
 # The database is scenarios/data/gunnerus_hydro.txt as `marops hydro` writes it (content hash 590d95f4191adfe1).
+# Re-pinned for issue 11 item 5 (viscous roll damping from the hull): the database now carries Ikeda's bare-hull roll
+# damping (friction 8551 N m s linear, eddy 2.583e5 kg m^2 quadratic; content hash 1b5f5fe4b21e0ea5) and
+# gunnerus_vessel.json sets linear_damping_roll 0 (Ikeda replaces the VERES 9.4e5 N m s): total roll damping about 3.4 %
+# of critical at 2-5 deg instead of 7.4 %. With the previous database and parameter set the code reproduces the previous
+# pins 8fb8917c... and bbf940cb... bit for bit.
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|8fb8917c37a681769ad5239909700311efeceee5fe4a4e14506c78c06b289735"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||bbf940cbecb16fb0590f62a779d5636f8e12f9b9e2d060c18b2a3719fbb4597d")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|2b3bab67cf83e2333c9b849310d347a4907ad9db5c91761ff3f0a2e708e2df9c"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||e492efe3d90b4bb9a13659de14d16091a4ac656610b4fa528878bf5692810f55")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")
