@@ -65,8 +65,8 @@ TEST(GunnerusHydroDatabase, IkedaRollDamping) {
   for (std::size_t k = 0; k < rd.sections.size(); ++k) {
     const auto& c = rd.sections[k];
     adjusted += c.lewis_sigma != c.area_coefficient;
-    std::printf("%3zu  %6.2f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %6.3f  %6.3f\n", k, rd.station_x_m[k], c.draft_m,
-                c.half_beam_m, c.area_coefficient, c.lewis_sigma, c.bilge_radius_m, c.velocity_ratio,
+    std::printf("%3zu  %6.2f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %5.3f  %6.3f  %6.3f\n", k, rd.station_x_m[k],
+                c.draft_m, c.half_beam_m, c.area_coefficient, c.lewis_sigma, c.bilge_radius_m, c.velocity_ratio,
                 c.pressure_coefficient, c.eddy_coefficient);
   }
   // A44 and B44 (radiation) at the natural frequency, linear between the database's frequencies.
@@ -77,10 +77,11 @@ TEST(GunnerusHydroDatabase, IkedaRollDamping) {
   const double a44 = (1 - u) * db.added_mass[i](3, 3) + u * db.added_mass[i + 1](3, 3);
   const double b44 = (1 - u) * db.damping[i](3, 3) + u * db.damping[i + 1](3, 3);
   const double critical = 2.0 * std::sqrt(db.restoring(3, 3) * (inertia + a44));
-  std::printf("S %.1f m^2, mean radius %.3f m, B_q (eddy) %.4g kg m^2, %d sections with another sigma for the Lewis form (sigma > 1 taken as 1, or out of reach)\n",
+  std::printf("S %.1f m^2, mean radius %.3f m, B_q (eddy) %.4g kg m^2, %d sections with another sigma for the Lewis "
+              "form (sigma > 1 taken as 1, or out of reach)\n",
               rd.wetted_surface_m2, rd.mean_radius_m, rd.eddy_quadratic_kg_m2, adjusted);
-  std::printf("w_n %.4f rad/s (T %.3f s), B44 radiation %.4g N m s (zeta %.4f), critical %.4g N m s\n", wn, 2 * kPi / wn,
-              b44, b44 / critical, critical);
+  std::printf("w_n %.4f rad/s (T %.3f s), B44 radiation %.4g N m s (zeta %.4f), critical %.4g N m s\n", wn,
+              2 * kPi / wn, b44, b44 / critical, critical);
   std::printf("phi_a[deg]  B_F[N m s]  B_E[N m s]  zeta_F  zeta_E  zeta_viscous  zeta_total\n");
   for (double deg : {1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 10.0}) {
     const double phi = deg * kPi / 180.0;

@@ -362,44 +362,56 @@ TEST(VesselCummins, DecayPeriodsMatchTheFrequencyDomainNaturalPeriods) {
   }
 }
 
-TEST(VesselCummins, RollDecayLosesTheEnergyOfTheEquivalentLinearDamping) {
-  REQUIRE_DATABASE();
-  // Free roll decay of the default Gunnerus (gunnerus_vessel.json: no extra linear roll damping; the database's
-  // viscous roll damping from Ikeda: friction linear, eddy B_q |p| p). Energy balance per cycle at amplitude phi:
-  // the logarithmic decrement ln(phi_k / phi_k+1) = pi B_eq(w, phi) / (w (I44 + A44)), with B_eq the radiation B44(w)
-  // plus the equivalent linear viscous damping (linear + (8 / 3 pi) w phi B_q) at the geometric mean of the two peaks.
-  // Tolerance 4 %: the amplitude falls by up to 25 % within a cycle (the linearisation holds for a steady amplitude)
-  // and the fluid memory's 1.6 % fit error enters B44.
+// Positive peaks of a free roll decay from `initial_roll` with the given extra roll damping.
+std::vector<double> roll_decay_peaks(double linear, double quadratic) {
   Harness h(1, scenario_dir);
   configure(h, true);
-  h.set("linear_damping_roll", 0.0);
+  h.set("linear_damping_roll", linear);
+  h.set("quadratic_damping_roll", quadratic);
   h.set("initial_roll", 8.0 * pi / 180.0);
   h.initialize();
-  const auto& m = *h.model;
-  ASSERT_TRUE(m.hydro_database().viscous_roll_damping.has_value());
-  const double bq = m.hydro_database().viscous_roll_damping->quadratic_kg_m2;
-  ASSERT_GT(bq, 0.0);
-  const auto& db = m.hydro_database();
-  const double i44 = m.rigid_body_mass()(kRoll, kRoll);
+  std::vector<double> x, peaks;
+  h.run(30.0, 0.01, [&](double) { x.push_back(h.get("cgShipMotion.angularDisplacement.roll")); });
+  for (std::size_t i = 1; i + 1 < x.size(); ++i)
+    if (x[i] > 0.0 && x[i] >= x[i - 1] && x[i] > x[i + 1]) peaks.push_back(x[i]);
+  return peaks;
+}
+
+TEST(VesselCummins, RollDecayWithQuadraticDampingLosesTheEnergyOfItsEquivalentLinearDamping) {
+  REQUIRE_DATABASE();
+  // Free roll decay of the default Gunnerus (gunnerus_vessel.json: no linear_damping_roll; the database's viscous
+  // roll damping from Ikeda) with an extra quadratic term B_q |p| p, B_q = 5e6 kg m^2 (20 times Ikeda's eddy term, so
+  // that it is measurable), against the same hull with the equivalent linear damping (8 / 3 pi) w_n phi B_q instead,
+  // phi the geometric mean of the two peaks of the quadratic run's second cycle: equal energy per cycle means equal
+  // logarithmic decrements over that cycle. Both runs share the radiation damping and the roll-sway coupling of the
+  // free hull, which is why the decrement is not compared with B44 / (2 w (I + A)) of roll alone (the coupled mode
+  // decays about 15 % slower than that). Tolerance 3 %: the amplitude falls by a quarter within the cycle, and the
+  // geometric mean stands for the amplitude only to second order in the decrement.
+  Harness ref(1, scenario_dir);
+  configure(ref, true);
+  ref.initialize();
+  const auto& db = ref.model->hydro_database();
+  ASSERT_TRUE(db.viscous_roll_damping.has_value());
+  ASSERT_GT(db.viscous_roll_damping->quadratic_kg_m2, 0.0);
+  const double i44 = ref.model->rigid_body_mass()(kRoll, kRoll);
   double wn = 1.2;
   for (int it = 0; it < 100; ++it) {
     wn = std::sqrt(db.restoring(kRoll, kRoll) / (i44 + at_frequency(db, wn, 0.0).a(kRoll, kRoll)));
   }
-  const FrequencyPoint p = at_frequency(db, wn, 0.0);
-  std::vector<double> x;
-  h.run(40.0, 0.01, [&](double) { x.push_back(h.get("cgShipMotion.angularDisplacement.roll")); });
-  std::vector<double> peaks;
-  for (std::size_t i = 1; i + 1 < x.size(); ++i)
-    if (x[i] > 0.0 && x[i] >= x[i - 1] && x[i] > x[i + 1]) peaks.push_back(x[i]);
-  ASSERT_GE(peaks.size(), 4u);
-  for (std::size_t k = 0; k + 1 < 4; ++k) {
-    const double phi = std::sqrt(peaks[k] * peaks[k + 1]);
-    const double b_eq = p.b(kRoll, kRoll) + m.viscous_damping(wn, phi)(kRoll, kRoll);
-    const double predicted = pi * b_eq / (wn * (i44 + p.a(kRoll, kRoll)));
-    const double measured = std::log(peaks[k] / peaks[k + 1]);
-    const double without_eddy = pi * (b_eq - 8.0 / (3.0 * pi) * wn * phi * bq) / (wn * (i44 + p.a(kRoll, kRoll)));
-    std::printf("roll decay cycle %zu: amplitude %.2f deg, decrement %.4f, predicted %.4f (without the eddy term %.4f)\n",
-                k, phi * 180.0 / pi, measured, predicted, without_eddy);
-    EXPECT_NEAR(measured / predicted, 1.0, 0.04) << k;
-  }
+  const double bq = 5e6;
+  const std::vector<double> quad = roll_decay_peaks(0.0, bq);
+  ASSERT_GE(quad.size(), 3u);
+  const double phi = std::sqrt(quad[1] * quad[2]);
+  const double b_lin = 8.0 / (3.0 * pi) * wn * phi * bq;
+  const std::vector<double> lin = roll_decay_peaks(b_lin, 0.0);
+  const std::vector<double> bare = roll_decay_peaks(0.0, 0.0);
+  ASSERT_GE(lin.size(), 3u);
+  ASSERT_GE(bare.size(), 3u);
+  const double d_quad = std::log(quad[1] / quad[2]), d_lin = std::log(lin[1] / lin[2]);
+  const double d_bare = std::log(bare[1] / bare[2]);
+  std::printf("roll decay, second cycle at %.2f deg: decrement %.4f with B_q = %.3g, %.4f with its equivalent "
+              "%.4g N m s, %.4f without either (the hull's radiation and Ikeda damping)\n",
+              phi * 180.0 / pi, d_quad, bq, d_lin, b_lin, d_bare);
+  EXPECT_GT(d_quad - d_bare, 0.3 * d_bare);  // the term matters here
+  EXPECT_NEAR(d_quad / d_lin, 1.0, 0.03);
 }
