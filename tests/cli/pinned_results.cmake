@@ -9,12 +9,19 @@ cmake_minimum_required(VERSION 3.25)
 # constant added mass, parameter restoring and box Froude-Krylov forces. Without hydro_database the old model is
 # unchanged (the old 120 s pin 8a628319... is reproduced with hydro_database cleared and the old damping ratios).
 # The database is scenarios/data/gunnerus_hydro.txt as `marops hydro` writes it (content hash 590d95f4191adfe1).
+# Re-pinned for the speed-up of issues 11/12: the vessel's wave phases are rotated from an exact anchor instead of a
+# cos/sin per component per call (equal within a few units of rounding of the phase, tests/ocean/wave_phasors_test.cpp),
+# and the crane extrapolates the ship's motion to third order (ship_motion_extrapolation 3: the jerk from the last two
+# acceleration samples) with the tip's motion relative to the CG fitted by a degree-4 polynomial per step instead of
+# central differences. Against the same run at a 1 ms base step the wire tension's worst deviation over 10-60 s fell
+# from 1.93 N to 0.31 N (positions unchanged within 3e-6 m) and the crane's CVODE from 2.2 to 1.2 steps per macro step
+# (docs/models/crane.md). With ship_motion_extrapolation 2 the crane's old extrapolation is kept, not its old bits.
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|8fb8917c37a681769ad5239909700311efeceee5fe4a4e14506c78c06b289735"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||bbf940cbecb16fb0590f62a779d5636f8e12f9b9e2d060c18b2a3719fbb4597d")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|83320461586c8f4ed03d6f7870c99c6882df89c448068e8670429188585efc6d"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||c18792cfde280b0828f3e7ebff5fe47e608f4ac50948bd6df055e140076b73f6")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")

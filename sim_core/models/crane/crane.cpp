@@ -45,6 +45,10 @@ Crane::Crane()
   real("outreach_full", &outreach_full_m_, Causality::parameter, "m", "load chart: full reach").min(0.1);
   integer("actuator_substeps", &actuator_substeps_, Causality::parameter, "actuator sub-steps per macro step")
       .range(1, 1000);
+  integer("ship_motion_extrapolation", &ship_motion_extrapolation_, Causality::parameter,
+          "order of the ship-motion extrapolation over a macro step: 2 from position, velocity and acceleration; 3 "
+          "adds the jerk from the last two acceleration samples (docs/models/crane.md)")
+      .range(2, 3);
   real("idle_power", &idle_power_w_, Causality::parameter, "W", "hydraulic power pack at standby").min(0.0);
   real("hydraulic_efficiency", &hydraulic_efficiency_, Causality::parameter, "", "mechanical / electrical power")
       .range(0.05, 1.0);
@@ -142,6 +146,10 @@ Crane::Crane()
   state("ship_rate_held", last_rate_.data(), last_rate_.size());
   state("mount_held", last_mount_.data(), last_mount_.size());
   state("cg_held", last_cg_.data(), last_cg_.size());
+  state("previous_acceleration", previous_acceleration_.data(), 3);
+  state("previous_euler_acceleration", previous_euler_acceleration_.data(), 3);
+  state("previous_snapshot_time", &previous_snapshot_s_);
+  state("has_previous_snapshot", &has_previous_snapshot_);
 }
 
 double Crane::structure_mass_kg() const {
@@ -196,6 +204,8 @@ void Crane::initialize_model() {
   last_mount_ = mount_ship_m_;
   last_cg_ = cg_ship_m_;
   snapshot_ship();
+  has_previous_snapshot_ = false;
+  estimate_jerk(step_start_s_);
 }
 
 void Crane::initial_state(double* x) {
@@ -220,7 +230,9 @@ const char* Crane::problem_text(std::int64_t code) {
 
 void Crane::before_step(time_ns t, time_ns dt) {
   if (release_ && !released_) released_ = true;
+  tip_fit_valid_ = false;
   snapshot_ship();
+  estimate_jerk(to_seconds(t));
   for (int i = 0; i < 4; ++i) {
     start_q_[i] = actuator_position_[i];
     start_qd_[i] = actuator_speed_[i];
@@ -236,6 +248,7 @@ void Crane::before_step(time_ns t, time_ns dt) {
   }
   end_q_[4] = wire_length_m_;
   end_qd_[4] = winch_speed_m_per_s_;
+  fit_tip_motion();
 
   // A wire stretched far beyond its length means the ship jumped (first connected values, a reset): re-hang the load.
   if (!released_) {

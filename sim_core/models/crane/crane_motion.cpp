@@ -1,7 +1,9 @@
 #include "marops/models/crane/crane.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "marops/core/math/constants.hpp"
 #include "marops/core/math/frames.hpp"
 
 // Motion transfer: the ship pose at the start of a macro step (non-finite inputs hold their last finite value),
@@ -50,8 +52,31 @@ void Crane::snapshot_ship() {
   math::euler_rates_bounded(euler0_.data(), ship_angular_acceleration_body_rad_per_s2_.data(), euler_acc0_.data());
 }
 
+void Crane::estimate_jerk(double t_s) {
+  // Third order: the jerk as the backward difference of the accelerations of two consecutive snapshots. The tip's
+  // acceleration then changes by O(h^2) instead of O(h) from one macro step to the next (docs/models/crane.md).
+  ship_j0_.setZero();
+  euler_jerk0_ = {};
+  const double dt = t_s - previous_snapshot_s_;
+  if (ship_motion_extrapolation_ >= 3 && has_previous_snapshot_ && dt > 0.0) {
+    for (int i = 0; i < 3; ++i) {
+      ship_j0_[i] = (ship_a0_[i] - previous_acceleration_[i]) / dt;
+      euler_jerk0_[i] = (euler_acc0_[i] - previous_euler_acceleration_[i]) / dt;
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    previous_acceleration_[i] = ship_a0_[i];
+    previous_euler_acceleration_[i] = euler_acc0_[i];
+  }
+  previous_snapshot_s_ = t_s;
+  has_previous_snapshot_ = true;
+}
+
 void Crane::ship_attitude(double tau, double* euler) const {
-  for (int i = 0; i < 3; ++i) euler[i] = euler0_[i] + euler_rate0_[i] * tau + 0.5 * euler_acc0_[i] * tau * tau;
+  const double tau2 = tau * tau;
+  for (int i = 0; i < 3; ++i) {
+    euler[i] = euler0_[i] + euler_rate0_[i] * tau + 0.5 * euler_acc0_[i] * tau2 + euler_jerk0_[i] * tau2 * tau / 6.0;
+  }
 }
 
 Eigen::Vector3d Crane::tip_relative_ned(double tau) const {
@@ -66,15 +91,81 @@ Eigen::Vector3d Crane::tip_relative_ned(double tau) const {
   return math::rotation_ned_from_body(euler) * r_body;
 }
 
+namespace {
+
+// The Chebyshev-Lobatto points of [0, 1] for the fit and the inverse of their Vandermonde matrix (monomials in s).
+struct TipFitBasis {
+  static constexpr int n = 5;
+  double nodes[n];
+  Eigen::Matrix<double, n, n> inverse;
+  TipFitBasis() {
+    Eigen::Matrix<double, n, n> v;
+    for (int j = 0; j < n; ++j) {
+      nodes[j] = 0.5 * (1.0 - std::cos(math::pi * j / (n - 1)));
+      double p = 1.0;
+      for (int k = 0; k < n; ++k, p *= nodes[j]) v(j, k) = p;
+    }
+    inverse = v.fullPivLu().inverse();
+  }
+};
+
+const TipFitBasis& tip_fit_basis() {
+  static const TipFitBasis basis;
+  return basis;
+}
+
+}  // namespace
+
+void Crane::fit_tip_motion() {
+  static_assert(TipFitBasis::n == tip_fit_degree + 1, "one node per coefficient");
+  tip_fit_valid_ = false;
+  const double h = step_length_s_;
+  if (h <= 0.0) return;
+  // The cubic Hermite of a cylinder stays within [min(q0, q1) - b, max(q0, q1) + b], b = 4/27 h (|qd0| + |qd1|)
+  // (its basis functions h10, h11 are bounded by 4/27 on [0, 1]); inside the strokes there it is never clamped.
+  for (int i = 1; i < 4; ++i) {
+    const double b = 4.0 / 27.0 * h * (std::fabs(start_qd_[i]) + std::fabs(end_qd_[i]));
+    if (std::min(start_q_[i], end_q_[i]) - b < geometry_.stroke_min_m[i - 1] ||
+        std::max(start_q_[i], end_q_[i]) + b > geometry_.stroke_max_m[i - 1]) {
+      return;
+    }
+  }
+  const TipFitBasis& basis = tip_fit_basis();
+  Eigen::Matrix<double, TipFitBasis::n, 3> values;
+  for (int j = 0; j < TipFitBasis::n; ++j) values.row(j) = tip_relative_ned(basis.nodes[j] * h).transpose();
+  const Eigen::Matrix<double, TipFitBasis::n, 3> coefficients = basis.inverse * values;
+  for (int k = 0; k < TipFitBasis::n; ++k) tip_fit_[static_cast<std::size_t>(k)] = coefficients.row(k).transpose();
+  tip_fit_valid_ = true;
+}
+
 Crane::TipKinematics Crane::tip_kinematics(double tau) const {
-  const double h = finite_difference_s;
-  const Eigen::Vector3d w0 = tip_relative_ned(tau);
-  const Eigen::Vector3d wp = tip_relative_ned(tau + h);
-  const Eigen::Vector3d wm = tip_relative_ned(tau - h);
+  Eigen::Vector3d w0, w1, w2;  // the tip relative to the CG (NED) and its first two time derivatives
+  if (tip_fit_valid_) {
+    // Horner in s for the polynomial and its derivatives d/ds, d2/ds2; d/dtau = (1/h) d/ds.
+    const double h = step_length_s_, s = tau / h;
+    w0 = tip_fit_[tip_fit_degree];
+    w1.setZero();
+    w2.setZero();
+    for (int k = tip_fit_degree - 1; k >= 0; --k) {
+      w2 = w2 * s + 2.0 * w1;
+      w1 = w1 * s + w0;
+      w0 = w0 * s + tip_fit_[static_cast<std::size_t>(k)];
+    }
+    w1 /= h;
+    w2 /= h * h;
+  } else {
+    const double h = finite_difference_s;
+    w0 = tip_relative_ned(tau);
+    const Eigen::Vector3d wp = tip_relative_ned(tau + h);
+    const Eigen::Vector3d wm = tip_relative_ned(tau - h);
+    w1 = (wp - wm) / (2.0 * h);
+    w2 = (wp - 2.0 * w0 + wm) / (h * h);
+  }
   TipKinematics k;
-  k.position = ship_p0_ + ship_v0_ * tau + 0.5 * ship_a0_ * tau * tau + w0;
-  k.velocity = ship_v0_ + ship_a0_ * tau + (wp - wm) / (2.0 * h);
-  k.acceleration = ship_a0_ + (wp - 2.0 * w0 + wm) / (h * h);
+  const double tau2 = tau * tau;
+  k.position = ship_p0_ + ship_v0_ * tau + 0.5 * ship_a0_ * tau2 + ship_j0_ * (tau2 * tau / 6.0) + w0;
+  k.velocity = ship_v0_ + ship_a0_ * tau + 0.5 * ship_j0_ * tau2 + w1;
+  k.acceleration = ship_a0_ + ship_j0_ * tau + w2;
   return k;
 }
 

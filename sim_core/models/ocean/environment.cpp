@@ -274,6 +274,25 @@ double Environment::elevation(double t, double north, double east) const {
   return eta;
 }
 
+double Environment::elevation_from_phases(double t, const double* cos_set0, const double* cos_set1) const {
+  double w0, w1;
+  wave_weights(t, w0, w1);
+  double eta = 0.0;
+  const auto& a = sets_[0];
+  const auto& b = sets_[1];
+  if (w1 == 0.0 || coherent_) {
+    const bool blend = w1 != 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double amp = blend ? w0 * a[i].amplitude + w1 * b[i].amplitude : a[i].amplitude;
+      eta += amp * cos_set0[i];
+    }
+    return eta;
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) eta += w0 * a[i].amplitude * cos_set0[i];
+  for (std::size_t i = 0; i < b.size(); ++i) eta += w1 * b[i].amplitude * cos_set1[i];
+  return eta;
+}
+
 void Environment::current_ned(double t, double& vn, double& ve, double& an, double& ae) const {
   const double s = ramp_fraction(t, current_ramp_start_);
   const double r = ramp_rate(t, current_ramp_start_);

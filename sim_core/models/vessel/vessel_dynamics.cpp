@@ -18,6 +18,7 @@ void VesselModel::before_step(time_ns t, time_ns dt) {
   const double* x = state();
   compute_external(x);
   refresh_wave_coefficients(t_s + 0.5 * to_seconds(dt), x[5]);
+  anchor_wave_phases(t_s, t_s + to_seconds(dt), x);
 }
 
 void VesselModel::derivatives(double t, const double* x, double* xdot) {
@@ -101,6 +102,7 @@ void VesselModel::derivatives(double t, const double* x, double* xdot) {
 }
 
 void VesselModel::update_outputs(double t, const double* x) {
+  anchor_wave_phases(t, t, x);
   derivatives(t, x, xdot_scratch_.data());
   for (int k = 0; k < 3; ++k) {
     ned_[k] = x[k];
@@ -111,7 +113,7 @@ void VesselModel::update_outputs(double t, const double* x) {
     angular_acceleration_[k] = xdot_scratch_[9 + k];
     ned_velocity_[k] = xdot_scratch_[k];
   }
-  wave_elevation_ = environment_.elevation(t, x[0], x[1]);
+  wave_elevation_ = environment_.elevation_from_phases(t, wave_cos_[0].data(), wave_cos_[1].data());
   for (int d = 0; d < 6; ++d) {
     wave_force_out_[d] = last_wave_[d];
     wind_force_out_[d] = last_wind_[d];

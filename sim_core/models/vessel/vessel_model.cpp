@@ -202,6 +202,8 @@ VesselModel::VesselModel()
   state("drift_yaw", &drift_yaw_);
   state("drift_ramp_was_active", &drift_ramp_was_active_);
   state("external_body", external_body_, 6);
+  state("wave_anchor", wave_anchor_, 3);
+  state("wave_anchor_set", &wave_anchor_set_);
 }
 
 }  // namespace marops::models

@@ -24,6 +24,7 @@ ocean::EnvironmentTarget VesselModel::environment_target() const {
 }
 
 void VesselModel::initialize_model() {
+  wave_anchor_set_ = false;  // the first outputs anchor the wave phases at the initial state
   // Combinations the per-parameter ranges cannot express.
   if (!(wave_max_frequency_ > wave_min_frequency_)) {
     fail_parameter("wave_max_frequency", "must be greater than wave_min_frequency");

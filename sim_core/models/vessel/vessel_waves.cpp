@@ -75,6 +75,34 @@ void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
   }
 }
 
+void VesselModel::anchor_wave_phases(double t, double t_end, const double* x) {
+  // The phasors of both sets are anchored exactly at the point wave_anchor_ (declared state) and rotated from there
+  // (ocean/wave_phasors.hpp). A new point (t, north, east) is taken when the rotation could pass a quarter radian by
+  // t_end (about 8 macro steps of 0.01 s at 3 rad/s), so the series stays far inside its range; the choice depends
+  // on the time, the state and the anchor point only, so a restored run anchors where the original run did.
+  const std::uint64_t generation = environment_.generation();
+  bool renew = !wave_anchor_set_;
+  for (int s = 0; s < 2 && !renew; ++s) {
+    const auto& p = phasors_[s];
+    if (p.anchored_at(wave_anchor_[0], wave_anchor_[1], wave_anchor_[2], generation)) {
+      renew = p.delta_bound(t_end, x[0], x[1]) > 0.25;
+    }
+  }
+  if (renew) {
+    wave_anchor_[0] = t;
+    wave_anchor_[1] = x[0];
+    wave_anchor_[2] = x[1];
+    wave_anchor_set_ = true;
+  }
+  for (int s = 0; s < 2; ++s) {
+    if (phasors_[s].anchored_at(wave_anchor_[0], wave_anchor_[1], wave_anchor_[2], generation)) continue;
+    phasors_[s].anchor(environment_.components(s), wave_anchor_[0], wave_anchor_[1], wave_anchor_[2]);
+    phasors_[s].set_generation(generation);
+    wave_cos_[s].resize(phasors_[s].size());
+    wave_sin_[s].resize(phasors_[s].size());
+  }
+}
+
 void VesselModel::compute_waves(double t, const double* x, double* tau) const {
   for (int d = 0; d < 6; ++d) tau[d] = 0.0;
   tau[0] = drift_body_[0];
@@ -85,26 +113,32 @@ void VesselModel::compute_waves(double t, const double* x, double* tau) const {
   const double north = x[0], east = x[1];
   const auto& a = environment_.components(0);
   const auto& b = environment_.components(1);
+  // cos and sin of every component's phase at (t, north, east), rotated from the anchor of this macro step.
+  phasors_[0].evaluate(t, north, east, wave_cos_[0].data(), wave_sin_[0].data());
+  if (w_origin != 0.0 && !environment_.coherent()) {
+    phasors_[1].evaluate(t, north, east, wave_cos_[1].data(), wave_sin_[1].data());
+  }
   auto accumulate = [&](const std::vector<ocean::WaveComponent>& comps, const double* coef, const std::vector<ocean::WaveComponent>* blend,
-                        double w_main, double w_blend) {
+                        double w_main, double w_blend, int set) {
+    const double* cs = wave_cos_[set].data();
+    const double* sn = wave_sin_[set].data();
     double sum[6] = {0, 0, 0, 0, 0, 0};
     for (std::size_t i = 0; i < comps.size(); ++i) {
       const auto& c = comps[i];
       const double amplitude = blend ? w_main * c.amplitude + w_blend * (*blend)[i].amplitude : w_main * c.amplitude;
-      const double theta = c.omega * t + c.k_north * north + c.k_east * east + c.phase;
-      const double ac = amplitude * std::cos(theta), as = amplitude * std::sin(theta);
+      const double ac = amplitude * cs[i], as = amplitude * sn[i];
       const double* f = coef + 12 * i;
       for (int d = 0; d < 6; ++d) sum[d] += f[2 * d] * ac - f[2 * d + 1] * as;
     }
     for (int d = 0; d < 6; ++d) tau[d] += sum[d];
   };
   if (w_origin == 0.0) {
-    accumulate(a, coefficients_[0].data(), nullptr, 1.0, 0.0);
+    accumulate(a, coefficients_[0].data(), nullptr, 1.0, 0.0, 0);
   } else if (environment_.coherent()) {
-    accumulate(a, coefficients_[0].data(), &b, w_target, w_origin);
+    accumulate(a, coefficients_[0].data(), &b, w_target, w_origin, 0);
   } else {
-    accumulate(a, coefficients_[0].data(), nullptr, w_target, 0.0);
-    accumulate(b, coefficients_[1].data(), nullptr, w_origin, 0.0);
+    accumulate(a, coefficients_[0].data(), nullptr, w_target, 0.0, 0);
+    accumulate(b, coefficients_[1].data(), nullptr, w_origin, 0.0, 1);
   }
 }
 

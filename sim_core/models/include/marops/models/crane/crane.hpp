@@ -57,6 +57,7 @@ class Crane : public ContinuousComponent {
  private:
   static constexpr double finite_difference_s = 1e-3;  // central differences of the tip's motion relative to the CG
   static constexpr double rehang_threshold_m = 0.5;  // wire stretched further than this: the payload is re-hung
+  static constexpr int tip_fit_degree = 4;
   struct TipKinematics {
     Eigen::Vector3d position, velocity, acceleration;  // NED
   };
@@ -65,10 +66,16 @@ class Crane : public ContinuousComponent {
   // NED of a crane-frame point for posture q at local time tau (ship pose extrapolated).
   Eigen::Vector3d tip_relative_ned(double tau) const;
   TipKinematics tip_kinematics(double tau) const;
+  // The tip's motion relative to the CG (tip_relative_ned) over the macro step as a polynomial in s = tau / h of
+  // degree tip_fit_degree, interpolating it at the Chebyshev-Lobatto points of the step; built in before_step when no
+  // actuator can reach a stroke inside the step (the motion is then smooth), otherwise central differences are used.
+  void fit_tip_motion();
   void ship_attitude(double tau, double* euler) const;
   void advance_actuators(double dt_s);
   double sanitize_set_point(double value);
   void snapshot_ship();
+  // The jerk terms of the extrapolation from this snapshot (at t_s) and the previous one; then this one is kept.
+  void estimate_jerk(double t_s);
   void report(std::int64_t problem);
   // Heights above the mount of the structure's CG and of the tip for the posture at local time tau (ship-relative).
   void posture_heights(double tau, double& cg_z, double& tip_z) const;
@@ -97,6 +104,7 @@ class Crane : public ContinuousComponent {
   double outreach_short_m_ = 4.0;
   double outreach_full_m_ = 20.3;
   std::int64_t actuator_substeps_ = 10;
+  std::int64_t ship_motion_extrapolation_ = 3;
   double idle_power_w_ = 5000.0;
   double hydraulic_efficiency_ = 0.7;
   double slew_friction_torque_nm_ = 10000.0;
@@ -152,11 +160,21 @@ class Crane : public ContinuousComponent {
   // ship-motion inputs for the next step: declared state) ----
   double step_start_s_ = 0.0;
   double step_length_s_ = 0.0;
+  // The fitted tip motion of this macro step (fit_tip_motion): monomial coefficients in s, valid while tip_fit_valid_.
+  std::array<Eigen::Vector3d, tip_fit_degree + 1> tip_fit_{};
+  bool tip_fit_valid_ = false;
   std::array<double, 5> start_q_{}, start_qd_{}, end_q_{}, end_qd_{};  // 4 actuators + wire length
   Eigen::Vector3d ship_p0_ = Eigen::Vector3d::Zero(), ship_v0_ = Eigen::Vector3d::Zero(),
                   ship_a0_ = Eigen::Vector3d::Zero();
   std::array<double, 3> euler0_{}, euler_rate0_{}, euler_acc0_{};
   std::array<double, 3> last_rate_{}, last_mount_{}, last_cg_{};  // last finite inputs
+  // Third-order extrapolation (ship_motion_extrapolation 3): the jerk of the CG (NED) and of the Euler angles from
+  // the accelerations of this and the previous snapshot (declared state: previous_*).
+  Eigen::Vector3d ship_j0_ = Eigen::Vector3d::Zero();
+  std::array<double, 3> euler_jerk0_{};
+  std::array<double, 3> previous_acceleration_{}, previous_euler_acceleration_{};
+  double previous_snapshot_s_ = 0.0;
+  bool has_previous_snapshot_ = false;
 };
 
 }  // namespace marops::models::crane

@@ -88,6 +88,9 @@ class Environment {
 
   // Elevation (m) at the NED point (north, east) at time t.
   double elevation(double t, double north, double east) const;
+  // The same elevation from the cosines of the components' phases at that point (cos_set0[i] for sets_[0], cos_set1
+  // for sets_[1], read only when the origin set enters incoherently), e.g. from a WavePhasors evaluation.
+  double elevation_from_phases(double t, const double* cos_set0, const double* cos_set1) const;
   // Current velocity in NED (m/s, the direction the water moves TO is direction + pi) and its time derivative.
   void current_ned(double t, double& v_north, double& v_east, double& a_north, double& a_east) const;
   // Wind velocity in NED (air moving, m/s) including the gust along the mean direction.

@@ -69,6 +69,7 @@
 #include "marops/models/seakeeping/hydro_database.hpp"
 #include "marops/models/seakeeping/radiation_state_space.hpp"
 #include "marops/models/ocean/environment.hpp"
+#include "marops/models/ocean/wave_phasors.hpp"
 #include "marops/models/vessel/force_rao.hpp"
 
 namespace marops::models {
@@ -115,7 +116,8 @@ class VesselModel : public ContinuousComponent {
   // Sum of the forces that do not depend on the state (external point forces); computed once per macro step.
   void compute_external(const double* eta);
   void compute_wind(double t, const double* x, double* tau) const;
-  void compute_waves(double t, const double* x, double* tau) const;
+  void compute_waves(double t, const double* x, double* tau) const;  // after anchor_wave_phases in this step
+  void anchor_wave_phases(double t, double t_end, const double* x);  // for evaluations in [t, t_end]
   void refresh_wave_coefficients(double t, double heading_rad);
   void rebuild_wave_coefficients(double heading_rad);
   void load_hydro_database(const std::string& path);  // sets the members of the database mode below
@@ -189,6 +191,12 @@ class VesselModel : public ContinuousComponent {
   bool drift_ramp_was_active_ = false;
   // Forces of the last right-hand-side evaluation (for the outputs) and scratch for the accelerations.
   double last_wave_[6] = {0}, last_wind_[6] = {0};
+  // The wave phases of both sets, anchored exactly at wave_anchor_ = (t, north, east) (declared state) and rotated
+  // from there (ocean/wave_phasors.hpp), and their cos/sin at the last evaluation (scratch of the right-hand side).
+  double wave_anchor_[3] = {0, 0, 0};
+  bool wave_anchor_set_ = false;
+  ocean::WavePhasors phasors_[2];
+  mutable std::vector<double> wave_cos_[2], wave_sin_[2];
   std::vector<double> xdot_scratch_;  // state_size()
 
   // ---- database mode (hydro_database set; docs/models/vessel.md "Cummins' equation") ----
