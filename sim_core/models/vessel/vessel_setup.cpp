@@ -129,6 +129,13 @@ void VesselModel::initialize_model() {
   check_environment_inputs();
   environment_.configure(settings, context().seed);
   environment_.start(to_seconds(context().start_time), environment_target());
+  // The phase cache of both sets holds as many components as the environment reserved: no allocation while stepping.
+  for (int set = 0; set < 2; ++set) {
+    const std::size_t capacity = environment_.components(set).capacity();
+    phasors_[set].reserve(capacity);
+    wave_cos_[set].reserve(capacity);
+    wave_sin_[set].reserve(capacity);
+  }
 
   const std::size_t capacity = std::max<std::size_t>({static_cast<std::size_t>(wave_components_), settings.measured.size(), 1});
   for (auto& c : coefficients_) c.assign(capacity * 12, 0.0);
