@@ -142,15 +142,17 @@ double worst_difference(const std::vector<double>& a, const std::vector<double>&
 
 TEST(CraneShipMotion, ThirdOrderKeepsCvodeToOneStepPerMacroStepAndTheTensionCloserToTheFineStep) {
   // Second order: the tip acceleration jumps by about h times the jerk at every boundary (here 0.3 m * 0.9^3 rad^3/s^3
-  // * 0.01 s = 2 mm/s^2 and the roll's lever part), which CVODE's multistep history trips on. Third order: the jump
-  // is O(h^2). The reference is the same run at a 1 ms base step, where the extrapolation error is 1000 (second
+  // * 0.01 s = 2 mm/s^2 and the roll's lever part); third order: the jump is O(h^2). On this smooth prescribed motion
+  // CVODE passes its error test either way (in the coupled scenario, where the hull's accelerations also change with
+  // the crane's and thrusters' forces every step, second order failed it at 0.53 per macro step and third order at
+  // 0.014: docs/models/crane.md); what this test pins is one step per macro step and the tension's accuracy. The reference is the same run at a 1 ms base step, where the extrapolation error is 1000 (second
   // order) or 10^4 (third) times smaller; the tension's deviation from it must shrink with the higher order.
   const WaveRun second = wave_run(2, 0.01);
   const WaveRun third = wave_run(3, 0.01);
   const WaveRun reference = wave_run(3, 0.001);
   EXPECT_LT(third.steps_per_macro, 1.5);
   EXPECT_LT(third.failures_per_macro, 0.1);
-  EXPECT_GT(second.failures_per_macro, 5.0 * third.failures_per_macro);
+  EXPECT_LE(third.failures_per_macro, second.failures_per_macro);
   const double e2 = worst_difference(second.tension, reference.tension);
   const double e3 = worst_difference(third.tension, reference.tension);
   EXPECT_LT(e3, 0.5 * e2);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -86,10 +87,12 @@ void check_run(const Environment& env, int every) {
       }
       // The elevation as the vessel computes it from the phases, against Environment::elevation (direct cos):
       // within the sum of the per-component bounds plus the rounding of a 100-term sum.
-      const double direct = env.elevation(t, p.n, p.e);
-      const double sum_rounding = 100 * std::numeric_limits<double>::epsilon() * 2.5;
-      worst_eta = std::max(worst_eta, std::fabs(env.elevation_from_phases(t, c.data(), nullptr) - direct) /
-                                          (eta_bound + sum_rounding));
+      if (k % 10 == 0) {  // (every 10th step: the direct elevation costs a cos per component)
+        const double direct = env.elevation(t, p.n, p.e);
+        const double sum_rounding = 100 * std::numeric_limits<double>::epsilon() * 2.5;
+        worst_eta = std::max(worst_eta, std::fabs(env.elevation_from_phases(t, c.data(), nullptr) - direct) /
+                                            (eta_bound + sum_rounding));
+      }
       // An excitation force with coefficients of the size of the hull's RAO (1e5 N/m): the same bound, weighted.
       worst_force = std::max(worst_force, std::fabs(force - force_direct) / (force_bound + 1e-9));
     }
@@ -97,6 +100,7 @@ void check_run(const Environment& env, int every) {
   EXPECT_LE(worst, 1.0);
   EXPECT_LE(worst_eta, 1.0);
   EXPECT_LE(worst_force, 1.0);
+  std::printf("worst error / bound: cos,sin %.3f, elevation %.3f, force %.3f\n", worst, worst_eta, worst_force);
 }
 
 }  // namespace
