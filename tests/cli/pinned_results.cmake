@@ -14,8 +14,8 @@ cmake_minimum_required(VERSION 3.25)
 # and the crane extrapolates the ship's motion to third order (ship_motion_extrapolation 3: the jerk from the last two
 # acceleration samples) with the tip's motion relative to the CG fitted by a degree-4 polynomial per step instead of
 # central differences. Against the same run at a 1 ms base step the wire tension's worst deviation over 10-60 s fell
-# from 1.93 N to 0.31 N (positions unchanged within 3e-6 m) and the crane's CVODE from 2.2 to 1.2 steps per macro step
-# (docs/models/crane.md). With ship_motion_extrapolation 2 the crane's old extrapolation is kept, not its old bits.
+# from 1.93 N to 0.31 N (the tip and payload positions' deviation, 2e-4 to 1e-3 m from the coupling's step delay, is
+# the same either way) and the crane's CVODE from 2.11 to 1.14 steps per macro step (docs/models/crane.md). With ship_motion_extrapolation 2 the crane's old extrapolation is kept, not its old bits.
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
