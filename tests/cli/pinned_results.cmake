@@ -14,12 +14,21 @@ cmake_minimum_required(VERSION 3.25)
 # gunnerus_vessel.json sets linear_damping_roll 0 (Ikeda replaces the VERES 9.4e5 N m s): total roll damping about 3.4 %
 # of critical at 2-5 deg instead of 7.4 %. With the previous database and parameter set the code reproduces the previous
 # pins 8fb8917c... and bbf940cb... bit for bit.
+# Re-pinned for the speed-up of issues 11/12: the vessel's wave phases are rotated from an exact anchor instead of a
+# cos/sin per component per call (equal within a few units of rounding of the phase, tests/ocean/wave_phasors_test.cpp),
+# and the crane extrapolates the ship's motion to third order (ship_motion_extrapolation 3: the jerk from the last two
+# acceleration samples) with the tip's motion relative to the CG fitted by a degree-4 polynomial per step instead of
+# central differences. Against the same run at a 1 ms base step the wire tension's worst deviation over 10-60 s fell
+# from 1.93 N to 0.31 N (the tip and payload positions' deviation, 2e-4 to 1e-3 m from the coupling's step delay, is
+# the same either way) and the crane's CVODE from 2.11 to 1.14 steps per macro step (docs/models/crane.md).
+# With ship_motion_extrapolation 2 the crane's old extrapolation is kept, not its old bits. The pins below are of both
+# changes together (the roll damping and the speed-up were made side by side and merged).
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|2b3bab67cf83e2333c9b849310d347a4907ad9db5c91761ff3f0a2e708e2df9c"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||e492efe3d90b4bb9a13659de14d16091a4ac656610b4fa528878bf5692810f55")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|CRANEPIN"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||CASE2PIN")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")
