@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/find_by_name.hpp"
 
 namespace marops {
 
@@ -17,10 +18,7 @@ const char* to_string(StateKind k) {
 }
 
 const StateEntry* ComponentState::find(const std::string& name) const {
-  for (const auto& e : entries) {
-    if (e.name == name) return &e;
-  }
-  return nullptr;
+  return find_by_name<StateEntry>(entries, name);
 }
 
 namespace {

@@ -58,27 +58,29 @@ NativeComponent::NativeComponent(std::string type_name, std::string description)
 
 // ---- variable declaration ----
 
-NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::min(double v) {
-  description_.variables[index_].min = v;
+template <class F>
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::each(F&& refine) {
+  for (std::size_t i = index_; i < index_ + count_; ++i) refine(description_.variables[i]);
   return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::min(double v) {
+  return each([v](VariableDescription& d) { d.min = v; });
 }
 NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::max(double v) {
-  description_.variables[index_].max = v;
-  return *this;
+  return each([v](VariableDescription& d) { d.max = v; });
 }
 NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::file_path() {
-  description_.variables[index_].file_path = true;
-  return *this;
+  return each([](VariableDescription& d) { d.file_path = true; });
 }
 
 NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::variability(Variability v) {
-  description_.variables[index_].variability = v;
-  return *this;
+  return each([v](VariableDescription& d) { d.variability = v; });
 }
 NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::depends_on(
     std::initializer_list<const char*> input_names) {
-  for (const char* n : input_names) description_.variables[index_].direct_dependencies.emplace_back(n);
-  return *this;
+  return each([input_names](VariableDescription& d) {
+    for (const char* n : input_names) d.direct_dependencies.emplace_back(n);
+  });
 }
 
 namespace {
@@ -131,6 +133,20 @@ void NativeComponent::real_array(const std::string& name, double* first, int cou
     if (min) b.min(*min);
     if (max) b.max(*max);
   }
+}
+
+NativeComponent::VariableBuilder NativeComponent::real_vector(const std::vector<std::string>& names, double* first,
+                                                              Causality causality, const std::vector<std::string>& units,
+                                                              const std::string& description) {
+  if (names.empty() || (units.size() != 1 && units.size() != names.size())) {
+    throw_usage(description_.type_name + ": real_vector '" + (names.empty() ? std::string() : names.front()) +
+                "' needs one unit or one per element");
+  }
+  const std::size_t index = description_.variables.size();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    real(names[k], first + k, causality, units.size() == 1 ? units[0] : units[k], description);
+  }
+  return VariableBuilder(description_, index, names.size());
 }
 
 // ---- lifecycle ----

@@ -1,5 +1,7 @@
 #include "marops/core/variable.hpp"
 
+#include "marops/core/find_by_name.hpp"
+
 namespace marops {
 
 const char* to_string(VariableType t) {
@@ -34,10 +36,7 @@ const char* to_string(Variability v) {
 }
 
 const VariableDescription* ModelDescription::find(const std::string& name) const {
-  for (const auto& v : variables) {
-    if (v.name == name) return &v;
-  }
-  return nullptr;
+  return find_by_name<VariableDescription>(variables, name);
 }
 
 }  // namespace marops

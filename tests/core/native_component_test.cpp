@@ -37,6 +37,50 @@ TEST(NativeComponent, BatchedGetSetByValueReference) {
   EXPECT_THROW(g.get_real(&bad, 1, out), Error);
 }
 
+namespace {
+// A vector with named elements: one unit each, one unit for all, refinements on every element, a bad unit list.
+class Planar : public NativeComponent {
+ public:
+  explicit Planar(bool bad_units = false) : NativeComponent("Planar") {
+    real_vector({"pos.north", "pos.east", "pos.yaw"}, position, Causality::input, {"m", "m", "rad"}, "position");
+    real_vector({"limit.x", "limit.y"}, limit, Causality::parameter, {"N"}, "limits").range(0.0, 5.0);
+    real_vector({"cmd.x", "cmd.y"}, cmd, Causality::output, {"N"}, "command").depends_on({"pos.north"});
+    if (bad_units) real_vector({"bad.a", "bad.b", "bad.c"}, position, Causality::input, {"m", "m"}, "bad");
+  }
+  double position[3] = {1.0, 2.0, 3.0};
+  double limit[2] = {4.0, 5.0};
+  double cmd[2] = {0.0, 0.0};
+
+ protected:
+  void on_step(time_ns, time_ns) override {}
+};
+}  // namespace
+
+TEST(NativeComponent, RealVectorBindsNamedElements) {
+  Planar p;
+  const auto& d = p.description();
+  ASSERT_NE(d.find("pos.yaw"), nullptr);
+  EXPECT_EQ(d.find("pos.east")->unit, "m");
+  EXPECT_EQ(d.find("pos.yaw")->unit, "rad");
+  EXPECT_EQ(d.find("pos.yaw")->start_real, 3.0);
+  EXPECT_EQ(d.find("pos.north")->description, "position");
+  EXPECT_EQ(d.find("limit.y")->unit, "N");
+  for (const char* name : {"limit.x", "limit.y"}) {
+    ASSERT_TRUE(d.find(name)->min.has_value());
+    EXPECT_EQ(*d.find(name)->min, 0.0);
+    EXPECT_EQ(*d.find(name)->max, 5.0);
+  }
+  EXPECT_FALSE(d.find("pos.north")->min.has_value());
+  for (const char* name : {"cmd.x", "cmd.y"}) {
+    EXPECT_EQ(d.find(name)->direct_dependencies, std::vector<std::string>{"pos.north"});
+  }
+  const value_ref ref = d.find("pos.east")->reference;
+  const double v = 7.0;
+  p.set_real(&ref, 1, &v);
+  EXPECT_EQ(p.position[1], 7.0);
+  EXPECT_THROW(Planar(true), Error);
+}
+
 TEST(NativeComponent, EnforcesLifecycleOrder) {
   Gain g;
   EXPECT_THROW(g.initialize(), Error);  // before setup

@@ -24,15 +24,11 @@ TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that c
        "high-pass of the induced velocity so slow vessel drift is not followed (0: off)")
       .min(0.0);
   real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
-  real("shipMotionSurgeSpeed", &ship_speed_body_[0], Causality::input, "m/s", "vessel surge speed");
-  real("shipMotionSwaySpeed", &ship_speed_body_[1], Causality::input, "m/s", "vessel sway speed");
-  real("shipMotionHeaveSpeed", &ship_speed_body_[2], Causality::input, "m/s", "vessel heave speed (down)");
-  real("shipMotionRollSpeed", &ship_rate_body_[0], Causality::input, "rad/s", "vessel roll rate p");
-  real("shipMotionPitchSpeed", &ship_rate_body_[1], Causality::input, "rad/s", "vessel pitch rate q");
-  real("shipMotionYawSpeed", &ship_rate_body_[2], Causality::input, "rad/s", "vessel yaw rate r");
-  real("input_cg_x_rel_ap", &cg_ship_m_[0], Causality::input, "m", "vessel CG forward of AP");
-  real("input_cg_y_rel_cl", &cg_ship_m_[1], Causality::input, "m", "vessel CG to starboard");
-  real("input_cg_z_rel_bl", &cg_ship_m_[2], Causality::input, "m", "vessel CG above BL");
+  real_vector({"shipMotionSurgeSpeed", "shipMotionSwaySpeed", "shipMotionHeaveSpeed"}, ship_speed_body_.data(),
+              Causality::input, {"m/s"}, "vessel speeds in surge, sway, heave (down)");
+  real_vector({"shipMotionRollSpeed", "shipMotionPitchSpeed", "shipMotionYawSpeed"}, ship_rate_body_.data(),
+              Causality::input, {"rad/s"}, "vessel body rates p, q, r");
+  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
   boolean("cmd", &cmd_, Causality::input, "enable tip compensation");
   for (int i = 0; i < 3; ++i) {
     real("tipSetPoint[" + std::to_string(i + 1) + "]", &tip_set_point_[i], Causality::output, "m/s",
@@ -164,9 +160,7 @@ AHCController::AHCController() : NativeComponent("AHCController", "winch speed c
   real("shipMotionRollSpeed", &roll_rate_, Causality::input, "rad/s", "vessel roll rate p");
   real("shipMotionPitchSpeed", &pitch_rate_, Causality::input, "rad/s", "vessel pitch rate q");
   real("shipMotionHeaveSpeed", &heave_speed_, Causality::input, "m/s", "vessel heave speed (down)");
-  real("input_cg_x_rel_ap", &cg_ship_m_[0], Causality::input, "m", "vessel CG forward of AP");
-  real("input_cg_y_rel_cl", &cg_ship_m_[1], Causality::input, "m", "vessel CG to starboard");
-  real("input_cg_z_rel_bl", &cg_ship_m_[2], Causality::input, "m", "vessel CG above BL");
+  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
   real_array("tipVelocity", tip_velocity_ned_.data(), 3, Causality::input, "m/s", "tip NED velocity (from the crane)");
   boolean("cmd", &cmd_, Causality::input, "enable heave compensation");
   real("loadSetPoint", &load_set_point_, Causality::output, "m/s", "winch payout speed")

@@ -59,36 +59,23 @@ Crane::Crane()
   real("winchSetPoint", &winch_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (operator)");
   real("loadSetPoint", &load_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (AHC), added");
   boolean("release", &release_, Causality::input, "drop the load (latched)");
-  real("shipMotionNorth", &ship_position_ned_m_[0], Causality::input, "m", "vessel CG north");
-  real("shipMotionEast", &ship_position_ned_m_[1], Causality::input, "m", "vessel CG east");
-  real("shipMotionDown", &ship_position_ned_m_[2], Causality::input, "m", "vessel CG down");
-  real("shipMotionRoll", &ship_euler_rad_[0], Causality::input, "rad", "vessel roll");
-  real("shipMotionPitch", &ship_euler_rad_[1], Causality::input, "rad", "vessel pitch");
-  real("shipMotionYaw", &ship_euler_rad_[2], Causality::input, "rad", "vessel yaw");
-  real("shipMotionNorthSpeed", &ship_velocity_ned_m_per_s_[0], Causality::input, "m/s", "vessel CG NED velocity north");
-  real("shipMotionEastSpeed", &ship_velocity_ned_m_per_s_[1], Causality::input, "m/s", "vessel CG NED velocity east");
-  real("shipMotionDownSpeed", &ship_velocity_ned_m_per_s_[2], Causality::input, "m/s", "vessel CG NED velocity down");
-  real("shipMotionRollSpeed", &ship_rate_body_rad_per_s_[0], Causality::input, "rad/s", "vessel body roll rate p");
-  real("shipMotionPitchSpeed", &ship_rate_body_rad_per_s_[1], Causality::input, "rad/s", "vessel body pitch rate q");
-  real("shipMotionYawSpeed", &ship_rate_body_rad_per_s_[2], Causality::input, "rad/s", "vessel body yaw rate r");
-  real("shipMotionSurgeAcceleration", &ship_acceleration_body_m_per_s2_[0], Causality::input, "m/s2",
-       "vessel d(surge speed)/dt (optional: second-order extrapolation)");
-  real("shipMotionSwayAcceleration", &ship_acceleration_body_m_per_s2_[1], Causality::input, "m/s2",
-       "vessel d(sway speed)/dt");
-  real("shipMotionHeaveAcceleration", &ship_acceleration_body_m_per_s2_[2], Causality::input, "m/s2",
-       "vessel d(heave speed)/dt");
-  real("shipMotionRollAcceleration", &ship_angular_acceleration_body_rad_per_s2_[0], Causality::input, "rad/s2",
-       "vessel dp/dt");
-  real("shipMotionPitchAcceleration", &ship_angular_acceleration_body_rad_per_s2_[1], Causality::input, "rad/s2",
-       "vessel dq/dt");
-  real("shipMotionYawAcceleration", &ship_angular_acceleration_body_rad_per_s2_[2], Causality::input, "rad/s2",
-       "vessel dr/dt");
-  real("input_x_rel_ap", &mount_ship_m_[0], Causality::input, "m", "crane mount forward of AP");
-  real("input_y_rel_cl", &mount_ship_m_[1], Causality::input, "m", "crane mount to starboard of the centreline");
-  real("input_z_rel_bl", &mount_ship_m_[2], Causality::input, "m", "crane mount above the baseline");
-  real("input_cg_x_rel_ap", &cg_ship_m_[0], Causality::input, "m", "vessel CG forward of AP");
-  real("input_cg_y_rel_cl", &cg_ship_m_[1], Causality::input, "m", "vessel CG to starboard of the centreline");
-  real("input_cg_z_rel_bl", &cg_ship_m_[2], Causality::input, "m", "vessel CG above the baseline");
+  real_vector({"shipMotionNorth", "shipMotionEast", "shipMotionDown"}, ship_position_ned_m_.data(), Causality::input,
+              {"m"}, "vessel CG position, NED");
+  real_vector({"shipMotionRoll", "shipMotionPitch", "shipMotionYaw"}, ship_euler_rad_.data(), Causality::input, {"rad"},
+              "vessel roll, pitch and yaw");
+  real_vector({"shipMotionNorthSpeed", "shipMotionEastSpeed", "shipMotionDownSpeed"}, ship_velocity_ned_m_per_s_.data(),
+              Causality::input, {"m/s"}, "vessel CG velocity, NED");
+  real_vector({"shipMotionRollSpeed", "shipMotionPitchSpeed", "shipMotionYawSpeed"}, ship_rate_body_rad_per_s_.data(),
+              Causality::input, {"rad/s"}, "vessel body rates p, q, r");
+  real_vector({"shipMotionSurgeAcceleration", "shipMotionSwayAcceleration", "shipMotionHeaveAcceleration"},
+              ship_acceleration_body_m_per_s2_.data(), Causality::input, {"m/s2"},
+              "vessel d(surge, sway, heave speed)/dt (optional: second-order extrapolation)");
+  real_vector({"shipMotionRollAcceleration", "shipMotionPitchAcceleration", "shipMotionYawAcceleration"},
+              ship_angular_acceleration_body_rad_per_s2_.data(), Causality::input, {"rad/s2"},
+              "vessel dp/dt, dq/dt, dr/dt (optional: second-order extrapolation)");
+  real_vector({"input_x_rel_ap", "input_y_rel_cl", "input_z_rel_bl"}, mount_ship_m_.data(), Causality::input, {"m"},
+              "crane mount rel AP/BL (x forward, y starboard, z up)");
+  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
   real("input_theta1_init", &theta1_init_rad_, Causality::input, "rad", "initial slew angle (read at initialize)");
   real("input_cl1_init", &cl1_init_m_, Causality::input, "m", "initial main-boom cylinder length");
   real("input_cl2_init", &cl2_init_m_, Causality::input, "m", "initial outer-boom cylinder length");

@@ -21,9 +21,8 @@ DPController::DPController()
     real(p + ".ki", &ki_[i], Causality::parameter, unit_i, "integral gain").min(0.0);
     real(p + ".kd", &kd_[i], Causality::parameter, unit_d, "derivative gain").min(0.0);
   }
-  real("max_force.surge", &max_force_[0], Causality::parameter, "N", "surge force limit").min(0.0);
-  real("max_force.sway", &max_force_[1], Causality::parameter, "N", "sway force limit").min(0.0);
-  real("max_torque.yaw", &max_force_[2], Causality::parameter, "N.m", "yaw moment limit").min(0.0);
+  real_vector({"max_force.surge", "max_force.sway", "max_torque.yaw"}, max_force_.data(), Causality::parameter,
+              {"N", "N", "N.m"}, "force limits in surge and sway, yaw moment limit").min(0.0);
   real("integral_limit_fraction", &integral_limit_fraction_, Causality::parameter, "", "integral term limit / max force").range(0.0, 1.0);
   real("ref.natural_frequency", &ref_natural_frequency_, Causality::parameter, "rad/s", "reference model w_r").min(1e-4);
   real("ref.damping", &ref_damping_, Causality::parameter, "", "reference model zeta_r").min(1e-3);
@@ -31,27 +30,22 @@ DPController::DPController()
   real("ref.max_yaw_rate", &ref_max_yaw_rate_, Causality::parameter, "rad/s", "desired yaw-rate limit").min(1e-5);
 
   boolean("enable", &enable_, Causality::input, "DP on");
-  real("sensor.northPosition", &eta_[0], Causality::input, "m", "north position (observer estimate)");
-  real("sensor.eastPosition", &eta_[1], Causality::input, "m", "east position (observer estimate)");
-  real("sensor.headingAngle", &eta_[2], Causality::input, "rad", "heading (observer estimate)");
-  real("sensor.surgeVelocity", &nu_[0], Causality::input, "m/s", "surge velocity");
-  real("sensor.swayVelocity", &nu_[1], Causality::input, "m/s", "sway velocity");
-  real("sensor.yawVelocity", &nu_[2], Causality::input, "rad/s", "yaw rate");
-  real("ref.north", &ref_[0], Causality::input, "m", "set-point north");
-  real("ref.east", &ref_[1], Causality::input, "m", "set-point east");
-  real("ref.psi", &ref_[2], Causality::input, "rad", "set-point heading");
+  real_vector({"sensor.northPosition", "sensor.eastPosition", "sensor.headingAngle"}, eta_.data(), Causality::input,
+              {"m", "m", "rad"}, "position and heading (observer estimate)");
+  real_vector({"sensor.surgeVelocity", "sensor.swayVelocity", "sensor.yawVelocity"}, nu_.data(), Causality::input,
+              {"m/s", "m/s", "rad/s"}, "velocity in surge and sway, yaw rate");
+  real_vector({"ref.north", "ref.east", "ref.psi"}, ref_.data(), Causality::input, {"m", "m", "rad"},
+              "set-point position and heading");
 
   const auto deps = {"enable", "sensor.northPosition", "sensor.eastPosition", "sensor.headingAngle",
                      "sensor.surgeVelocity", "sensor.swayVelocity", "sensor.yawVelocity"};
-  real("cmd.force.x", &cmd_[0], Causality::output, "N", "commanded surge force").depends_on(deps);
-  real("cmd.force.y", &cmd_[1], Causality::output, "N", "commanded sway force").depends_on(deps);
-  real("cmd.force.psi", &cmd_[2], Causality::output, "N.m", "commanded yaw moment").depends_on(deps);
-  real("desired.north", &desired_pos_[0], Causality::output, "m", "reference-model north");
-  real("desired.east", &desired_pos_[1], Causality::output, "m", "reference-model east");
-  real("desired.psi", &desired_pos_[2], Causality::output, "rad", "reference-model heading");
-  real("desired.north.vel", &desired_vel_[0], Causality::output, "m/s", "reference-model north velocity");
-  real("desired.east.vel", &desired_vel_[1], Causality::output, "m/s", "reference-model east velocity");
-  real("desired.psi.vel", &desired_vel_[2], Causality::output, "rad/s", "reference-model yaw rate");
+  real_vector({"cmd.force.x", "cmd.force.y", "cmd.force.psi"}, cmd_.data(), Causality::output, {"N", "N", "N.m"},
+              "commanded force in surge and sway, yaw moment")
+      .depends_on(deps);
+  real_vector({"desired.north", "desired.east", "desired.psi"}, desired_pos_.data(), Causality::output,
+              {"m", "m", "rad"}, "reference-model position and heading");
+  real_vector({"desired.north.vel", "desired.east.vel", "desired.psi.vel"}, desired_vel_.data(), Causality::output,
+              {"m/s", "m/s", "rad/s"}, "reference-model velocity (north, east) and yaw rate");
 
   state("prefilter", prefilter_.data(), prefilter_.size());
   state("integral", integral_.data(), integral_.size());

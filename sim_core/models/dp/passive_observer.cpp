@@ -21,41 +21,32 @@ NonlinearPassiveObserver::NonlinearPassiveObserver()
     : NativeComponent("NonlinearPassiveObserver", "passive nonlinear DP observer with wave filtering (Fossen & Strand 1999)") {
   real("mass", &mass_kg_, Causality::parameter, "kg", "vessel mass").min(1.0);
   real("yaw_inertia", &yaw_inertia_kgm2_, Causality::parameter, "kg.m2", "rigid-body yaw moment of inertia").min(1.0);
-  real("added_mass.surge", &added_mass_[0], Causality::parameter, "kg", "surge added mass").min(0.0);
-  real("added_mass.sway", &added_mass_[1], Causality::parameter, "kg", "sway added mass").min(0.0);
-  real("added_mass.yaw", &added_mass_[2], Causality::parameter, "kg.m2", "yaw added inertia").min(0.0);
-  real("damping.surge", &damping_[0], Causality::parameter, "N.s/m", "linear surge damping").min(0.0);
-  real("damping.sway", &damping_[1], Causality::parameter, "N.s/m", "linear sway damping").min(0.0);
-  real("damping.yaw", &damping_[2], Causality::parameter, "N.m.s/rad", "linear yaw damping").min(0.0);
+  real_vector({"added_mass.surge", "added_mass.sway", "added_mass.yaw"}, added_mass_.data(), Causality::parameter,
+              {"kg", "kg", "kg.m2"}, "added mass in surge and sway, added inertia in yaw").min(0.0);
+  real_vector({"damping.surge", "damping.sway", "damping.yaw"}, damping_.data(), Causality::parameter,
+              {"N.s/m", "N.s/m", "N.m.s/rad"}, "linear damping in surge, sway and yaw").min(0.0);
   real("wave_frequency", &wave_frequency_, Causality::parameter, "rad/s", "wave-model peak frequency w0").min(1e-3);
   real("wave_damping", &wave_damping_, Causality::parameter, "", "wave-model damping lambda").range(1e-3, 1.0);
   real("notch_damping", &notch_damping_, Causality::parameter, "", "notch damping zeta_n (> lambda)").range(1e-3, 5.0);
   real("cutoff_frequency", &cutoff_frequency_, Causality::parameter, "rad/s", "filter cut-off w_c (> w0)").min(1e-3);
   real("bias_time_constant", &bias_time_constant_s_, Causality::parameter, "s", "bias time constant T").min(1e-3);
-  real("k4.surge", &k4_[0], Causality::parameter, "1/s2", "K4 / M in surge").min(0.0);
-  real("k4.sway", &k4_[1], Causality::parameter, "1/s2", "K4 / M in sway").min(0.0);
-  real("k4.yaw", &k4_[2], Causality::parameter, "1/s2", "K4 / M in yaw").min(0.0);
+  real_vector({"k4.surge", "k4.sway", "k4.yaw"}, k4_.data(), Causality::parameter, {"1/s2"},
+              "K4 / M in surge, sway and yaw").min(0.0);
   real("k3_ratio", &k3_ratio_, Causality::parameter, "1/s", "K3 = k3_ratio K4").min(0.0);
 
-  real("sensor.northPosition", &y_north_, Causality::input, "m", "measured north position");
-  real("sensor.eastPosition", &y_east_, Causality::input, "m", "measured east position");
-  real("sensor.headingAngle", &y_heading_, Causality::input, "rad", "measured heading");
-  real("force.surge", &tau_[0], Causality::input, "N", "thruster force, body x");
-  real("force.sway", &tau_[1], Causality::input, "N", "thruster force, body y");
-  real("torque.yaw", &tau_[2], Causality::input, "N.m", "thruster yaw moment");
+  real_vector({"sensor.northPosition", "sensor.eastPosition", "sensor.headingAngle"}, measured_.data(),
+              Causality::input, {"m", "m", "rad"}, "measured position and heading");
+  real_vector({"force.surge", "force.sway", "torque.yaw"}, tau_.data(), Causality::input, {"N", "N", "N.m"},
+              "thruster force and yaw moment, body axes");
 
-  real("est.north", &est_north_, Causality::output, "m", "estimated low-frequency north position");
-  real("est.east", &est_east_, Causality::output, "m", "estimated low-frequency east position");
-  real("est.yaw", &est_yaw_, Causality::output, "rad", "estimated low-frequency heading");
-  real("est.surge.vel", &est_vel_[0], Causality::output, "m/s", "estimated surge velocity");
-  real("est.sway.vel", &est_vel_[1], Causality::output, "m/s", "estimated sway velocity");
-  real("est.yaw.vel", &est_vel_[2], Causality::output, "rad/s", "estimated yaw rate");
-  real("est.surge.acc", &est_acc_[0], Causality::output, "m/s2", "estimated surge acceleration");
-  real("est.sway.acc", &est_acc_[1], Causality::output, "m/s2", "estimated sway acceleration");
-  real("est.yaw.acc", &est_acc_[2], Causality::output, "rad/s2", "estimated yaw acceleration");
-  real("est.bias.north", &est_bias_[0], Causality::output, "N", "estimated slowly varying force, north");
-  real("est.bias.east", &est_bias_[1], Causality::output, "N", "estimated slowly varying force, east");
-  real("est.bias.yaw", &est_bias_[2], Causality::output, "N.m", "estimated slowly varying yaw moment");
+  real_vector({"est.north", "est.east", "est.yaw"}, est_position_.data(), Causality::output, {"m", "m", "rad"},
+              "estimated low-frequency position and heading");
+  real_vector({"est.surge.vel", "est.sway.vel", "est.yaw.vel"}, est_vel_.data(), Causality::output,
+              {"m/s", "m/s", "rad/s"}, "estimated velocity in surge, sway and yaw");
+  real_vector({"est.surge.acc", "est.sway.acc", "est.yaw.acc"}, est_acc_.data(), Causality::output,
+              {"m/s2", "m/s2", "rad/s2"}, "estimated acceleration in surge, sway and yaw");
+  real_vector({"est.bias.north", "est.bias.east", "est.bias.yaw"}, est_bias_.data(), Causality::output,
+              {"N", "N", "N.m"}, "estimated slowly varying force (north, east) and yaw moment");
 
   state("x", x_.data(), x_.size());
   state("started", &started_);
@@ -81,11 +72,11 @@ void NonlinearPassiveObserver::on_initialize() {
 void NonlinearPassiveObserver::derivatives(const State& x, State& dx) const {
   const double w0 = wave_frequency_;
   // Innovation, heading error wrapped.
-  const double y[3] = {y_north_, y_east_, y_heading_};
+  const std::array<double, 3>& y = measured_;
   double e[3];
   for (int i = 0; i < 3; ++i) e[i] = y[i] - (x[eta + i] + x[xi2 + i]);
   e[2] = wrap_to_pi(e[2]);
-  const double c = std::cos(y_heading_), s = std::sin(y_heading_);
+  const double c = std::cos(measured_[2]), s = std::sin(measured_[2]);
   for (int i = 0; i < 3; ++i) {
     dx[xi1 + i] = x[xi2 + i] + k1a_[i] * e[i];
     dx[xi2 + i] = -w0 * w0 * x[xi1 + i] - 2.0 * wave_damping_ * w0 * x[xi2 + i] + k1b_[i] * e[i];
@@ -107,9 +98,7 @@ void NonlinearPassiveObserver::derivatives(const State& x, State& dx) const {
 void NonlinearPassiveObserver::on_step(time_ns, time_ns dt) {
   if (!started_) {
     x_.fill(0.0);
-    x_[eta + 0] = y_north_;
-    x_[eta + 1] = y_east_;
-    x_[eta + 2] = y_heading_;
+    for (int i = 0; i < 3; ++i) x_[eta + i] = measured_[i];
     started_ = true;
   }
   const double h = to_seconds(dt);
@@ -132,10 +121,8 @@ void NonlinearPassiveObserver::update_outputs() {
   } else {
     dx.fill(0.0);
   }
-  est_north_ = x_[eta + 0];
-  est_east_ = x_[eta + 1];
-  est_yaw_ = x_[eta + 2];
   for (std::size_t i = 0; i < 3; ++i) {
+    est_position_[i] = x_[eta + i];
     est_vel_[i] = x_[nu + i];
     est_acc_[i] = dx[nu + i];
     est_bias_[i] = x_[bias + i];

@@ -18,12 +18,10 @@ WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP s
   real("acceptance_heading", &acceptance_heading_rad_, Causality::parameter, "rad", "heading reached within").min(1e-6);
   real("hold_time", &hold_time_s_, Causality::parameter, "s", "time inside before the next waypoint").min(0.0);
 
-  real("targetWP.north", &target_north_, Causality::input, "m", "station-keeping target north");
-  real("targetWP.east", &target_east_, Causality::input, "m", "station-keeping target east");
-  real("targetWP.yaw", &target_yaw_, Causality::input, "rad", "station-keeping target heading");
-  real("vessel.north", &vessel_north_, Causality::input, "m", "vessel north (waypoint acceptance)");
-  real("vessel.east", &vessel_east_, Causality::input, "m", "vessel east (waypoint acceptance)");
-  real("vessel.yaw", &vessel_yaw_, Causality::input, "rad", "vessel heading (waypoint acceptance)");
+  real_vector({"targetWP.north", "targetWP.east", "targetWP.yaw"}, target_.data(), Causality::input, {"m", "m", "rad"},
+              "station-keeping target position and heading");
+  real_vector({"vessel.north", "vessel.east", "vessel.yaw"}, vessel_.data(), Causality::input, {"m", "m", "rad"},
+              "vessel position and heading (waypoint acceptance)");
 
   real("ref.north", &ref_north_, Causality::output, "m", "set-point north").depends_on({"targetWP.north"});
   real("ref.east", &ref_east_, Causality::output, "m", "set-point east").depends_on({"targetWP.east"});
@@ -42,9 +40,9 @@ void WaypointProvider::on_initialize() {
 
 void WaypointProvider::update_outputs() {
   if (mode_ == 0) {
-    ref_north_ = target_north_;
-    ref_east_ = target_east_;
-    ref_psi_ = target_yaw_;
+    ref_north_ = target_[0];
+    ref_east_ = target_[1];
+    ref_psi_ = target_[2];
     return;
   }
   const auto k = static_cast<std::size_t>(active_ - 1);
@@ -56,8 +54,8 @@ void WaypointProvider::update_outputs() {
 void WaypointProvider::on_step(time_ns, time_ns dt) {
   if (mode_ == 1) {
     const auto k = static_cast<std::size_t>(active_ - 1);
-    const double distance = std::hypot(vessel_north_ - wp_north_[k], vessel_east_ - wp_east_[k]);
-    const double heading_error = std::fabs(wrap_to_pi(vessel_yaw_ - wp_yaw_[k]));
+    const double distance = std::hypot(vessel_[0] - wp_north_[k], vessel_[1] - wp_east_[k]);
+    const double heading_error = std::fabs(wrap_to_pi(vessel_[2] - wp_yaw_[k]));
     if (distance <= acceptance_radius_m_ && heading_error <= acceptance_heading_rad_) {
       time_inside_s_ += to_seconds(dt);
     } else {

@@ -27,9 +27,7 @@ PropellerThruster::PropellerThruster(std::string type_name, std::string descript
   if (steerable_) {
     real("input_act_angle", &angle_rad_, Causality::input, "rad", "actual azimuth angle (0 forward, + to starboard)");
   }
-  real("input_cg_x_rel_ap", &cg_x_rel_ap_m_, Causality::input, "m", "vessel CG forward of the aft perpendicular");
-  real("input_cg_y_rel_cl", &cg_y_rel_cl_m_, Causality::input, "m", "vessel CG to starboard of the centreline");
-  real("input_cg_z_rel_bl", &cg_z_rel_bl_m_, Causality::input, "m", "vessel CG above the baseline");
+  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
   real("input_cg_surge_vel", &surge_vel_, Causality::input, "m/s", "vessel surge velocity at the CG");
   real("input_cg_sway_vel", &sway_vel_, Causality::input, "m/s", "vessel sway velocity at the CG");
   real("input_yaw_vel", &yaw_vel_, Causality::input, "rad/s", "vessel yaw rate");
@@ -66,8 +64,8 @@ void PropellerThruster::compute_outputs() {
   const double axis_x = steerable_ ? std::cos(angle_rad_) : 0.0;
   const double axis_y = steerable_ ? std::sin(angle_rad_) : 1.0;
   // Inflow at the thruster: rigid-body velocity of the point (lever arms from the CG).
-  const double lever_x = x_rel_ap_m_ - cg_x_rel_ap_m_;
-  const double lever_y = y_rel_cl_m_ - cg_y_rel_cl_m_;
+  const double lever_x = x_rel_ap_m_ - cg_ship_m_[0];
+  const double lever_y = y_rel_cl_m_ - cg_ship_m_[1];
   const double u_local = surge_vel_ - yaw_vel_ * lever_y;
   const double v_local = sway_vel_ + yaw_vel_ * lever_x;
   const double advance_speed = (1.0 - wake_fraction_) * (u_local * axis_x + v_local * axis_y);

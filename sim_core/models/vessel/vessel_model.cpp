@@ -1,6 +1,8 @@
 #include "marops/models/vessel/vessel_model.hpp"
 
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace marops::models {
 
@@ -15,46 +17,36 @@ VesselModel::VesselModel()
                           "Fossen 6-DOF vessel in waves, wind and current (R/V Gunnerus after 2019 by default); body "
                           "axes x fwd, y stbd, z down at the CG; directions coming from, clockwise from north",
                           IntegratorOptions::Method::adams) {
-  // ---- inputs: point forces ----
+  // ---- inputs: point forces: a force (body or NED axes) and its point of attack rel. AP/BL ----
+  const auto point_force = [this](const std::string& base, PointForce& f, std::initializer_list<const char*> axes,
+                                  const char* axes_note, const char* point_note) {
+    std::vector<std::string> force_names, point_names;
+    for (const char* a : axes) force_names.push_back(base + "force." + a);
+    for (const char* p : {"xpos", "ypos", "zpos"}) point_names.push_back(base + "pointOfAttackRel2APAndBL." + p);
+    real_vector(force_names, f.force, Causality::input, {"N"}, std::string("external force in ") + axes_note);
+    real_vector(point_names, f.point, Causality::input, {"m"},
+                std::string("point of attack") + point_note +
+                    ": forward of the aft perpendicular, to starboard of the centreline, UP from the baseline");
+  };
   for (int i = 0; i < body_force_count; ++i) {
-    const std::string base = "additionalBodyForce[" + std::to_string(i) + "].";
-    const char* axes[3] = {"surge", "sway", "heave"};
-    const char* pos[3] = {"xpos", "ypos", "zpos"};
-    const char* pos_note[3] = {"forward of the aft perpendicular", "to starboard of the centreline", "UP from the baseline"};
-    for (int k = 0; k < 3; ++k) {
-      real(base + "force." + axes[k], &body_force_[i].force[k], Causality::input, "N",
-           std::string("external force in body axes (") + axes[k] + ")");
-    }
-    for (int k = 0; k < 3; ++k) {
-      real(base + "pointOfAttackRel2APAndBL." + pos[k], &body_force_[i].point[k], Causality::input, "m",
-           std::string("point of attack, ") + pos_note[k]);
-    }
+    point_force("additionalBodyForce[" + std::to_string(i) + "].", body_force_[i], {"surge", "sway", "heave"},
+                "body axes", "");
   }
   for (int j = 0; j < ned_force_count; ++j) {
-    const std::string base = "additionalNedForce[" + std::to_string(j) + "].";
-    const char* axes[3] = {"north", "east", "down"};
-    const char* pos[3] = {"xpos", "ypos", "zpos"};
-    const char* pos_note[3] = {"forward of the aft perpendicular", "to starboard of the centreline", "UP from the baseline"};
-    for (int k = 0; k < 3; ++k) {
-      real(base + "force." + axes[k], &ned_force_[j].force[k], Causality::input, "N",
-           std::string("external force in NED axes (") + axes[k] + ")");
-    }
-    for (int k = 0; k < 3; ++k) {
-      real(base + "pointOfAttackRel2APAndBL." + pos[k], &ned_force_[j].point[k], Causality::input, "m",
-           std::string("point of attack fixed in the ship, ") + pos_note[k]);
-    }
+    point_force("additionalNedForce[" + std::to_string(j) + "].", ned_force_[j], {"north", "east", "down"}, "NED axes",
+                " (fixed in the ship)");
   }
   // ---- inputs: environment (start values from the scenario; changes ramp over environment_ramp_time) ----
-  real("wave_height", &wave_height_, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)");
-  real("peak_period", &peak_period_, Causality::input, "s", "spectral peak period Tp (regular: wave period)");
-  real("wave_direction", &wave_direction_, Causality::input, "rad", std::string("mean wave direction") + direction_note);
+  real("wave_height", &environment_input_.hs_m, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)");
+  real("peak_period", &environment_input_.tp_s, Causality::input, "s", "spectral peak period Tp (regular: wave period)");
+  real("wave_direction", &environment_input_.wave_direction_rad, Causality::input, "rad", std::string("mean wave direction") + direction_note);
   integer("wave_spectrum", &wave_spectrum_, Causality::input,
           "0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom table (spectrum_file), 5 measured series "
           "(wave_series_file)");
-  real("global_cur_vel", &current_speed_, Causality::input, "m/s", "current speed");
-  real("global_cur_dir", &current_direction_, Causality::input, "rad", std::string("current direction") + direction_note);
-  real("input_global_wind_vel", &wind_speed_, Causality::input, "m/s", "mean wind speed at 10 m");
-  real("input_global_wind_dir", &wind_direction_, Causality::input, "rad", std::string("wind direction") + direction_note);
+  real("global_cur_vel", &environment_input_.current_speed, Causality::input, "m/s", "current speed");
+  real("global_cur_dir", &environment_input_.current_direction_rad, Causality::input, "rad", std::string("current direction") + direction_note);
+  real("input_global_wind_vel", &environment_input_.wind_speed, Causality::input, "m/s", "mean wind speed at 10 m");
+  real("input_global_wind_dir", &environment_input_.wind_direction_rad, Causality::input, "rad", std::string("wind direction") + direction_note);
 
   // ---- parameters ----
   real("initial_north_position", &initial_north_, Causality::parameter, "m", "initial CG north");

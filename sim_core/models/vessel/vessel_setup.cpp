@@ -11,15 +11,8 @@
 namespace marops::models {
 
 ocean::EnvironmentTarget VesselModel::environment_target() const {
-  ocean::EnvironmentTarget t;
+  ocean::EnvironmentTarget t = environment_input_;
   t.kind = static_cast<ocean::WaveKind>(wave_spectrum_);
-  t.hs_m = wave_height_;
-  t.tp_s = peak_period_;
-  t.wave_direction_rad = wave_direction_;
-  t.current_speed = current_speed_;
-  t.current_direction_rad = current_direction_;
-  t.wind_speed = wind_speed_;
-  t.wind_direction_rad = wind_direction_;
   return t;
 }
 
@@ -145,14 +138,15 @@ void VesselModel::check_environment_inputs() const {
   auto bad = [&](const char* name, const std::string& what) {
     throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what);
   };
-  if (!std::isfinite(wave_height_) || wave_height_ < 0.0 || wave_height_ > 30.0) bad("wave_height", "must be in [0, 30] m");
-  if (!std::isfinite(peak_period_) || peak_period_ < 1.0 || peak_period_ > 40.0) bad("peak_period", "must be in [1, 40] s");
-  if (!std::isfinite(wave_direction_)) bad("wave_direction", "must be finite");
+  const ocean::EnvironmentTarget& e = environment_input_;
+  if (!std::isfinite(e.hs_m) || e.hs_m < 0.0 || e.hs_m > 30.0) bad("wave_height", "must be in [0, 30] m");
+  if (!std::isfinite(e.tp_s) || e.tp_s < 1.0 || e.tp_s > 40.0) bad("peak_period", "must be in [1, 40] s");
+  if (!std::isfinite(e.wave_direction_rad)) bad("wave_direction", "must be finite");
   if (wave_spectrum_ < 0 || wave_spectrum_ > 5) bad("wave_spectrum", "must be 0..5");
-  if (!std::isfinite(current_speed_) || current_speed_ < 0.0 || current_speed_ > 10.0) bad("global_cur_vel", "must be in [0, 10] m/s");
-  if (!std::isfinite(current_direction_)) bad("global_cur_dir", "must be finite");
-  if (!std::isfinite(wind_speed_) || wind_speed_ < 0.0 || wind_speed_ > 80.0) bad("input_global_wind_vel", "must be in [0, 80] m/s");
-  if (!std::isfinite(wind_direction_)) bad("input_global_wind_dir", "must be finite");
+  if (!std::isfinite(e.current_speed) || e.current_speed < 0.0 || e.current_speed > 10.0) bad("global_cur_vel", "must be in [0, 10] m/s");
+  if (!std::isfinite(e.current_direction_rad)) bad("global_cur_dir", "must be finite");
+  if (!std::isfinite(e.wind_speed) || e.wind_speed < 0.0 || e.wind_speed > 80.0) bad("input_global_wind_vel", "must be in [0, 80] m/s");
+  if (!std::isfinite(e.wind_direction_rad)) bad("input_global_wind_dir", "must be finite");
 }
 
 void VesselModel::initial_state(double* x) {

@@ -4,6 +4,8 @@
 //   real("x", &x_m_, Causality::output, "m", "position");
 //   real("m", &mass_kg_, Causality::parameter, "kg", "mass").min(1e-9);
 //   real_array("craneSetPoint1", set_point_.data(), 4, Causality::input, "", "operator speeds");  // [1]..[4]
+//   real_vector({"est.north", "est.east", "est.yaw"}, est_position_.data(), Causality::output, {"m", "m", "rad"},
+//               "estimated low-frequency position");                 // a vector whose elements have names of their own
 //
 // Internal state that is not a variable (filters, discrete integrators, flags, counters, random engines) is declared
 // the same way, once, bound to its member:
@@ -59,10 +61,11 @@ class NativeComponent : public Component {
  protected:
   explicit NativeComponent(std::string type_name, std::string description = {});
 
-  // Chainable refinement of the variable just declared.
+  // Chainable refinement of the variable just declared (of each element, for a vector).
   class VariableBuilder {
    public:
-    VariableBuilder(ModelDescription& d, std::size_t index) : description_(d), index_(index) {}
+    VariableBuilder(ModelDescription& d, std::size_t index, std::size_t count = 1)
+        : description_(d), index_(index), count_(count) {}
     VariableBuilder& min(double v);
     VariableBuilder& max(double v);
     VariableBuilder& range(double lo, double hi) { return min(lo).max(hi); }
@@ -73,8 +76,11 @@ class NativeComponent : public Component {
     VariableBuilder& file_path();
 
    private:
+    template <class F>
+    VariableBuilder& each(F&& refine);
     ModelDescription& description_;
     std::size_t index_;
+    std::size_t count_;
   };
 
   VariableBuilder real(const std::string& name, double* member, Causality causality, const std::string& unit,
@@ -87,6 +93,10 @@ class NativeComponent : public Component {
   // Declares name[1]..name[count] bound to member[0]..member[count-1]; refinements apply to each element.
   void real_array(const std::string& name, double* first, int count, Causality causality, const std::string& unit,
                   const std::string& description, std::optional<double> min = {}, std::optional<double> max = {});
+  // Declares names[k] bound to first[k]: a vector whose elements have names of their own (north, east, heading; x, y,
+  // z), with units[k] (a single unit: every element's) and one description for all; refinements apply to each element.
+  VariableBuilder real_vector(const std::vector<std::string>& names, double* first, Causality causality,
+                              const std::vector<std::string>& units, const std::string& description);
 
   // Hooks, in lifecycle order. on_setup sees the context; on_initialize runs after parameters were set and checked
   // (throw Error via fail_parameter for a bad combination); on_step advances the model.

@@ -20,6 +20,8 @@
 
 #include "marops/core/native_component.hpp"
 #include "marops/models/crane/crane_kinematics.hpp"
+#include "marops/models/gunnerus_defaults.hpp"
+#include "marops/models/vessel_cg.hpp"
 
 namespace marops::models::crane {
 
@@ -36,7 +38,7 @@ class TipSetPoint : public NativeComponent {
   double washout_time_constant_s_ = 0.0;
   std::array<double, 3> low_pass_{};  // low-passed induced velocity (washout)
   std::array<double, 3> tip_ship_m_{};
-  std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
+  std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
   std::array<double, 3> ship_speed_body_{};  // surge, sway, heave
   std::array<double, 3> ship_rate_body_{};   // roll, pitch, yaw rates
   bool cmd_ = false;
@@ -77,7 +79,7 @@ class AHCController : public NativeComponent {
   double winch_speed_max_ = 1.0;
   bool use_tip_velocity_ = false;
   std::array<double, 3> tip_ship_m_{};
-  std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
+  std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
   std::array<double, 3> tip_velocity_ned_{};
   double roll_rate_ = 0.0, pitch_rate_ = 0.0, heave_speed_ = 0.0;
   bool cmd_ = false;

@@ -32,6 +32,8 @@
 #include "marops/core/continuous_component.hpp"
 #include "marops/core/math/constants.hpp"
 #include "marops/models/crane/crane_kinematics.hpp"
+#include "marops/models/gunnerus_defaults.hpp"
+#include "marops/models/vessel_cg.hpp"
 
 namespace marops::models::crane {
 
@@ -114,7 +116,7 @@ class Crane : public ContinuousComponent {
   std::array<double, 3> ship_acceleration_body_m_per_s2_{};
   std::array<double, 3> ship_angular_acceleration_body_rad_per_s2_{};
   std::array<double, 3> mount_ship_m_{5.517, 3.0, 6.624};
-  std::array<double, 3> cg_ship_m_{15.56, 0.0, 2.79};
+  std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
   double theta1_init_rad_ = -1.57;
   double cl1_init_m_ = 1.8;
   double cl2_init_m_ = 1.2;

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "marops/core/native_component.hpp"
+#include "marops/models/gunnerus_defaults.hpp"
 
 namespace marops::models {
 
@@ -49,7 +50,7 @@ class Allocator : public NativeComponent {
 
   bool enable_ = false;
   double tau_x_ = 0.0, tau_y_ = 0.0, tau_n_ = 0.0;
-  double cg_x_ = 15.56, cg_y_ = 0.0;
+  double cg_x_ = gunnerus_defaults::cg_m[0], cg_y_ = gunnerus_defaults::cg_m[1];
 
   std::array<double, 2> az_angle_{}, az_force_{};
   double tunnel_force_ = 0.0;

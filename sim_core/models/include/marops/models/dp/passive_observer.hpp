@@ -19,6 +19,7 @@
 #include <array>
 
 #include "marops/core/native_component.hpp"
+#include "marops/models/gunnerus_defaults.hpp"
 
 namespace marops::models {
 
@@ -36,10 +37,11 @@ class NonlinearPassiveObserver : public NativeComponent {
   void derivatives(const State& x, State& dx) const;
   void update_outputs();
 
-  double mass_kg_ = 574128.0;
-  double yaw_inertia_kgm2_ = 4.1237e7;
-  std::array<double, 3> added_mass_{4.07e4, 2.03e5, 1.85e7};
-  std::array<double, 3> damping_{2.24e4, 1.11e5, 9.75e6};
+  double mass_kg_ = gunnerus_defaults::mass_kg;
+  double yaw_inertia_kgm2_ = 4.1237e7;  // mass_kg times the yaw radius of gyration 8.475 m squared, rounded
+  // Surge, sway, yaw.
+  std::array<double, 3> added_mass_{gunnerus_defaults::added_mass[0], gunnerus_defaults::added_mass[1], gunnerus_defaults::added_mass[5]};
+  std::array<double, 3> damping_{gunnerus_defaults::linear_damping[0], gunnerus_defaults::linear_damping[1], gunnerus_defaults::linear_damping[5]};
   double wave_frequency_ = 0.8976;
   double wave_damping_ = 0.1;
   double notch_damping_ = 1.0;
@@ -48,11 +50,10 @@ class NonlinearPassiveObserver : public NativeComponent {
   std::array<double, 3> k4_{0.03, 0.03, 0.03};
   double k3_ratio_ = 0.1;
 
-  double y_north_ = 0.0, y_east_ = 0.0, y_heading_ = 0.0;
+  std::array<double, 3> measured_{};  // north, east, heading
   std::array<double, 3> tau_{};
 
-  double est_north_ = 0.0, est_east_ = 0.0, est_yaw_ = 0.0;
-  std::array<double, 3> est_vel_{}, est_acc_{}, est_bias_{};
+  std::array<double, 3> est_position_{}, est_vel_{}, est_acc_{}, est_bias_{};
 
   // Derived at initialize.
   std::array<double, 3> inertia_{}, k1a_{}, k1b_{}, k4_full_{};

@@ -30,8 +30,8 @@ class WaypointProvider : public NativeComponent {
   double acceptance_heading_rad_ = 0.035;
   double hold_time_s_ = 10.0;
 
-  double target_north_ = 0.0, target_east_ = 0.0, target_yaw_ = 0.0;
-  double vessel_north_ = 0.0, vessel_east_ = 0.0, vessel_yaw_ = 0.0;
+  std::array<double, 3> target_{};  // north, east, heading
+  std::array<double, 3> vessel_{};
 
   double ref_north_ = 0.0, ref_east_ = 0.0, ref_psi_ = 0.0;
   std::int64_t active_ = 0;

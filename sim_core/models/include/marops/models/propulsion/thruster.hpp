@@ -14,6 +14,7 @@
 // Parameters: input_prop_diam (m, > 0), thrust_coefficient, torque_coefficient (>= 0), max_thrust (N, >= 0),
 // water_density (kg/m^3, > 0), wake_fraction in [0, 1), advance_slope (>= 0), input_enabled, the position.
 #include "marops/core/native_component.hpp"
+#include "marops/models/vessel_cg.hpp"
 
 namespace marops::models {
 
@@ -38,7 +39,7 @@ class PropellerThruster : public NativeComponent {
 
   double revs_rpm_ = 0.0;
   double angle_rad_ = 0.0;
-  double cg_x_rel_ap_m_ = 0.0, cg_y_rel_cl_m_ = 0.0, cg_z_rel_bl_m_ = 0.0;
+  std::array<double, 3> cg_ship_m_{};  // input_cg_*, 0 when not connected
   double surge_vel_ = 0.0, sway_vel_ = 0.0, yaw_vel_ = 0.0;
 
   double force_surge_n_ = 0.0, force_sway_n_ = 0.0, force_heave_n_ = 0.0;

@@ -70,6 +70,7 @@
 #include "marops/models/seakeeping/radiation_state_space.hpp"
 #include "marops/models/ocean/environment.hpp"
 #include "marops/models/vessel/force_rao.hpp"
+#include "marops/models/gunnerus_defaults.hpp"
 
 namespace marops::models {
 
@@ -131,17 +132,17 @@ class VesselModel : public ContinuousComponent {
   // ---- parameters ----
   double initial_north_ = 0, initial_east_ = 0, initial_down_ = 0;
   double initial_heading_ = 0, initial_roll_ = 0, initial_pitch_ = 0, initial_surge_velocity_ = 0;
-  double mass_kg_ = 574128.0;
+  double mass_kg_ = gunnerus_defaults::mass_kg;
   double radius_gyration_[3] = {3.0, 8.475, 8.475};
-  double added_mass_[6] = {4.07e4, 2.03e5, 1.18e6, 1.82e6, 7.99e7, 1.85e7};
-  double linear_damping_[6] = {2.24e4, 1.11e5, 0.0, 9.40e5, 0.0, 9.75e6};
+  std::array<double, 6> added_mass_ = gunnerus_defaults::added_mass;
+  std::array<double, 6> linear_damping_ = gunnerus_defaults::linear_damping;
   double damping_ratio_[3] = {0.2, 0.0, 0.2};  // heave, roll, pitch
   double quadratic_damping_[4] = {6.8e3, 4.84e4, 0.0, 5.9e7};  // surge, sway, roll, yaw
   double water_density_ = 1025.0, air_density_ = 1.224, gravity_ = math::default_gravity_m_s2;
   double displaced_volume_ = 560.12, waterplane_area_ = 282.05;
   double gm_transverse_ = 2.304, gm_longitudinal_ = 39.015, restoring_heave_pitch_ = 4.217e6;
   double lpp_ = 33.90, loa_ = 36.25, beam_ = 9.60, draught_ = 2.786;
-  double lcg_rel_ap_ = 15.56, tcg_rel_cl_ = 0.0, vcg_rel_bl_ = 2.79;
+  double lcg_rel_ap_ = gunnerus_defaults::cg_m[0], tcg_rel_cl_ = gunnerus_defaults::cg_m[1], vcg_rel_bl_ = gunnerus_defaults::cg_m[2];
   double frontal_area_ = 115.2, lateral_area_ = 375.0, wind_centre_x_ = 0.0, wind_centre_height_ = 3.0;
   double wind_cd_transverse_ = 0.85, wind_cd_head_ = 0.55, wind_cd_stern_ = 0.65, wind_delta_ = 0.60,
          wind_kappa_ = 1.4;
@@ -155,9 +156,8 @@ class VesselModel : public ContinuousComponent {
   // ---- inputs ----
   PointForce body_force_[body_force_count];
   PointForce ned_force_[ned_force_count];
-  double wave_height_ = 0.0, peak_period_ = 10.0, wave_direction_ = 0.0;
+  ocean::EnvironmentTarget environment_input_;  // the environment inputs but wave_spectrum (its kind)
   std::int64_t wave_spectrum_ = 0;
-  double current_speed_ = 0.0, current_direction_ = 0.0, wind_speed_ = 0.0, wind_direction_ = 0.0;
 
   // ---- outputs ----
   double cg_x_rel_ap_ = 0, cg_y_rel_cl_ = 0, cg_z_rel_bl_ = 0;
