@@ -8,6 +8,7 @@ add_library(marops_core
   src/cvode_integrator.cpp
   src/continuous_component.cpp
   src/system.cpp
+  src/suggest.cpp
   src/command.cpp
   src/observer.cpp
   src/pacer.cpp

@@ -4,17 +4,58 @@
 #include <cmath>
 #include <sstream>
 
+#include "marops/core/suggest.hpp"
+
 namespace marops::protocol {
 
 using nlohmann::json;
 
 namespace {
+// A name longer than any suggestion would search is refused before any lookup or search (bounded time per message).
+void check_name_length(const std::string& name, const std::string& field) {
+  if (name.size() <= max_suggestion_name_length) return;
+  throw ProtocolError(ErrorCode::out_of_range,
+                      "'" + quoted_name(name) + "': a variable name or pattern has at most " +
+                          std::to_string(max_suggestion_name_length) + " characters",
+                      field);
+}
+
 std::string number_text(double x) {
   std::ostringstream s;
   s.precision(12);
   s << x;
   return s.str();
 }
+
+// "[-0.2, 0.2] rad/s", a missing side as -inf/inf.
+std::string range_text(const VariableInfo& v) {
+  return "[" + (v.min ? number_text(*v.min) : std::string("-inf")) + ", " + (v.max ? number_text(*v.max) : std::string("inf")) +
+         "]" + (v.unit.empty() ? "" : " " + v.unit);
+}
+
+std::string choices_text(const VariableInfo& v) {
+  std::string out;
+  for (const auto& c : v.choices) out += (out.empty() ? "" : ", ") + std::to_string(c.value) + " " + c.name;
+  return out;
+}
+
+// The value of a parameter bound (VariableDescription::ParameterBound) of component i.
+std::optional<double> parameter_bound(const System& system, std::size_t i,
+                                      const std::optional<VariableDescription::ParameterBound>& bound,
+                                      const std::string& variable) {
+  if (!bound) return std::nullopt;
+  const VariableDescription* p = system.component(i).description().find(bound->parameter);
+  if (!p || p->type != VariableType::real) {
+    throw ProtocolError(ErrorCode::internal, system.name(i) + "." + variable + ": its bound names '" + bound->parameter +
+                                                 "', which is not a real variable of " + system.name(i));
+  }
+  double value = 0.0;
+  system.component(i).get_real(&p->reference, 1, &value);
+  return bound->factor * value;
+}
+
+// Largest integer a double holds exactly (2^53): an integer set-point beyond it is refused.
+constexpr double max_exact_integer = 9007199254740992.0;
 }  // namespace
 
 Catalogue::Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns,
@@ -38,6 +79,9 @@ Catalogue::Catalogue(const System& system, const std::vector<std::string>& opera
       info.unit = v.unit;
       info.min = v.min;
       info.max = v.max;
+      if (const auto lo = parameter_bound(system, i, v.min_from, v.name)) info.min = info.min ? std::max(*info.min, *lo) : *lo;
+      if (const auto hi = parameter_bound(system, i, v.max_from, v.name)) info.max = info.max ? std::min(*info.max, *hi) : *hi;
+      info.choices = v.choices;
       info.start = v.start_real;
       info.description = v.description;
       info.handle = VariableHandle{i, v.type, v.reference, v.causality};
@@ -93,6 +137,7 @@ std::vector<std::size_t> Catalogue::resolve_selection(const std::vector<std::str
   std::vector<char> taken(variables_.size(), 0);
   for (std::size_t p = 0; p < patterns.size(); ++p) {
     const std::string& pattern = patterns[p];
+    check_name_length(pattern, "variables/" + std::to_string(p));
     bool matched = false;
     const bool is_pattern = pattern.find_first_of("*?") != std::string::npos;
     if (!is_pattern) {
@@ -130,6 +175,7 @@ std::vector<std::size_t> Catalogue::resolve_selection(const std::vector<std::str
 }
 
 std::size_t Catalogue::check_setpoint(const SetpointValue& value) const {
+  check_name_length(value.variable, "values");
   const std::string field = "values/" + value.variable;
   const long i = find(value.variable);
   if (i < 0) {
@@ -156,13 +202,15 @@ std::size_t Catalogue::check_setpoint(const SetpointValue& value) const {
   if (v.type == VariableType::boolean && value.value != 0.0 && value.value != 1.0) {
     throw ProtocolError(ErrorCode::wrong_type, v.name + " is a boolean: give true/false or 0/1, got " + number_text(value.value), field);
   }
-  if (v.min && value.value < *v.min) {
+  if ((v.min && value.value < *v.min) || (v.max && value.value > *v.max) ||
+      (v.type == VariableType::integer && std::fabs(value.value) > max_exact_integer)) {
     throw ProtocolError(ErrorCode::out_of_range,
-                        v.name + " = " + number_text(value.value) + " is below its minimum " + number_text(*v.min), field);
+                        v.name + " = " + number_text(value.value) + " is outside its range " + range_text(v), field);
   }
-  if (v.max && value.value > *v.max) {
+  if (!v.choices.empty() && std::none_of(v.choices.begin(), v.choices.end(),
+                                         [&](const auto& c) { return static_cast<double>(c.value) == value.value; })) {
     throw ProtocolError(ErrorCode::out_of_range,
-                        v.name + " = " + number_text(value.value) + " is above its maximum " + number_text(*v.max), field);
+                        v.name + " = " + number_text(value.value) + " is not one of " + choices_text(v), field);
   }
   return static_cast<std::size_t>(i);
 }
@@ -177,9 +225,11 @@ std::vector<std::pair<std::size_t, double>> Catalogue::environment_assignments(c
       throw ProtocolError(ErrorCode::unsupported, "'" + field + "': this scenario binds no variable to it", field);
     }
     const VariableInfo& v = variables_[environment_index_[k]];
-    if ((v.min && *value < *v.min) || (v.max && *value > *v.max)) {
+    if (!std::isfinite(*value) || (v.min && *value < *v.min) || (v.max && *value > *v.max)) {
       throw ProtocolError(ErrorCode::out_of_range,
-                          "'" + field + "' = " + number_text(*value) + " is outside the range of " + v.name, field);
+                          "'" + field + "' = " + number_text(*value) + " is outside the range " + range_text(v) + " of " +
+                              v.name,
+                          field);
     }
     out.emplace_back(environment_index_[k], *value);
   };
@@ -206,6 +256,11 @@ json Catalogue::variables_json() const {
     if (v.min) j["min"] = *v.min;
     if (v.max) j["max"] = *v.max;
     if (std::isfinite(v.start)) j["start"] = v.start;
+    if (!v.choices.empty()) {
+      json choices = json::array();
+      for (const auto& c : v.choices) choices.push_back(json{{"value", c.value}, {"name", c.name}});
+      j["choices"] = std::move(choices);
+    }
     if (!v.description.empty()) j["description"] = v.description;
     j["operator_input"] = v.operator_input;
     out.push_back(std::move(j));

@@ -173,6 +173,7 @@ ClientMessage decode_typed(const std::string& t, const Reader& m) {
   if (t == "control_acquire") {
     ControlAcquire a;
     if (const auto tok = m.find("token")) a.token = tok->string();
+    if (const auto force = m.find("force")) a.force = force->boolean();
     return a;
   }
   if (t == "control_release") return ControlRelease{};
@@ -230,7 +231,9 @@ DecodedMessage decode_client_message(std::string_view text) {
       if (!m["id"].is_string() && !m["id"].is_number_integer()) id->expected("a string or an integer");
       out.id = m["id"];
     }
-    const std::string type = message.at("type").string("a message type");
+    const Reader type_field = message.at("type");
+    if (!m["type"].is_string()) type_field.expected("a message type (a string)", JsonProblem::invalid);
+    const std::string type = type_field.string("a message type");
     out.message = decode_typed(type, Reader(m, type));
   } catch (const config::JsonError& e) {
     ProtocolError error(code_of(e.problem()), e.what(), field_of(e.pointer()));
@@ -280,6 +283,7 @@ struct Encoder {
   void operator()(const ControlAcquire& a) {
     m["type"] = "control_acquire";
     if (a.token) m["token"] = *a.token;
+    if (a.force) m["force"] = true;
   }
   void operator()(const ControlRelease&) { m["type"] = "control_release"; }
   void operator()(const SimCommand& s) {

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "marops/config/json_reader.hpp"
+
 namespace marops::protocol {
 
 using nlohmann::json;
@@ -34,6 +36,9 @@ json Limits::to_json() const {
               {"max_messages_per_s", max_messages_per_s},
               {"max_clients", max_clients},
               {"deadman_timeout_s", deadman_timeout_s},
+              {"hello_timeout_s", hello_timeout_s},
+              {"lease_timeout_s", lease_timeout_s},
+              {"min_rate_hz", min_rate_hz},
               {"max_subscription_variables", max_subscription_variables}};
 }
 
@@ -55,9 +60,22 @@ json environment_json(const Catalogue& catalogue) {
 }
 }  // namespace
 
+namespace {
+// An alarm's fields (the alarm message without its type; welcome.alarms).
+json alarm_json(const AlarmInfo& a) {
+  json m{{"name", a.name}, {"active", a.active}, {"t", a.t}, {"message", a.message}};
+  if (a.value && std::isfinite(*a.value)) m["value"] = *a.value;
+  if (a.limit && std::isfinite(*a.limit)) m["limit"] = *a.limit;
+  return m;
+}
+}  // namespace
+
 std::string encode_welcome(const json& id, const std::string& server, const std::string& session,
                            const ScenarioInfo& scenario, const Catalogue& catalogue, const Limits& limits,
-                           const std::optional<std::string>& holder, bool you, SimState state) {
+                           const std::optional<std::string>& holder, bool you, SimState state,
+                           const std::vector<AlarmInfo>& alarms) {
+  json active = json::array();
+  for (const auto& a : alarms) active.push_back(alarm_json(a));
   json m{{"type", "welcome"},
          {"protocol", protocol_version},
          {"server", server},
@@ -68,7 +86,8 @@ std::string encode_welcome(const json& id, const std::string& server, const std:
          {"environment", environment_json(catalogue)},
          {"limits", limits.to_json()},
          {"control", json{{"holder", holder ? json(*holder) : json(nullptr)}, {"you", you}}},
-         {"state", to_string(state)}};
+         {"state", to_string(state)},
+         {"alarms", std::move(active)}};
   return dump(m, id);
 }
 
@@ -111,9 +130,8 @@ std::string encode_status(const json& id, const StatusInfo& s) {
 }
 
 std::string encode_alarm(const AlarmInfo& a) {
-  json m{{"type", "alarm"}, {"name", a.name}, {"active", a.active}, {"t", a.t}, {"message", a.message}};
-  if (a.value && std::isfinite(*a.value)) m["value"] = *a.value;
-  if (a.limit && std::isfinite(*a.limit)) m["limit"] = *a.limit;
+  json m = alarm_json(a);
+  m["type"] = "alarm";
   return dump(m, nullptr);
 }
 
@@ -159,8 +177,8 @@ void finish_telemetry(std::string& out, std::uint64_t dropped) {
 json decode_server_message(const std::string& text) {
   json m;
   try {
-    m = json::parse(text);
-  } catch (const json::exception& e) {
+    m = config::parse_json(text, "server message");
+  } catch (const config::JsonError& e) {
     throw ProtocolError(ErrorCode::bad_json, std::string("invalid JSON from the server: ") + e.what());
   }
   if (!m.is_object() || !m.contains("type") || !m["type"].is_string()) {

@@ -50,11 +50,13 @@ struct ServeArgs {
   int port = 8080;
   double rtf = 1.0;
   std::string token;
+  std::vector<std::string> allow_origins;
   std::string web;
   std::string scenarios_dir;
   std::string runs_dir = "runs";
   bool paused = false;
   double deadman_s = 0.5;
+  double lease_timeout_s = 10.0;
   std::size_t max_clients = 64;
   std::size_t max_message_bytes = 64 * 1024;
   double max_rate = 200.0;
@@ -95,8 +97,10 @@ int run_serve(const ServeArgs& a) {
   options.bind_address = a.bind;
   options.port = static_cast<unsigned short>(a.port);
   options.token = a.token;
+  options.allowed_origins = a.allow_origins;
   options.web_dir = a.web.empty() ? default_web_dir() : a.web;
   options.limits.deadman_timeout_s = a.deadman_s;
+  options.limits.lease_timeout_s = a.lease_timeout_s;
   options.limits.max_clients = a.max_clients;
   options.limits.max_message_bytes = a.max_message_bytes;
   options.limits.max_messages_per_s = a.max_rate;
@@ -135,11 +139,19 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   serve->add_option("--rtf", serve_args->rtf, "Real-time factor (simulated s per wall s; 0: as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   serve->add_option("--token", serve_args->token, "Token clients present (hello/control_acquire) to take control");
+  serve->add_option("--allow-origin", serve_args->allow_origins,
+                    "A browser origin (scheme://host[:port]) besides the server's own whose pages may open the WebSocket; "
+                    "repeatable. Others are refused (403), as is any request whose Host is not this server (421)")
+      ->allow_extra_args(false);
   serve->add_option("--web", serve_args->web, "Folder of the operator panel's static files (default: web_client/dist)");
   serve->add_option("--scenarios", serve_args->scenarios_dir, "Folder `sim load NAME` loads from (default: scenarios/)");
   serve->add_option("--runs", serve_args->runs_dir, "Folder of the run records (runs/<id>/)")->capture_default_str();
   serve->add_flag("--paused", serve_args->paused, "Start paused");
   serve->add_option("--deadman", serve_args->deadman_s, "Dead-man timeout for set-points, s")->check(CLI::Range(0.01, 60.0))->capture_default_str();
+  serve->add_option("--lease-timeout", serve_args->lease_timeout_s,
+                    "The control lease lapses after this long without a message from its holder, s")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
   serve->add_option("--max-clients", serve_args->max_clients, "Maximum clients")->check(CLI::Range(1, 10000))->capture_default_str();
   serve->add_option("--max-message", serve_args->max_message_bytes, "Maximum message size, bytes")->check(CLI::Range(1024, 16 * 1024 * 1024))->capture_default_str();
   serve->add_option("--max-rate", serve_args->max_rate, "Maximum messages per second per client")->check(CLI::Range(1.0, 100000.0))->capture_default_str();

@@ -8,6 +8,8 @@
 #include <websocketpp/client.hpp>
 #include <websocketpp/config/asio_no_tls_client.hpp>
 
+#include "marops/config/json_reader.hpp"
+
 namespace marops::client {
 
 using nlohmann::json;
@@ -50,8 +52,8 @@ class Client::Impl {
       Received r;
       r.at = clock::now();
       try {
-        r.message = json::parse(m->get_payload());
-      } catch (const json::exception&) {
+        r.message = config::parse_json(m->get_payload(), "server message");
+      } catch (const config::JsonError&) {
         r.message = json{{"type", "<unparsable>"}, {"text", m->get_payload()}};
       }
       std::function<bool(const Received&)> observer;

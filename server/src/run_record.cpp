@@ -4,6 +4,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
 #include "marops/core/execution.hpp"
 
@@ -18,15 +19,7 @@ constexpr const char* results_file = "results.csv";
 constexpr const char* commands_file = "commands.jsonl";
 constexpr const char* info_file = "run.json";
 
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(ErrorCategory::io, "cannot open '" + path.string() + "'");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw_config(path.string() + ": invalid JSON: " + e.what());
-  }
-}
+json read_json(const fs::path& path) { return config::read_json_file(path.string()); }
 }  // namespace
 
 std::string make_run_id() {
@@ -119,7 +112,7 @@ std::vector<LoggedCommand> read_run_commands(const std::string& directory) {
     ++number;
     if (line.empty()) continue;
     try {
-      const json c = json::parse(line);
+      const json c = config::parse_json(line, path.string() + ":" + std::to_string(number));
       out.push_back({c.at("step").get<std::int64_t>(), c.at("variable").get<std::string>(), c.at("value").get<double>(),
                      c.value("source", "")});
     } catch (const json::exception& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace marops::server {
 
@@ -10,11 +11,20 @@ using protocol::ErrorCode;
 using protocol::ProtocolError;
 using seconds = std::chrono::duration<double>;
 
+namespace {
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+}  // namespace
+
 Session::Session(SessionConfig config, const Clock& clock, CommandInbox& inbox, StatusSource status)
     : config_(std::move(config)), clock_(clock), inbox_(inbox), status_(std::move(status)) {}
 
 void Session::set_scenario(std::shared_ptr<const LoadedScenario> scenario, SessionOutput& out) {
   scenario_ = std::move(scenario);
+  active_alarms_.clear();  // a new run: its alarms start afresh
   const std::string text = protocol::encode_scenario(scenario_->info, scenario_->catalogue);
   for (auto& [id, c] : clients_) {
     c.subscription.reset();
@@ -33,7 +43,7 @@ std::optional<ClientId> Session::open(std::string& refusal) {
   Client c;
   c.id = "c" + std::to_string(id);
   c.tokens = config_.limits.message_burst;
-  c.refilled = c.window_start = clock_.now();
+  c.refilled = c.window_start = c.opened = c.heard = clock_.now();
   c.last_rate_error = Clock::time_point{};
   c.authorized = config_.token.empty();
   clients_.emplace(id, std::move(c));
@@ -44,7 +54,7 @@ void Session::close(ClientId id, SessionOutput& out) {
   const auto it = clients_.find(id);
   if (it == clients_.end()) return;
   const bool was_controller = is_controller(id);
-  if (was_controller) release_control(it->second);
+  if (was_controller) release_control(it->second, out);
   clients_.erase(it);
   if (was_controller) send_control(out, std::nullopt);
 }
@@ -109,13 +119,36 @@ void Session::send_control(SessionOutput& out, std::optional<ClientId> except) c
   }
 }
 
-// Sets every set-point the controller touched back to zero and gives the lease up.
-void Session::release_control(Client& c) {
+// Sets every set-point the controller touched back to zero and gives the lease up (the dead-man alarm, which
+// concerned its set-points, clears).
+void Session::release_control(Client& c, SessionOutput& out) {
   std::vector<Command> commands;
   for (const auto& [index, held] : c.held) commands.push_back(command(index, 0.0, c.id + ":release"));
   if (!commands.empty()) push(c.held_generation, commands);
   c.held.clear();
   controller_.reset();
+  clear_deadman(out);
+}
+
+// ---- alarms ----
+
+void Session::alarm(const protocol::AlarmInfo& a, SessionOutput& out) {
+  if (a.active) active_alarms_[a.name] = a;
+  else active_alarms_.erase(a.name);
+  broadcast(protocol::encode_alarm(a), out);
+}
+
+std::vector<protocol::AlarmInfo> Session::active_alarms() const {
+  std::vector<protocol::AlarmInfo> out;
+  for (const auto& [name, a] : active_alarms_) out.push_back(a);
+  return out;
+}
+
+void Session::clear_deadman(SessionOutput& out) {
+  if (active_alarms_.count("deadman") == 0) return;
+  alarm(protocol::AlarmInfo{"deadman", false, to_seconds(status_().time), std::nullopt, config_.limits.deadman_timeout_s,
+                            "set-points are being sent again"},
+        out);
 }
 
 // ---- commands ----
@@ -146,8 +179,14 @@ bool Session::admit(ClientId id, Client& c, SessionOutput& out) {
     c.window_count = 0;
   }
   ++c.window_count;
+  if (c.closing) return false;
   if (static_cast<double>(c.window_count) > 10.0 * config_.limits.max_messages_per_s + config_.limits.message_burst) {
-    out.close_for_flood.push_back(id);
+    c.closing = true;
+    out.messages.push_back({id, protocol::encode_error(nullptr, ErrorCode::rate_limited,
+                                                       "message flood: far more than " +
+                                                           std::to_string(static_cast<int>(config_.limits.max_messages_per_s)) +
+                                                           " messages per second; closing the connection")});
+    out.close.push_back({id, "message flood"});
     return false;
   }
   if (c.tokens < 1.0) {
@@ -166,7 +205,9 @@ bool Session::admit(ClientId id, Client& c, SessionOutput& out) {
 
 void Session::receive(ClientId id, std::string_view text, bool binary, SessionOutput& out) {
   const auto it = clients_.find(id);
-  if (it == clients_.end() || !admit(id, it->second, out)) return;
+  if (it == clients_.end()) return;
+  it->second.heard = clock_.now();
+  if (!admit(id, it->second, out)) return;
   if (binary) {
     out.messages.push_back(
         {id, protocol::encode_error(nullptr, ErrorCode::bad_message, "binary frames are not part of marops.v1; send JSON text")});
@@ -201,9 +242,16 @@ void Session::subscribe(ClientId id, Client& c, const protocol::Subscribe& sub, 
                         "variables");
   }
   const double step_rate = scenario_->info.step_rate_hz();
+  if (sub.rate_hz && !(std::isfinite(*sub.rate_hz) && *sub.rate_hz >= config_.limits.min_rate_hz)) {
+    std::ostringstream what;
+    what << "rate_hz = " << *sub.rate_hz << " is outside [" << config_.limits.min_rate_hz << ", " << step_rate
+         << "] Hz (above the step rate means every step)";
+    throw ProtocolError(ErrorCode::out_of_range, what.str(), "rate_hz");
+  }
   const double rate = sub.rate_hz ? std::min(*sub.rate_hz, step_rate) : step_rate;
   Subscription s;
-  s.decimation = std::max(1, static_cast<int>(std::lround(step_rate / rate)));
+  // rate >= min_rate_hz, so the decimation is bounded (step_rate / min_rate_hz) before it becomes an int.
+  s.decimation = std::max(1, static_cast<int>(std::lround(std::min(step_rate / rate, 1.0e9))));
   s.selection = std::move(selection);
   for (const auto i : s.selection) s.key += std::to_string(i) + ",";
   s.generation = scenario_->generation;
@@ -224,6 +272,7 @@ void Session::setpoint(ClientId id, Client& c, const protocol::Setpoint& sp, con
   }
   std::vector<Command> commands;
   const auto now = clock_.now();
+  clear_deadman(out);
   for (std::size_t k = 0; k < indices.size(); ++k) {
     commands.push_back(command(indices[k], sp.values[k].value, c.id));
     c.held[indices[k]] = Held{indices[k], sp.values[k].value, now};
@@ -232,6 +281,29 @@ void Session::setpoint(ClientId id, Client& c, const protocol::Setpoint& sp, con
     throw ProtocolError(ErrorCode::unknown_variable, "the scenario changed; the set-points were not applied", "values");
   }
   if (!rid.is_null()) out.messages.push_back({id, protocol::encode_ack(rid, "setpoint")});
+}
+
+void Session::acquire(ClientId id, Client& c, const protocol::ControlAcquire& a, const json& rid, SessionOutput& out) {
+  if (!config_.token.empty() && !c.authorized) {
+    if (!a.token || *a.token != config_.token) {
+      throw ProtocolError(ErrorCode::unauthorized, "this server needs a token to take control", "token");
+    }
+    c.authorized = true;
+  }
+  if (controller_ && !is_controller(id)) {
+    const std::string& name = clients_.at(*controller_).name;
+    const std::string held = "control is held by " + *holder_id() + (name.empty() ? "" : " (" + name + ")");
+    if (!a.force) throw ProtocolError(ErrorCode::lease_held, held);
+    // A forced takeover needs the server's token (checked above): a server without one offers none.
+    if (config_.token.empty()) {
+      throw ProtocolError(ErrorCode::unauthorized, held + "; this server has no token, so no forced takeover", "force");
+    }
+    release_control(clients_.at(*controller_), out);  // the old holder's set-points go to zero
+  }
+  const bool changed = !is_controller(id);
+  controller_ = id;
+  out.messages.push_back({id, protocol::encode_control(rid, c.id, c.name, true)});
+  if (changed) send_control(out, id);
 }
 
 void Session::handle(ClientId id, const protocol::DecodedMessage& d, SessionOutput& out) {
@@ -249,7 +321,7 @@ void Session::handle(ClientId id, const protocol::DecodedMessage& d, SessionOutp
     c.hello = true;
     c.name = hello->client;
     reply(protocol::encode_welcome(d.id, config_.server_name, c.id, scenario_->info, scenario_->catalogue,
-                                   config_.limits, holder_id(), is_controller(id), status_().state));
+                                   config_.limits, holder_id(), is_controller(id), status_().state, active_alarms()));
   } else if (const auto* sub = std::get_if<protocol::Subscribe>(&msg)) {
     subscribe(id, c, *sub, d.id, out);
   } else if (std::holds_alternative<protocol::Unsubscribe>(msg)) {
@@ -267,24 +339,11 @@ void Session::handle(ClientId id, const protocol::DecodedMessage& d, SessionOutp
       throw ProtocolError(ErrorCode::unsupported, "the scenario changed; the environment was not applied");
     }
     if (!d.id.is_null()) reply(protocol::encode_ack(d.id, "environment"));
-  } else if (const auto* acquire = std::get_if<protocol::ControlAcquire>(&msg)) {
-    if (!config_.token.empty() && !c.authorized) {
-      if (!acquire->token || *acquire->token != config_.token) {
-        throw ProtocolError(ErrorCode::unauthorized, "this server needs a token to take control", "token");
-      }
-      c.authorized = true;
-    }
-    if (controller_ && !is_controller(id)) {
-      const std::string& name = clients_.at(*controller_).name;
-      throw ProtocolError(ErrorCode::lease_held, "control is held by " + *holder_id() + (name.empty() ? "" : " (" + name + ")"));
-    }
-    const bool changed = !controller_;
-    controller_ = id;
-    reply(protocol::encode_control(d.id, c.id, c.name, true));
-    if (changed) send_control(out, id);
+  } else if (const auto* a = std::get_if<protocol::ControlAcquire>(&msg)) {
+    acquire(id, c, *a, d.id, out);
   } else if (std::holds_alternative<protocol::ControlRelease>(msg)) {
     require_control(id, "control_release");
-    release_control(c);
+    release_control(c, out);
     reply(protocol::encode_control(d.id, std::nullopt, "", false));
     send_control(out, id);
   } else if (const auto* sim = std::get_if<protocol::SimCommand>(&msg)) {
@@ -298,6 +357,31 @@ void Session::handle(ClientId id, const protocol::DecodedMessage& d, SessionOutp
 }
 
 void Session::tick(SessionOutput& out) {
+  timeouts(out);
+  deadman(out);
+}
+
+void Session::timeouts(SessionOutput& out) {
+  const auto now = clock_.now();
+  for (auto& [id, c] : clients_) {
+    if (c.hello || c.closing || now - c.opened <= seconds(config_.limits.hello_timeout_s)) continue;
+    c.closing = true;
+    out.messages.push_back({id, protocol::encode_error(nullptr, ErrorCode::hello_required,
+                                                       "no hello within " + number_text(config_.limits.hello_timeout_s) +
+                                                           " s of connecting; closing the connection")});
+    out.close.push_back({id, "no hello"});
+  }
+  if (controller_ && now - clients_.at(*controller_).heard > seconds(config_.limits.lease_timeout_s)) {
+    const ClientId holder = *controller_;
+    release_control(clients_.at(holder), out);
+    out.messages.push_back({holder, protocol::encode_error(nullptr, ErrorCode::not_controller,
+                                                           "the control lease lapsed: no message for " +
+                                                               number_text(config_.limits.lease_timeout_s) + " s")});
+    send_control(out, std::nullopt);
+  }
+}
+
+void Session::deadman(SessionOutput& out) {
   if (!controller_) return;
   Client& c = clients_.at(*controller_);
   const auto timeout = seconds(config_.limits.deadman_timeout_s);
@@ -312,10 +396,9 @@ void Session::tick(SessionOutput& out) {
   }
   if (commands.empty()) return;
   push(c.held_generation, commands);
-  out.messages.push_back(
-      {*controller_, protocol::encode_alarm(protocol::AlarmInfo{
-                         "deadman", true, to_seconds(status_().time), std::nullopt, config_.limits.deadman_timeout_s,
-                         "set-points not refreshed within the dead-man timeout fell back to zero: " + names})});
+  alarm(protocol::AlarmInfo{"deadman", true, to_seconds(status_().time), std::nullopt, config_.limits.deadman_timeout_s,
+                            "set-points not refreshed within the dead-man timeout fell back to zero: " + names},
+        out);
 }
 
 }  // namespace marops::server

@@ -6,7 +6,11 @@
 //   - the control lease: one controller; acquired, released, refused while another holds it (lease_held); a client
 //     holding it that goes away, or releases it, sets every set-point it held back to zero;
 //   - the dead-man: a held set-point not refreshed within limits.deadman_timeout_s falls back to zero (with an alarm);
-//   - the rate limit: a token bucket (max_messages_per_s, message_burst); a flood far beyond it closes the connection.
+//   - the rate limit: a token bucket (max_messages_per_s, message_burst); a flood far beyond it closes the connection
+//     (an error first, then a close with its reason);
+//   - timeouts (tick): a connection without hello after limits.hello_timeout_s is closed; the lease lapses after
+//     limits.lease_timeout_s without any message from its holder (its set-points go to zero, everybody is told);
+//   - alarms: the active ones are kept (raise and clear events from the host, the dead-man's own) and listed in welcome.
 // Runs on one thread (the network thread); not thread-safe itself.
 #include <cstdint>
 #include <functional>
@@ -55,7 +59,12 @@ struct SessionOutput {
     std::string text;
   };
   std::vector<Message> messages;
-  std::vector<ClientId> close_for_flood;
+  // Connections to close with WebSocket code 1008 (policy violation) and this reason, after their messages.
+  struct Close {
+    ClientId client;
+    std::string reason;
+  };
+  std::vector<Close> close;
   std::vector<SimRequest> sim;
 };
 
@@ -75,8 +84,11 @@ class Session {
   // One WebSocket message (rate limit, decoding, the rules).
   void receive(ClientId client, std::string_view text, bool binary, SessionOutput& out);
   void handle(ClientId client, const protocol::DecodedMessage& message, SessionOutput& out);
-  // Dead-man check; call often (the server: every 20 ms).
+  // Dead-man, hello and lease timeouts; call often (the server: every 20 ms).
   void tick(SessionOutput& out);
+  // An alarm raised or cleared (by the host's alarm monitor): broadcast, and kept while active for welcome.
+  void alarm(const protocol::AlarmInfo& alarm, SessionOutput& out);
+  std::vector<protocol::AlarmInfo> active_alarms() const;
 
   // To every client that said hello.
   void broadcast(const std::string& text, SessionOutput& out) const;
@@ -96,6 +108,8 @@ class Session {
     std::string id, name;
     bool hello = false;
     bool authorized = false;
+    bool closing = false;  // a close was asked for; ignore it until it happens
+    Clock::time_point opened, heard;  // connected; the last message received
     std::optional<Subscription> subscription;
     double tokens = 0.0;
     Clock::time_point refilled, last_rate_error, window_start;
@@ -109,11 +123,15 @@ class Session {
   void require_control(ClientId id, const char* what) const;
   std::optional<std::string> holder_id() const;
   void send_control(SessionOutput& out, std::optional<ClientId> except) const;
-  void release_control(Client& c);
+  void release_control(Client& c, SessionOutput& out);
+  void clear_deadman(SessionOutput& out);
   Command command(std::size_t index, double value, const std::string& source) const;
   bool push(std::uint64_t generation, std::vector<Command>& commands);
   void subscribe(ClientId id, Client& c, const protocol::Subscribe& sub, const nlohmann::json& rid, SessionOutput& out);
   void setpoint(ClientId id, Client& c, const protocol::Setpoint& sp, const nlohmann::json& rid, SessionOutput& out);
+  void acquire(ClientId id, Client& c, const protocol::ControlAcquire& a, const nlohmann::json& rid, SessionOutput& out);
+  void deadman(SessionOutput& out);
+  void timeouts(SessionOutput& out);
 
   SessionConfig config_;
   const Clock& clock_;
@@ -122,6 +140,7 @@ class Session {
   std::shared_ptr<const LoadedScenario> scenario_;
   std::map<ClientId, Client> clients_;
   std::optional<ClientId> controller_;
+  std::map<std::string, protocol::AlarmInfo> active_alarms_;  // by name
   ClientId next_id_ = 0;
 };
 

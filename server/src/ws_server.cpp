@@ -13,6 +13,7 @@
 #include <websocketpp/server.hpp>
 
 #include "marops/core/version.hpp"
+#include "origin.hpp"
 #include "session.hpp"
 #include "telemetry.hpp"
 
@@ -41,7 +42,8 @@ class WsServer::Impl {
       : host_(host),
         options_(std::move(options)),
         session_(SessionConfig{std::string("marops ") + version_string, options_.token, options_.limits}, clock_,
-                 host.inbox(), [&host] { return host.status(); }) {
+                 host.inbox(), [&host] { return host.status(); }),
+        origins_(options_.bind_address, options_.port, options_.allowed_origins) {
     if (!is_loopback_address(options_.bind_address) && options_.token.empty()) {
       throw std::runtime_error("binding " + options_.bind_address +
                                " (not loopback) needs --token: clients must present it to take control");
@@ -94,6 +96,7 @@ class WsServer::Impl {
     if (wec) throw std::runtime_error("cannot accept: " + wec.message());
     boost::system::error_code local_ec;
     port_ = endpoint_.get_local_endpoint(local_ec).port();
+    origins_ = OriginPolicy(options_.bind_address, port_, options_.allowed_origins);
     status_timer_ = std::make_unique<boost::asio::steady_timer>(io_);
     deadman_timer_ = std::make_unique<boost::asio::steady_timer>(io_);
     arm_status_timer();
@@ -163,10 +166,10 @@ class WsServer::Impl {
       const auto it = handles_.find(m.to);
       if (it != handles_.end()) send(it->second, m.text);
     }
-    for (const ClientId id : out.close_for_flood) {
-      const auto it = handles_.find(id);
+    for (const auto& c : out.close) {
+      const auto it = handles_.find(c.client);
       websocketpp::lib::error_code ec;
-      if (it != handles_.end()) endpoint_.close(it->second, websocketpp::close::status::policy_violation, "message flood", ec);
+      if (it != handles_.end()) endpoint_.close(it->second, websocketpp::close::status::policy_violation, c.reason, ec);
     }
     for (const auto& r : out.sim) forward(r);
   }
@@ -188,8 +191,24 @@ class WsServer::Impl {
   }
 
   // ---- HTTP and the handshake ----
+  // The Host rule (DNS rebinding) for every request; origin.hpp.
+  bool host_refused(const Endpoint::connection_ptr& con) {
+    if (origins_.host_allowed(con->get_request_header("Host"))) return false;
+    con->set_status(static_cast<websocketpp::http::status_code::value>(421));
+    con->replace_header("Content-Type", "text/plain; charset=utf-8");
+    con->set_body("misdirected request: the Host header does not name this server\n");
+    return true;
+  }
+
   bool on_validate(Hdl h) {
     auto con = endpoint_.get_con_from_hdl(h);
+    if (host_refused(con)) return false;
+    if (!origins_.origin_allowed(con->get_request_header("Origin"), con->get_request_header("Host"))) {
+      con->set_status(websocketpp::http::status_code::forbidden);
+      con->replace_header("Content-Type", "text/plain; charset=utf-8");
+      con->set_body("forbidden: the page's origin may not open this server's WebSocket (marops serve --allow-origin)\n");
+      return false;
+    }
     if (request_path(con) != "/ws") {
       con->set_status(websocketpp::http::status_code::not_found);
       return false;
@@ -206,6 +225,7 @@ class WsServer::Impl {
 
   void on_http(Hdl h) {
     auto con = endpoint_.get_con_from_hdl(h);
+    if (host_refused(con)) return;
     const HttpResponse r = http_response(request_path(con), options_.web_dir, host_.status(), session_.clients());
     con->set_status(static_cast<websocketpp::http::status_code::value>(r.status));
     con->replace_header("Content-Type", r.content_type);
@@ -256,7 +276,9 @@ class WsServer::Impl {
     const LoadedScenario* scenario = session_.scenario();
     if (closing_ || !scenario || frame.generation != scenario->generation) return;
     for (const auto& a : frame.alarms) {
-      broadcast(protocol::encode_alarm(protocol::AlarmInfo{a.name, a.raised, a.t, a.value, a.threshold, a.message}));
+      deliver([&](SessionOutput& out) {
+        session_.alarm(protocol::AlarmInfo{a.name, a.raised, a.t, a.value, a.threshold, a.message}, out);
+      });
     }
     telemetry_.begin(frame);
     for (auto& [hdl, id] : connections_) {
@@ -271,10 +293,6 @@ class WsServer::Impl {
       }
       con->send(telemetry_.message(*s), websocketpp::frame::opcode::text);
     }
-  }
-
-  void broadcast(const std::string& text) {
-    deliver([&](SessionOutput& out) { session_.broadcast(text, out); });
   }
 
   // ---- timers ----
@@ -300,6 +318,7 @@ class WsServer::Impl {
   ServerOptions options_;
   SteadyClock clock_;
   Session session_;
+  OriginPolicy origins_;
   TelemetryEncoder telemetry_;
   boost::asio::io_context io_;
   Endpoint endpoint_;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "http.hpp"
 #include "sim_host.hpp"
@@ -18,6 +19,8 @@ struct ServerOptions {
   unsigned short port = 8080;  // 0: an ephemeral port (see WsServer::port)
   std::string token;           // required to control when not empty (and to bind a non-loopback address)
   std::string web_dir;         // static files; empty or missing: a built-in page
+  // Browser origins besides the server's own that may open the WebSocket (origin.hpp: the Origin and Host rules).
+  std::vector<std::string> allowed_origins;
   protocol::Limits limits;
   bool quiet = false;  // no connection log lines on stderr
 };
@@ -25,7 +28,8 @@ struct ServerOptions {
 class WsServer {
  public:
   // The host must outlive the server, and its simulation thread must be stopped (SimulationHost::stop) before the
-  // server is destroyed: the host's listeners post into the server's event loop. Throws std::runtime_error when a non-loopback bind has no token.
+  // server is destroyed: the host's listeners post into the server's event loop. Throws std::runtime_error when a
+  // non-loopback bind has no token, std::invalid_argument for a malformed allowed origin.
   WsServer(SimulationHost& host, ServerOptions options);
   ~WsServer();
   WsServer(const WsServer&) = delete;

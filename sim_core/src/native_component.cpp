@@ -1,5 +1,6 @@
 #include "marops/core/native_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -66,6 +67,29 @@ NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::max(double v
   description_.variables[index_].max = v;
   return *this;
 }
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::min_from(const std::string& parameter, double factor) {
+  description_.variables[index_].min_from = VariableDescription::ParameterBound{parameter, factor};
+  return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::max_from(const std::string& parameter, double factor) {
+  description_.variables[index_].max_from = VariableDescription::ParameterBound{parameter, factor};
+  return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::choices(
+    std::initializer_list<VariableDescription::Choice> values) {
+  auto& v = description_.variables[index_];
+  v.choices.assign(values.begin(), values.end());
+  for (const auto& c : v.choices) {
+    const double x = static_cast<double>(c.value);
+    v.min = v.min ? std::min(*v.min, x) : x;
+    v.max = v.max ? std::max(*v.max, x) : x;
+  }
+  return *this;
+}
+NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::unit(const std::string& unit) {
+  description_.variables[index_].unit = unit;
+  return *this;
+}
 NativeComponent::VariableBuilder& NativeComponent::VariableBuilder::file_path() {
   description_.variables[index_].file_path = true;
   return *this;
@@ -122,6 +146,13 @@ NativeComponent::VariableBuilder NativeComponent::string(const std::string& name
   MAROPS_DECLARE(VariableType::string, strings_, v.start_string = *member);
 }
 #undef MAROPS_DECLARE
+
+NativeComponent::VariableBuilder NativeComponent::refine(const std::string& name) {
+  for (std::size_t i = 0; i < description_.variables.size(); ++i) {
+    if (description_.variables[i].name == name) return VariableBuilder(description_, i);
+  }
+  throw_usage(description_.type_name + ": refine('" + name + "'): no such variable");
+}
 
 void NativeComponent::real_array(const std::string& name, double* first, int count, Causality causality,
                                  const std::string& unit, const std::string& description, std::optional<double> min,

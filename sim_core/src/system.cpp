@@ -32,20 +32,6 @@ bool glob_match(const std::string& pattern, const std::string& text) {
 }
 
 namespace {
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 std::string join(const std::vector<std::string>& items, const char* sep = ", ") {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
@@ -57,25 +43,6 @@ std::string suggestion(const std::string& name, const std::vector<std::string>& 
   return close.empty() ? std::string() : " (did you mean: " + join(close) + "?)";
 }
 }  // namespace
-
-std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& candidates,
-                                       std::size_t max_count) {
-  std::vector<std::pair<std::size_t, std::string>> scored;
-  for (const auto& c : candidates) {
-    std::size_t d = edit_distance(name, c);
-    // Names containing the query (or contained in it) are good suggestions even when long.
-    if (c.find(name) != std::string::npos || name.find(c) != std::string::npos) d = std::min<std::size_t>(d, 2);
-    scored.emplace_back(d, c);
-  }
-  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  const std::size_t limit = std::max<std::size_t>(3, name.size() / 2);
-  std::vector<std::string> out;
-  for (const auto& [d, c] : scored) {
-    if (out.size() >= max_count || d > limit) break;
-    out.push_back(c);
-  }
-  return out;
-}
 
 void System::add_component(const std::string& name, std::unique_ptr<Component> component, int step_multiple,
                            const std::string& origin) {

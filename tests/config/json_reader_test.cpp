@@ -112,3 +112,23 @@ TEST(JsonReader, UnreadableFileIsAnIoErrorNamingTheReference) {
 }
 
 }  // namespace marops::config
+
+namespace marops::config {
+
+TEST(JsonReader, NestingIsLimited) {
+  const auto nested = [](std::size_t levels) { return std::string(levels, '[') + std::string(levels, ']'); };
+  EXPECT_NO_THROW(parse_json(nested(max_json_depth), "ok.json"));
+  const JsonError e = error_of([&] { parse_json(R"({"a": [1, {"b": )" + nested(max_json_depth) + "}]}", "f.json"); });
+  EXPECT_EQ(e.problem(), JsonProblem::invalid);
+  // The array at /a/1/b sits at level 4; the first refused one is 125 levels further in.
+  std::string pointer = "/a/1/b";
+  for (std::size_t i = 0; i < max_json_depth - 3; ++i) pointer += "/0";
+  EXPECT_EQ(e.pointer(), pointer);
+  EXPECT_NE(std::string(e.what()).find("f.json: /a/1/b/0/0"), std::string::npos) << e.what();
+  const JsonError huge = error_of([&] { parse_json<nlohmann::ordered_json>(nested(100000), "huge.json"); });
+  EXPECT_NE(std::string(huge.what()).find("nested deeper than 128 levels"), std::string::npos);
+  // Syntax errors are still reported with line and column.
+  EXPECT_NE(std::string(error_of([&] { parse_json("[1,\n 2,", "s.json"); }).what()).find("s.json:2:"), std::string::npos);
+}
+
+}  // namespace marops::config

@@ -215,3 +215,25 @@ TEST(Scenario, DeterministicCsvBytes) {
 }
 
 }  // namespace marops
+
+// A document nested 10^5 deep (it once crashed the CLI in the recursive copy of `extends` resolution) is refused at
+// parsing, naming the file and the path, before any value is built; so is one in a file it extends. A document at
+// the limit (128 levels) parses.
+TEST_F(ScenarioFiles, DeeplyNestedJsonIsRefusedNamingFileAndPath) {
+  const std::size_t deep = 100000;
+  const std::string nested = std::string(deep, '[') + std::string(deep, ']');
+  const std::string p = write("deep.json", R"({ "name": "deep", "components": )" + nested + "}");
+  const std::string m = error_of(p);
+  EXPECT_NE(m.find("deep.json: /components/0/0/0"), std::string::npos) << m.substr(0, 300);
+  EXPECT_NE(m.find("nested deeper than 128 levels"), std::string::npos) << m.substr(0, 300);
+  EXPECT_LT(m.size(), 400u);
+  write("deep_base.json", R"({ "name": "b", "x": )" + nested + "}");
+  const std::string child = write("child.json", R"({ "extends": "deep_base.json", "name": "c" })");
+  const std::string m2 = error_of(child);
+  EXPECT_NE(m2.find("deep_base.json: /x/0/0"), std::string::npos) << m2.substr(0, 300);
+  std::string objects;
+  for (std::size_t i = 0; i < deep; ++i) objects += R"({"a":)";
+  objects += "1" + std::string(deep, '}');
+  const std::string m3 = error_of(write("deep_objects.json", objects));
+  EXPECT_NE(m3.find("deep_objects.json: /a/a/a"), std::string::npos) << m3.substr(0, 300);
+}

@@ -15,6 +15,7 @@ marops_add_test(test_core
     math_percentile_test.cpp
     numeric_table_test.cpp
     number_text_test.cpp
+    suggest_test.cpp
   LIBS marops_models
   LABELS core)
 

@@ -2,6 +2,8 @@
 // mapping; on a hand-built catalogue and on one built from a real System.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 #include "marops/protocol/catalogue.hpp"
@@ -132,4 +134,123 @@ TEST(Catalogue, FromARealSystem) {
   EXPECT_EQ(force.handle.instance, h.instance);
   EXPECT_EQ(force.handle.reference, h.reference);
   EXPECT_EQ(setpoint_error(c, {"msd.x", 1.0, false}), ErrorCode::not_operator_input);
+}
+
+// A 60 000-character name is refused before any lookup or suggestion search: the suggester's comparison counter does
+// not move, the error names the field and the limit, and its message does not echo the whole name.
+TEST(Catalogue, OverlongNamesAreRefusedBeforeAnySearch) {
+  const auto c = catalogue();
+  const std::string huge(60000, 'z');
+  const auto before = marops::suggestion_work();
+  try {
+    c.resolve_selection({"crane.*", huge});
+    FAIL() << "an overlong pattern was accepted";
+  } catch (const ProtocolError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::out_of_range);
+    EXPECT_EQ(e.field(), "variables/1");
+    EXPECT_NE(std::string(e.what()).find("256"), std::string::npos) << e.what();
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+  }
+  std::string field;
+  EXPECT_EQ(setpoint_error(c, SetpointValue{huge, 1.0, false}, &field), ErrorCode::out_of_range);
+  EXPECT_EQ(field, "values");
+  const auto after = marops::suggestion_work();
+  EXPECT_EQ(after.comparisons, before.comparisons);
+  EXPECT_EQ(after.cells, before.cells);
+  // A name at the limit is looked up (and searched) as before.
+  EXPECT_EQ(setpoint_error(c, SetpointValue{std::string(256, 'z'), 1.0, false}), ErrorCode::unknown_variable);
+}
+
+namespace {
+std::string message_of(const Catalogue& c, SetpointValue v) {
+  try {
+    c.check_setpoint(v);
+  } catch (const ProtocolError& e) {
+    return std::string(to_string(e.code())) + ": " + e.what();
+  }
+  return "accepted";
+}
+std::string environment_message(const Catalogue& c, const Environment& e) {
+  try {
+    c.environment_assignments(e);
+  } catch (const ProtocolError& x) {
+    return std::string(to_string(x.code())) + ": " + x.what();
+  }
+  return "accepted";
+}
+}  // namespace
+
+// Every operator input and every environment variable of the shipped scenarios declares min and max (booleans
+// are 0/1 by type); integers that choose declare their choices.
+TEST(Catalogue, ShippedScenariosDeclareTheRangeOfEveryOperatorInput) {
+  const std::string root = std::string(MAROPS_SOURCE_DIR) + "/scenarios/";
+  for (const char* file : {"gunnerus_crane.json", "gunnerus_dp.json", "examples/crane_slew.json",
+                           "examples/crane_heave_compensation.json", "examples/mass_spring_damper.json",
+                           "examples/vessel_beam_sea.json"}) {
+    const auto scenario = marops::load_scenario(root + file, marops::models::builtin_registry());
+    const Catalogue c(scenario.execution->system(), scenario.operator_inputs, scenario.environment);
+    std::vector<std::string> names = c.operator_inputs();
+    for (const auto& b : c.environment()) names.push_back(b.variable);
+    EXPECT_FALSE(names.empty()) << file;
+    for (const auto& name : names) {
+      const VariableInfo& v = c.variables()[static_cast<std::size_t>(c.find(name))];
+      if (v.type == VariableType::boolean) continue;
+      ASSERT_TRUE(v.min && v.max) << file << ": " << name << " declares no range";
+      EXPECT_TRUE(std::isfinite(*v.min) && std::isfinite(*v.max) && *v.min < *v.max) << file << ": " << name;
+      if (v.type == VariableType::integer && name.find("wave_spectrum") != std::string::npos) {
+        EXPECT_EQ(v.choices.size(), 6u) << name;
+      }
+    }
+  }
+}
+
+// The crane's set-point ranges are its own speed-limit parameters, read from the loaded scenario (so a parameter
+// set with other limits gives other ranges); refusals name the field, the value, min and max; the vessel's
+// environment inputs refuse what would fail the run (wave_height 1e308, wave_spectrum 1e300).
+TEST(Catalogue, RangesComeFromTheModelAndRefuseWhatWouldFailTheRun) {
+  const auto scenario = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_crane.json",
+                                              marops::models::builtin_registry());
+  const auto& system = scenario.execution->system();
+  const Catalogue c(system, scenario.operator_inputs, scenario.environment);
+  const auto parameter = [&](const std::string& name) { return scenario.execution->get_real(system.resolve(name)); };
+  const auto& slew = c.variables()[static_cast<std::size_t>(c.find("crane.craneSetPoint1[1]"))];
+  EXPECT_EQ(slew.unit, "rad/s");
+  EXPECT_EQ(*slew.max, parameter("crane.slew_speed_max"));
+  EXPECT_EQ(*slew.min, -parameter("crane.slew_speed_max"));
+  for (int k = 1; k <= 3; ++k) {
+    const auto& cyl = c.variables()[static_cast<std::size_t>(c.find("crane.craneSetPoint1[" + std::to_string(k + 1) + "]"))];
+    EXPECT_EQ(cyl.unit, "m/s");
+    EXPECT_EQ(*cyl.max, parameter("crane.cylinder_speed_max[" + std::to_string(k) + "]"));
+  }
+  const auto& winch = c.variables()[static_cast<std::size_t>(c.find("crane.winchSetPoint"))];
+  EXPECT_EQ(*winch.max, parameter("crane.winch_speed_max"));
+
+  const std::string three = message_of(c, {"crane.craneSetPoint1[1]", 3.0, false});
+  EXPECT_EQ(three, "out_of_range: crane.craneSetPoint1[1] = 3 is outside its range [-0.2, 0.2] rad/s");
+  EXPECT_EQ(message_of(c, {"crane.craneSetPoint1[1]", 1e308, false}).rfind("out_of_range", 0), 0u);
+  EXPECT_EQ(message_of(c, {"crane.craneSetPoint1[1]", 0.2, false}), "accepted");
+  EXPECT_EQ(message_of(c, {"vesselModel.wave_spectrum", 1e300, false}).rfind("out_of_range", 0), 0u);
+  const std::string seven = message_of(c, {"vesselModel.wave_spectrum", 7.0, false});
+  EXPECT_NE(seven.find("[0, 5]"), std::string::npos) << seven;
+  EXPECT_EQ(message_of(c, {"vesselModel.wave_spectrum", 2.0, false}), "accepted");
+  EXPECT_EQ(message_of(c, {"vesselModel.wave_height", 1e308, false}).rfind("out_of_range", 0), 0u);
+
+  Environment e;
+  e.wave_height_m = 1e308;
+  e.wind_speed_m_per_s = 5.0;
+  const std::string huge = environment_message(c, e);
+  EXPECT_EQ(huge, "out_of_range: 'wave_height_m' = 1e+308 is outside the range [0, 30] m of vesselModel.wave_height");
+  Environment ok;
+  ok.wave_height_m = 3.0;
+  EXPECT_EQ(c.environment_assignments(ok).size(), 1u);
+  // The catalogue shows the choices of an enumeration with their names.
+  const auto json = c.variables_json();
+  bool found = false;
+  for (const auto& v : json) {
+    if (v["name"] != "vesselModel.wave_spectrum") continue;
+    found = true;
+    EXPECT_EQ(v["choices"][1]["name"], "jonswap");
+    EXPECT_EQ(v["choices"][1]["value"], 1);
+  }
+  EXPECT_TRUE(found);
 }

@@ -57,7 +57,9 @@ TEST(ClientMessages, NotAnObjectOrNoType) {
   const auto e = decode_error(R"({"id":1})");
   EXPECT_EQ(e.code(), ErrorCode::bad_message);
   EXPECT_EQ(e.field(), "type");
-  EXPECT_EQ(decode_error(R"({"type":5})").code(), ErrorCode::wrong_type);
+  const auto t = decode_error(R"({"type":5})");  // docs/protocol.md: type missing or not a string
+  EXPECT_EQ(t.code(), ErrorCode::bad_message);
+  EXPECT_EQ(t.field(), "type");
   EXPECT_EQ(decode_error(R"({"type":"ping","id":[1]})").code(), ErrorCode::wrong_type);
 }
 
@@ -211,4 +213,17 @@ TEST(ClientMessages, ErrorTextsNameTypePathValueAndExpectation) {
   e = decode_error(R"({"id":4})");
   EXPECT_STREQ(e.what(), "message: /: missing required key \"type\"");
   EXPECT_EQ(e.id(), 4);
+}
+
+// A message nested 10^5 deep is refused before any value is built (bad_message naming the path), arrays or objects.
+TEST(ClientMessages, DeeplyNestedMessagesAreRefused) {
+  const std::size_t deep = 100000;
+  const auto e = decode_error(R"({"type":"ping","id":"d","payload":)" + std::string(deep, '[') + std::string(deep, ']') + "}");
+  EXPECT_EQ(e.code(), ErrorCode::bad_message);
+  EXPECT_EQ(e.field().rfind("payload/0/0/0", 0), 0u) << e.field().substr(0, 100);
+  EXPECT_NE(std::string(e.what()).find("nested deeper than 128 levels"), std::string::npos) << e.what();
+  std::string objects = R"({"type":"ping","payload":)";
+  for (std::size_t i = 0; i < deep; ++i) objects += R"({"a":)";
+  objects += "1" + std::string(deep + 1, '}');
+  EXPECT_EQ(decode_error(objects).code(), ErrorCode::bad_message);
 }

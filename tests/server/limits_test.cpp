@@ -3,6 +3,8 @@
 // serving the others throughout.
 #include "server_fixture.hpp"
 
+#include "marops/core/suggest.hpp"
+
 using namespace marops::testing;
 
 TEST(Limits, MalformedAndUnknownMessagesGetErrorsAndTheSessionGoesOn) {
@@ -16,7 +18,7 @@ TEST(Limits, MalformedAndUnknownMessagesGetErrorsAndTheSessionGoesOn) {
       {"[1,2,3]", "bad_message"},
       {R"({"id":"x"})", "bad_message"},
       {R"({"type":"fly_to_the_moon","id":"u"})", "unknown_type"},
-      {R"({"type":42})", "wrong_type"},
+      {R"({"type":42})", "bad_message"},
       {R"({"type":"subscribe","variables":"msd.x"})", "wrong_type"},
       {R"({"type":"subscribe","variables":["msd.x"],"rate_hz":"fast"})", "wrong_type"},
       {R"({"type":"sim","command":"set_rtf","rtf":"1"})", "wrong_type"},
@@ -140,4 +142,88 @@ TEST(Limits, NonLoopbackBindNeedsAToken) {
   EXPECT_TRUE(marops::server::is_loopback_address("127.0.0.1"));
   EXPECT_TRUE(marops::server::is_loopback_address("::1"));
   EXPECT_FALSE(marops::server::is_loopback_address("192.168.1.4"));
+}
+
+// An unknown 60 000-character name (in subscribe and in setpoint) is refused before any search: the suggester's
+// comparison counter does not move, and a second client's telemetry over that time has no gap in its step sequence.
+TEST(Limits, OverlongNamesAreRefusedBeforeAnySearchAndTelemetryGoesOn) {
+  TestServer s;
+  auto watcher = connect(s, "watcher");
+  const json sub = request(*watcher, json{{"type", "subscribe"}, {"variables", {"msd.x"}}}, "sub");
+  ASSERT_EQ(sub["type"], "subscribed");
+  ASSERT_EQ(sub["decimation"], 1);
+  auto c = connect(s, "long");
+  ASSERT_EQ(request(*c, json{{"type", "control_acquire"}}, "acq")["type"], "control");
+  const std::string huge(60000, 'q');
+  const auto before = marops::suggestion_work();
+  for (int k = 0; k < 5; ++k) {
+    const json e1 = request(*c, json{{"type", "subscribe"}, {"variables", {huge}}}, "s" + std::to_string(k));
+    EXPECT_EQ(e1["type"], "error");
+    EXPECT_EQ(e1["code"], "out_of_range");
+    EXPECT_LT(e1.dump().size(), 1000u);  // the name is not echoed back
+    const json e2 = request(*c, json{{"type", "setpoint"}, {"values", {{huge, 1.0}}}}, "p" + std::to_string(k));
+    EXPECT_EQ(e2["type"], "error");
+    EXPECT_EQ(e2["code"], "out_of_range");
+  }
+  const auto after = marops::suggestion_work();
+  EXPECT_EQ(after.comparisons, before.comparisons);
+  EXPECT_EQ(after.cells, before.cells);
+  // Every frame from the first one received to one published after the refusals, without a gap.
+  const std::int64_t end_step = static_cast<std::int64_t>(s.host().status().step) + 20;
+  std::int64_t last = -1;
+  std::size_t frames = 0;
+  while (last < end_step) {
+    const auto m = watcher->wait_type("telemetry", 5s);
+    ASSERT_TRUE(m) << "telemetry stopped after step " << last;
+    const std::int64_t step = m->message["step"].get<std::int64_t>();
+    if (last >= 0) ASSERT_EQ(step, last + 1) << "a gap in the watcher's telemetry";
+    last = step;
+    ++frames;
+  }
+  EXPECT_GT(frames, 20u);
+  expect_alive(*c);
+}
+
+// With --max-message raised to 300 KB (it once crashed the server at 200 KB), a message nested 10^5 deep is answered
+// with bad_message and the server goes on.
+TEST(Limits, DeeplyNestedMessageIsRefused) {
+  marops::server::ServerOptions options;
+  options.limits.max_message_bytes = 300 * 1024;
+  TestServer s(options);
+  auto bystander = connect(s, "bystander");
+  auto c = connect(s, "deep");
+  const std::size_t deep = 100000;
+  c->send(R"({"type":"ping","payload":)" + std::string(deep, '[') + std::string(deep, ']') + "}");
+  const auto e = c->wait_type("error", 10s);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->message["code"], "bad_message");
+  EXPECT_NE(e->message["message"].get<std::string>().find("nested deeper than 128 levels"), std::string::npos);
+  expect_alive(*c);
+  expect_alive(*bystander);
+}
+
+// Sockets that never say hello are closed after the hello timeout (with an error and a close reason first), so they
+// cannot hold every client slot; a client that said hello stays.
+TEST(Limits, SilentSocketsAreClosedAfterTheHelloTimeout) {
+  marops::server::ServerOptions options;
+  options.limits.hello_timeout_s = 0.3;
+  options.limits.max_clients = 4;
+  TestServer s(options);
+  auto talker = connect(s, "talker");
+  std::vector<std::unique_ptr<marops::client::Client>> silent;
+  for (int i = 0; i < 3; ++i) {
+    silent.push_back(std::make_unique<marops::client::Client>());
+    silent.back()->connect(s.url());
+  }
+  for (auto& c : silent) {
+    const auto e = c->wait_type("error", 10s);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->message["code"], "hello_required");
+    EXPECT_TRUE(c->wait_closed(10s));
+    EXPECT_EQ(c->close_code(), 1008);
+  }
+  // The slots are free again.
+  auto again = connect(s, "again");
+  expect_alive(*again);
+  expect_alive(*talker);
 }

@@ -226,10 +226,18 @@ TEST_F(SessionTest, SustainedFloodClosesTheConnection) {
   const ClientId a = greeted("a");
   // More than 10 x rate + burst (120) messages within two seconds.
   int sent = 1;  // the hello
-  for (; sent < 130 && last_.close_for_flood.empty(); ++sent) send(a, json{{"type", "ping"}});
+  std::vector<json> replies;
+  for (; sent < 130 && last_.close.empty(); ++sent) replies = send(a, json{{"type", "ping"}});
   EXPECT_EQ(sent, 121);
-  ASSERT_EQ(last_.close_for_flood.size(), 1u);
-  EXPECT_EQ(last_.close_for_flood[0], a);
+  ASSERT_EQ(last_.close.size(), 1u);
+  EXPECT_EQ(last_.close[0].client, a);
+  EXPECT_EQ(last_.close[0].reason, "message flood");
+  // The client is told why before the close.
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0]["code"], "rate_limited");
+  EXPECT_NE(replies[0]["message"].get<std::string>().find("closing"), std::string::npos);
+  EXPECT_TRUE(send(a, json{{"type", "ping"}}).empty());  // nothing more while the close happens
+  EXPECT_TRUE(last_.close.empty());
 }
 
 TEST_F(SessionTest, SetpointsCheckedAgainstAnOldScenarioAreRefused) {
@@ -272,4 +280,161 @@ TEST_F(SessionTest, EnvironmentNeedsABindingInTheScenario) {
 }
 
 }  // namespace
+
+
+TEST_F(SessionTest, AConnectionWithoutHelloIsClosedAfterTheHelloTimeout) {
+  const ClientId quiet = open();
+  const ClientId greeter = greeted("g");
+  SessionOutput out;
+  clock_.advance(5s);  // exactly the timeout: still open
+  session_.tick(out);
+  EXPECT_TRUE(out.close.empty());
+  clock_.advance(1ms);
+  session_.tick(out);
+  ASSERT_EQ(out.close.size(), 1u);
+  EXPECT_EQ(out.close[0].client, quiet);
+  EXPECT_EQ(out.close[0].reason, "no hello");
+  ASSERT_EQ(out.messages.size(), 1u);
+  EXPECT_EQ(out.messages[0].to, quiet);
+  EXPECT_EQ(json::parse(out.messages[0].text)["code"], "hello_required");
+  SessionOutput again;
+  session_.tick(again);  // asked once only
+  EXPECT_TRUE(again.close.empty());
+  (void)greeter;
+}
+
+TEST_F(SessionTest, TheLeaseLapsesAfterItsHoldersSilence) {
+  const ClientId a = greeted("a");
+  const ClientId b = greeted("b");
+  only(a, acquire);
+  only(a, setpoint(0.5));
+  drain();
+  SessionOutput out;
+  // b keeps talking; a says nothing for the lease timeout (10 s): still its lease.
+  for (int k = 0; k < 10; ++k) {
+    clock_.advance(1s);
+    only(b, json{{"type", "ping"}});
+    session_.tick(out);
+  }
+  drain();  // the dead-man's zero
+  EXPECT_EQ(only(b, acquire)["code"], "lease_held");
+  clock_.advance(1ms);
+  out = SessionOutput{};
+  session_.tick(out);
+  bool told_a = false, told_b = false;
+  for (const auto& m : out.messages) {
+    const json j = json::parse(m.text);
+    if (m.to == a && j["type"] == "error") {
+      EXPECT_EQ(j["code"], "not_controller");
+      told_a = true;
+    }
+    if (m.to == b && j["type"] == "control") {
+      EXPECT_TRUE(j["holder"].is_null());
+      told_b = true;
+    }
+  }
+  EXPECT_TRUE(told_a);
+  EXPECT_TRUE(told_b);
+  const auto zeros = drain();
+  ASSERT_EQ(zeros.size(), 1u);
+  EXPECT_EQ(zeros[0].real_value, 0.0);
+  EXPECT_EQ(only(b, acquire)["type"], "control");
+}
+
+TEST_F(SessionTest, ForcedTakeoverNeedsTheServersToken) {
+  const ClientId a = greeted("a");
+  const ClientId b = greeted("b");
+  only(a, acquire);
+  const json forced{{"type", "control_acquire"}, {"id", "f"}, {"force", true}};
+  const json e = only(b, forced);
+  EXPECT_EQ(e["code"], "unauthorized");  // no token on this server: no forced takeover
+  EXPECT_EQ(e["field"], "force");
+  EXPECT_EQ(only(a, setpoint(0.5))["type"], "ack");  // a still holds it
+
+  SessionConfig config = SessionTest::config();
+  config.token = "secret";
+  CommandInbox inbox;
+  inbox.open(1);
+  Session guarded(config, clock_, inbox, [] { return HostStatus{}; });
+  SessionOutput out;
+  guarded.set_scenario(scenario(1), out);
+  std::string refusal;
+  const ClientId x = *guarded.open(refusal), y = *guarded.open(refusal);
+  const auto say = [&](ClientId id, json m) {
+    SessionOutput o;
+    guarded.receive(id, m.dump(), false, o);
+    for (const auto& r : o.messages) {
+      if (r.to == id) return json::parse(r.text);
+    }
+    return json();
+  };
+  say(x, json{{"type", "hello"}, {"protocol", "marops.v1"}, {"token", "secret"}});
+  say(y, json{{"type", "hello"}, {"protocol", "marops.v1"}});
+  ASSERT_EQ(say(x, json{{"type", "control_acquire"}})["type"], "control");
+  say(x, json{{"type", "setpoint"}, {"values", {{"plant.u", 0.5}}}});
+  std::vector<Command> held;
+  inbox.drain(held);
+  EXPECT_EQ(say(y, json{{"type", "control_acquire"}, {"force", true}, {"token", "wrong"}})["code"], "unauthorized");
+  EXPECT_EQ(say(y, json{{"type", "control_acquire"}, {"token", "secret"}})["code"], "lease_held");
+  const json taken = say(y, json{{"type", "control_acquire"}, {"force", true}, {"token", "secret"}});
+  EXPECT_EQ(taken["type"], "control");
+  EXPECT_EQ(taken["you"], true);
+  std::vector<Command> zeros;
+  inbox.drain(zeros);
+  ASSERT_EQ(zeros.size(), 1u);  // the old holder's set-point went to zero
+  EXPECT_EQ(zeros[0].real_value, 0.0);
+  EXPECT_EQ(say(x, json{{"type", "setpoint"}, {"values", {{"plant.u", 0.5}}}})["code"], "not_controller");
+}
+
+TEST_F(SessionTest, SubscriptionRatesAreValidated) {
+  const ClientId a = greeted("a");
+  const json slow = only(a, json{{"type", "subscribe"}, {"variables", {"plant.y"}}, {"rate_hz", 1e-10}});
+  EXPECT_EQ(slow["code"], "out_of_range");
+  EXPECT_EQ(slow["field"], "rate_hz");
+  const json slowest = only(a, json{{"type", "subscribe"}, {"variables", {"plant.y"}}, {"rate_hz", 0.01}});
+  EXPECT_EQ(slowest["decimation"], 10000);  // 100 Hz / 0.01 Hz
+  const json fast = only(a, json{{"type", "subscribe"}, {"variables", {"plant.y"}}, {"rate_hz", 1e300}});
+  EXPECT_EQ(fast["decimation"], 1);
+  EXPECT_EQ(only(a, json{{"type", "subscribe"}, {"variables", {"plant.y"}}, {"rate_hz", 0}})["code"], "out_of_range");
+}
+
+TEST_F(SessionTest, TypeThatIsNotAStringIsABadMessage) {
+  const ClientId a = greeted("a");
+  EXPECT_EQ(only(a, json{{"type", 42}})["code"], "bad_message");
+}
+
+TEST_F(SessionTest, ActiveAlarmsAreKeptListedInWelcomeAndCleared) {
+  const ClientId a = greeted("a");
+  SessionOutput out;
+  session_.alarm(protocol::AlarmInfo{"roll_limit", true, 1.0, 0.2, 0.15, "rolling"}, out);
+  ASSERT_EQ(out.messages.size(), 1u);
+  EXPECT_EQ(out.messages[0].to, a);
+  const ClientId late = open();
+  const json welcome = only(late, json{{"type", "hello"}, {"protocol", "marops.v1"}});
+  ASSERT_EQ(welcome["alarms"].size(), 1u);
+  EXPECT_EQ(welcome["alarms"][0]["name"], "roll_limit");
+  EXPECT_EQ(welcome["alarms"][0]["active"], true);
+  out = SessionOutput{};
+  session_.alarm(protocol::AlarmInfo{"roll_limit", false, 3.0, 0.1, 0.15, "rolling"}, out);
+  EXPECT_EQ(out.messages.size(), 2u);  // both clients
+  EXPECT_TRUE(session_.active_alarms().empty());
+  // The dead-man's own alarm: raised when a set-point falls back, cleared when set-points come again.
+  only(a, acquire);
+  only(a, setpoint(0.5));
+  clock_.advance(600ms);
+  out = SessionOutput{};
+  session_.tick(out);
+  ASSERT_EQ(session_.active_alarms().size(), 1u);
+  EXPECT_EQ(session_.active_alarms()[0].name, "deadman");
+  const auto replies = send(a, setpoint(0.5));
+  bool cleared = false;
+  for (const auto& m : last_.messages) {
+    const json j = json::parse(m.text);
+    if (m.to == late && j["type"] == "alarm" && j["name"] == "deadman") cleared = j["active"] == false;
+  }
+  EXPECT_TRUE(cleared);
+  EXPECT_TRUE(session_.active_alarms().empty());
+  (void)replies;
+}
+
 }  // namespace marops::server

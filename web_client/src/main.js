@@ -131,6 +131,7 @@ conn.addEventListener('welcome', (e) => {
   app.sim_state = d.state || 'running';
   $('run-state').textContent = app.sim_state;
   app.alarms.clear();
+  for (const a of d.alarms || []) if (a.active) app.alarms.set(a.name, a);  // active when we joined
   render_alarms();
   configure(d.catalogue);
 });

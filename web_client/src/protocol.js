@@ -4,7 +4,7 @@
 //
 // Events (MaropsConnection is an EventTarget; event.detail holds the payload):
 //   state      {state: 'connecting'|'open'|'reconnecting'|'closed', attempt}
-//   welcome    {scenario, catalogue, control, state, limits, server, session, environment}
+//   welcome    {scenario, catalogue, control, state, limits, server, session, environment, alarms (active ones)}
 //   scenario   {scenario, catalogue, environment} (after a load or reset; the connection re-subscribes by itself)
 //   subscribed {names, rate_hz}
 //   telemetry  Frame
@@ -278,6 +278,7 @@ export class MaropsConnection extends EventTarget {
         this.emit('welcome', {
           scenario: this.scenario, catalogue: this.catalogue, control: this.control, state: m.state,
           limits: this.limits, server: m.server, session: m.session, environment: this.environment_map,
+          alarms: Array.isArray(m.alarms) ? m.alarms : [],
         });
         this.emit('control', this.control);
         this.subscribe();

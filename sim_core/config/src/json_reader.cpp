@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "marops/core/system.hpp"
+#include "marops/core/suggest.hpp"
 
 namespace marops::config {
 
@@ -178,8 +178,75 @@ std::vector<std::string> BasicJsonReader<Json>::strings(const std::string& what)
   return out;
 }
 
+namespace {
+// A SAX pass over the text that builds nothing and stops at the first array or object nested deeper than
+// max_json_depth, keeping the JSON pointer of where it is (nlohmann's parser itself is iterative; what recurses is
+// the work on the value afterwards: copies, comparisons, dumps, the resolution of extends).
+class DepthCheck : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  // The pointer of the refused array or object, if one was too deep.
+  std::optional<std::string> too_deep;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;  // the real parse reports it, with line and column
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+  };
+  std::string segment(const Frame& f) const { return f.array ? std::to_string(f.index) : f.key; }
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  bool open(bool array) {
+    if (frames_.size() >= max_json_depth) {
+      std::string pointer;
+      for (const auto& f : frames_) pointer = json_pointer_append(pointer, segment(f));
+      too_deep = pointer;
+      return false;
+    }
+    frames_.push_back(Frame{array, 0, {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return value();
+  }
+  std::vector<Frame> frames_;
+};
+}  // namespace
+
 template <class Json>
 Json parse_json(std::string_view text, const std::string& source) {
+  DepthCheck depth;
+  nlohmann::json::sax_parse(text.begin(), text.end(), &depth, nlohmann::json::input_format_t::json, false);
+  if (depth.too_deep) {
+    std::string shown = *depth.too_deep;
+    if (shown.size() > 120) shown = shown.substr(0, 120) + "...";
+    throw JsonError(JsonProblem::invalid,
+                    source + ": " + shown + ": arrays and objects nested deeper than " + std::to_string(max_json_depth) +
+                        " levels",
+                    *depth.too_deep);
+  }
   try {
     return Json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {

@@ -56,8 +56,19 @@ Crane::Crane()
              "operator: slew speed (rad/s), cylinder speeds 1..3 (m/s)");
   real_array("craneSetPoint2", set_point2_.data(), 4, Causality::input, "",
              "tip controller: slew speed (rad/s), cylinder speeds 1..3 (m/s)");
-  real("winchSetPoint", &winch_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (operator)");
-  real("loadSetPoint", &load_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (AHC), added");
+  // A set-point within the actuator's speed limit (the parameter is read where the bound is needed: the limits live
+  // in the crane's parameters, not here).
+  for (const char* set_point : {"craneSetPoint1", "craneSetPoint2"}) {
+    const std::string n = set_point;
+    refine(n + "[1]").unit("rad/s").within_limit("slew_speed_max");
+    for (int k = 1; k <= 3; ++k) {
+      refine(n + "[" + std::to_string(k + 1) + "]").unit("m/s").within_limit("cylinder_speed_max[" + std::to_string(k) + "]");
+    }
+  }
+  real("winchSetPoint", &winch_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (operator)")
+      .within_limit("winch_speed_max");
+  real("loadSetPoint", &load_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (AHC), added")
+      .within_limit("winch_speed_max");
   boolean("release", &release_, Causality::input, "drop the load (latched)");
   real("shipMotionNorth", &ship_position_ned_m_[0], Causality::input, "m", "vessel CG north");
   real("shipMotionEast", &ship_position_ned_m_[1], Causality::input, "m", "vessel CG east");

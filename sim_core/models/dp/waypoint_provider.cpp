@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "marops/core/math/angles.hpp"
+#include "marops/core/math/constants.hpp"
 
 namespace marops::models {
 
@@ -18,9 +19,11 @@ WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP s
   real("acceptance_heading", &acceptance_heading_rad_, Causality::parameter, "rad", "heading reached within").min(1e-6);
   real("hold_time", &hold_time_s_, Causality::parameter, "s", "time inside before the next waypoint").min(0.0);
 
-  real("targetWP.north", &target_north_, Causality::input, "m", "station-keeping target north");
-  real("targetWP.east", &target_east_, Causality::input, "m", "station-keeping target east");
-  real("targetWP.yaw", &target_yaw_, Causality::input, "rad", "station-keeping target heading");
+  // Station keeping, not transit: a target within 100 km of the origin of the NED frame.
+  real("targetWP.north", &target_north_, Causality::input, "m", "station-keeping target north").range(-1.0e5, 1.0e5);
+  real("targetWP.east", &target_east_, Causality::input, "m", "station-keeping target east").range(-1.0e5, 1.0e5);
+  real("targetWP.yaw", &target_yaw_, Causality::input, "rad", "station-keeping target heading")
+      .range(-math::two_pi, math::two_pi);
   real("vessel.north", &vessel_north_, Causality::input, "m", "vessel north (waypoint acceptance)");
   real("vessel.east", &vessel_east_, Causality::input, "m", "vessel east (waypoint acceptance)");
   real("vessel.yaw", &vessel_yaw_, Causality::input, "rad", "vessel heading (waypoint acceptance)");

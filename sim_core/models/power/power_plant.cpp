@@ -22,8 +22,12 @@ PowerPlant::PowerPlant()
 
   real_array("drive_power", drive_power_w_.data(), max_drives, Causality::input, "W", "electrical power of drive i");
   real_array("drive_power_demand", drive_power_demand_w_.data(), max_drives, Causality::input, "W", "power demanded by drive i");
-  real("hotel_load", &hotel_load_w_, Causality::input, "W", "hotel load");
-  real("crane_load", &crane_load_w_, Causality::input, "W", "crane hydraulic power pack load");
+  real("hotel_load", &hotel_load_w_, Causality::input, "W", "hotel load (at most what the largest plant could supply)")
+      .min(0.0)
+      .max_from("genset_rating", max_gensets);
+  real("crane_load", &crane_load_w_, Causality::input, "W", "crane hydraulic power pack load")
+      .min(0.0)
+      .max_from("genset_rating", max_gensets);
   for (int k = 0; k < max_gensets; ++k) {
     boolean("genset_trip[" + std::to_string(k + 1) + "]", &trip_[static_cast<std::size_t>(k)], Causality::input,
             "true trips genset k (latched)");

@@ -9,7 +9,8 @@ MassSpringDamper::MassSpringDamper()
   real("c", &damping_ns_per_m_, Causality::parameter, "N.s/m", "damping coefficient").min(0.0);
   real("x0", &x0_m_, Causality::parameter, "m", "initial position");
   real("v0", &v0_m_per_s_, Causality::parameter, "m/s", "initial velocity");
-  real("force", &force_n_, Causality::input, "N", "external force");
+  real("force", &force_n_, Causality::input, "N", "external force (bounded: far beyond any use, far from overflow)")
+      .range(-1.0e9, 1.0e9);
   real("x", &x_m_, Causality::output, "m", "position");
   real("v", &v_m_per_s_, Causality::output, "m/s", "velocity");
   real("a", &a_m_per_s2_, Causality::output, "m/s2", "acceleration").depends_on({"force"});

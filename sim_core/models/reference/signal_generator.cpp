@@ -9,7 +9,9 @@ namespace marops::models {
 
 SignalGenerator::SignalGenerator() : NativeComponent("SignalGenerator", "constant, step, ramp or sine source") {
   integer("kind", &kind_, Causality::parameter, "0 constant, 1 step, 2 ramp, 3 sine").range(0, 3);
-  real("offset", &offset_, Causality::parameter, "", "value before the start time / mean").variability(Variability::tunable);
+  real("offset", &offset_, Causality::parameter, "", "value before the start time / mean")
+      .range(-1.0e9, 1.0e9)
+      .variability(Variability::tunable);
   real("amplitude", &amplitude_, Causality::parameter, "", "step height, ramp rise or sine amplitude").variability(Variability::tunable);
   real("start_time", &start_time_s_, Causality::parameter, "s", "time the step, ramp or sine starts");
   real("duration", &duration_s_, Causality::parameter, "s", "ramp duration").min(1e-9);

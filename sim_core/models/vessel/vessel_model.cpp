@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "marops/core/math/constants.hpp"
+
 namespace marops::models {
 
 namespace {
@@ -45,16 +47,25 @@ VesselModel::VesselModel()
     }
   }
   // ---- inputs: environment (start values from the scenario; changes ramp over environment_ramp_time) ----
-  real("wave_height", &wave_height_, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)");
-  real("peak_period", &peak_period_, Causality::input, "s", "spectral peak period Tp (regular: wave period)");
-  real("wave_direction", &wave_direction_, Causality::input, "rad", std::string("mean wave direction") + direction_note);
+  // Their ranges are what the model is valid for (check_environment_inputs refuses anything else, reading them from
+  // here); directions within one turn either way.
+  real("wave_height", &wave_height_, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)")
+      .range(0.0, 30.0);
+  real("peak_period", &peak_period_, Causality::input, "s", "spectral peak period Tp (regular: wave period)")
+      .range(1.0, 40.0);
+  real("wave_direction", &wave_direction_, Causality::input, "rad", std::string("mean wave direction") + direction_note)
+      .range(-math::two_pi, math::two_pi);
   integer("wave_spectrum", &wave_spectrum_, Causality::input,
           "0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom table (spectrum_file), 5 measured series "
-          "(wave_series_file)");
-  real("global_cur_vel", &current_speed_, Causality::input, "m/s", "current speed");
-  real("global_cur_dir", &current_direction_, Causality::input, "rad", std::string("current direction") + direction_note);
-  real("input_global_wind_vel", &wind_speed_, Causality::input, "m/s", "mean wind speed at 10 m");
-  real("input_global_wind_dir", &wind_direction_, Causality::input, "rad", std::string("wind direction") + direction_note);
+          "(wave_series_file)")
+      .choices({{0, "calm"}, {1, "jonswap"}, {2, "pierson_moskowitz"}, {3, "regular"}, {4, "custom_table"},
+                {5, "measured_series"}});
+  real("global_cur_vel", &current_speed_, Causality::input, "m/s", "current speed").range(0.0, 10.0);
+  real("global_cur_dir", &current_direction_, Causality::input, "rad", std::string("current direction") + direction_note)
+      .range(-math::two_pi, math::two_pi);
+  real("input_global_wind_vel", &wind_speed_, Causality::input, "m/s", "mean wind speed at 10 m").range(0.0, 80.0);
+  real("input_global_wind_dir", &wind_direction_, Causality::input, "rad", std::string("wind direction") + direction_note)
+      .range(-math::two_pi, math::two_pi);
 
   // ---- parameters ----
   real("initial_north_position", &initial_north_, Causality::parameter, "m", "initial CG north");

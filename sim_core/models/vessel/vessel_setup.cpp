@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <utility>
 
 #include "marops/core/error.hpp"
 
@@ -142,17 +144,19 @@ void VesselModel::initialize_model() {
 }
 
 void VesselModel::check_environment_inputs() const {
-  auto bad = [&](const char* name, const std::string& what) {
-    throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what);
-  };
-  if (!std::isfinite(wave_height_) || wave_height_ < 0.0 || wave_height_ > 30.0) bad("wave_height", "must be in [0, 30] m");
-  if (!std::isfinite(peak_period_) || peak_period_ < 1.0 || peak_period_ > 40.0) bad("peak_period", "must be in [1, 40] s");
-  if (!std::isfinite(wave_direction_)) bad("wave_direction", "must be finite");
-  if (wave_spectrum_ < 0 || wave_spectrum_ > 5) bad("wave_spectrum", "must be 0..5");
-  if (!std::isfinite(current_speed_) || current_speed_ < 0.0 || current_speed_ > 10.0) bad("global_cur_vel", "must be in [0, 10] m/s");
-  if (!std::isfinite(current_direction_)) bad("global_cur_dir", "must be finite");
-  if (!std::isfinite(wind_speed_) || wind_speed_ < 0.0 || wind_speed_ > 80.0) bad("input_global_wind_vel", "must be in [0, 80] m/s");
-  if (!std::isfinite(wind_direction_)) bad("input_global_wind_dir", "must be finite");
+  // The ranges are the inputs' declared min/max (vessel_model.cpp), stated there once.
+  const std::pair<const char*, double> inputs[] = {
+      {"wave_height", wave_height_},        {"peak_period", peak_period_},
+      {"wave_direction", wave_direction_},  {"wave_spectrum", static_cast<double>(wave_spectrum_)},
+      {"global_cur_vel", current_speed_},   {"global_cur_dir", current_direction_},
+      {"input_global_wind_vel", wind_speed_}, {"input_global_wind_dir", wind_direction_}};
+  for (const auto& [name, value] : inputs) {
+    const VariableDescription& d = *description().find(name);
+    if (std::isfinite(value) && value >= *d.min && value <= *d.max) continue;
+    std::ostringstream what;
+    what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
+    throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what.str());
+  }
 }
 
 void VesselModel::initial_state(double* x) {

@@ -24,7 +24,8 @@ struct VariableInfo {
   Causality causality = Causality::local;
   Variability variability = Variability::continuous;
   std::string unit;
-  std::optional<double> min, max;
+  std::optional<double> min, max;  // declared, or read from the parameter the model names (VariableDescription)
+  std::vector<VariableDescription::Choice> choices;  // integers that choose among named alternatives
   double start = 0.0;
   std::string description;
   bool operator_input = false;
@@ -34,7 +35,8 @@ struct VariableInfo {
 class Catalogue {
  public:
   Catalogue() = default;
-  // Every non-string variable of the system; operator inputs from the scenario's patterns (expanded by the caller
+  // Every non-string variable of the system, with its min/max (a bound the model takes from a parameter is read from
+  // that parameter's current value); operator inputs from the scenario's patterns (expanded by the caller
   // or here with glob matching); the environment fields the scenario binds (a binding to a variable the system lacks
   // throws ProtocolError unsupported naming it: the scenario loader checks names first).
   Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns,
@@ -50,7 +52,8 @@ class Catalogue {
   // duplicates). Throws ProtocolError unknown_variable naming the pattern (field "variables/<i>") with close names.
   std::vector<std::size_t> resolve_selection(const std::vector<std::string>& patterns) const;
   // Checks one set-point value; returns the catalogue index. Throws ProtocolError (unknown_variable,
-  // not_operator_input, wrong_type, out_of_range) with field "values/<name>".
+  // not_operator_input, wrong_type, out_of_range: the message names the variable, the value, min and max, or the
+  // allowed choices) with field "values/<name>"; an integer beyond +-2^53 is out_of_range whatever it declares.
   std::size_t check_setpoint(const SetpointValue& value) const;
   // Binds environment fields to catalogue variables (replaces earlier bindings). Throws like the constructor.
   void set_environment(const std::vector<EnvironmentBinding>& environment);

@@ -49,6 +49,7 @@ struct Environment {
 
 struct ControlAcquire {
   std::optional<std::string> token;
+  bool force = false;  // take the lease from its holder (only with the server's token)
 };
 struct ControlRelease {};
 

@@ -27,6 +27,9 @@ struct Limits {
   double message_burst = 400.0;
   std::size_t max_clients = 64;
   double deadman_timeout_s = 0.5;
+  double hello_timeout_s = 5.0;   // a connection that has not said hello by then is closed
+  double lease_timeout_s = 10.0;  // the lease lapses after this long without a message from its holder
+  double min_rate_hz = 0.01;      // the slowest subscription (one frame per 100 s)
   std::size_t max_subscription_variables = 1024;
   std::size_t max_send_buffer_bytes = 1024 * 1024;
   nlohmann::json to_json() const;
@@ -56,9 +59,11 @@ struct AlarmInfo {
   std::string message;
 };
 
+// alarms: the active ones (welcome.alarms), so a client that joins late sees them.
 std::string encode_welcome(const nlohmann::json& id, const std::string& server, const std::string& session,
                            const ScenarioInfo& scenario, const Catalogue& catalogue, const Limits& limits,
-                           const std::optional<std::string>& holder, bool you, SimState state);
+                           const std::optional<std::string>& holder, bool you, SimState state,
+                           const std::vector<AlarmInfo>& alarms = {});
 std::string encode_scenario(const ScenarioInfo& scenario, const Catalogue& catalogue);
 std::string encode_subscribed(const nlohmann::json& id, const std::vector<std::string>& names, double rate_hz, int decimation);
 std::string encode_control(const nlohmann::json& id, const std::optional<std::string>& holder,

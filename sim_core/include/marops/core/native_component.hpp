@@ -66,6 +66,14 @@ class NativeComponent : public Component {
     VariableBuilder& min(double v);
     VariableBuilder& max(double v);
     VariableBuilder& range(double lo, double hi) { return min(lo).max(hi); }
+    // Bounds given by a real parameter of this component (VariableDescription::min_from/max_from): within
+    // [-parameter, parameter] for within_limit.
+    VariableBuilder& min_from(const std::string& parameter, double factor = 1.0);
+    VariableBuilder& max_from(const std::string& parameter, double factor = 1.0);
+    VariableBuilder& within_limit(const std::string& parameter) { return min_from(parameter, -1.0).max_from(parameter); }
+    // For integers: the allowed values and their names (also sets min and max to the smallest and largest).
+    VariableBuilder& choices(std::initializer_list<VariableDescription::Choice> values);
+    VariableBuilder& unit(const std::string& unit);
     VariableBuilder& variability(Variability v);
     // For outputs: inputs this output depends on without delay (for the algebraic-loop check).
     VariableBuilder& depends_on(std::initializer_list<const char*> input_names);
@@ -84,6 +92,9 @@ class NativeComponent : public Component {
   VariableBuilder boolean(const std::string& name, bool* member, Causality causality, const std::string& description);
   VariableBuilder string(const std::string& name, std::string* member, Causality causality,
                          const std::string& description);
+  // The variable declared earlier under this name, to refine it (e.g. one element of an array); throws Error(usage)
+  // when there is none.
+  VariableBuilder refine(const std::string& name);
   // Declares name[1]..name[count] bound to member[0]..member[count-1]; refinements apply to each element.
   void real_array(const std::string& name, double* first, int count, Causality causality, const std::string& unit,
                   const std::string& description, std::optional<double> min = {}, std::optional<double> max = {});

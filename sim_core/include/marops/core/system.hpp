@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "marops/core/component.hpp"
+#include "marops/core/suggest.hpp"  // closest_names
 
 namespace marops {
 
@@ -77,8 +78,5 @@ class System {
 
 // Glob match with * and ? (no character classes).
 bool glob_match(const std::string& pattern, const std::string& text);
-// Up to max_count names from candidates closest to name (edit distance), for "did you mean" lists.
-std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& candidates,
-                                       std::size_t max_count = 3);
 
 }  // namespace marops

@@ -30,6 +30,20 @@ struct VariableDescription {
   std::string start_string;  // start value for string variables
   std::optional<double> min;
   std::optional<double> max;
+  // A bound set by a real parameter of the same component (its value times factor), for inputs whose allowed range
+  // is a limit of the model, e.g. a speed set-point within [-speed_max, speed_max]. Read where the bound is needed
+  // (the protocol's catalogue, once the parameters are set); min/max, when also given, still apply.
+  struct ParameterBound {
+    std::string parameter;
+    double factor = 1.0;
+  };
+  std::optional<ParameterBound> min_from, max_from;
+  // For integer variables that choose among alternatives: every allowed value with its name.
+  struct Choice {
+    std::int64_t value = 0;
+    std::string name;
+  };
+  std::vector<Choice> choices;
   std::string description;
   // For string parameters naming a file: a relative value in a parameter set file is relative to that file (the
   // scenario loader rewrites it relative to the scenario file, which the model resolves against).

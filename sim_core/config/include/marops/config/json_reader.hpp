@@ -102,7 +102,13 @@ class BasicJsonReader {
 using JsonReader = BasicJsonReader<nlohmann::json>;
 using OrderedJsonReader = BasicJsonReader<nlohmann::ordered_json>;
 
-// Parses text; a syntax error is a JsonError (syntax) "<source>:<line>:<column>: invalid JSON: <parser message>".
+// The deepest nesting of arrays and objects any reader accepts (the document itself is level 1): nothing the project
+// reads comes near it, and it bounds every recursion over a parsed value.
+constexpr std::size_t max_json_depth = 128;
+
+// Parses text; a syntax error is a JsonError (syntax) "<source>:<line>:<column>: invalid JSON: <parser message>";
+// arrays and objects nested deeper than max_json_depth are refused before any value is built, a JsonError (invalid)
+// "<source>: <pointer>: arrays and objects nested deeper than 128 levels" (pointer shortened in the message).
 template <class Json = nlohmann::json>
 Json parse_json(std::string_view text, const std::string& source);
 
