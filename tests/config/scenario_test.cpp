@@ -214,11 +214,8 @@ TEST(Scenario, DeterministicCsvBytes) {
   EXPECT_EQ(a, b);
 }
 
-}  // namespace marops
-
 // A document nested 10^5 deep (it once crashed the CLI in the recursive copy of `extends` resolution) is refused at
-// parsing, naming the file and the path, before any value is built; so is one in a file it extends. A document at
-// the limit (128 levels) parses.
+// parsing, naming the file and the path, before any value is built; so is one in a file it extends.
 TEST_F(ScenarioFiles, DeeplyNestedJsonIsRefusedNamingFileAndPath) {
   const std::size_t deep = 100000;
   const std::string nested = std::string(deep, '[') + std::string(deep, ']');
@@ -237,3 +234,5 @@ TEST_F(ScenarioFiles, DeeplyNestedJsonIsRefusedNamingFileAndPath) {
   const std::string m3 = error_of(write("deep_objects.json", objects));
   EXPECT_NE(m3.find("deep_objects.json: /a/a/a"), std::string::npos) << m3.substr(0, 300);
 }
+
+}  // namespace marops

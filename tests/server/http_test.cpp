@@ -16,7 +16,9 @@ std::string http_get(unsigned short port, const std::string& target) {
   boost::asio::io_context io;
   boost::asio::ip::tcp::socket socket(io);
   socket.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), port));
-  const std::string request = "GET " + target + " HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n";
+  // Host names the server with its port (origin.hpp refuses any other: DNS rebinding).
+  const std::string request =
+      "GET " + target + " HTTP/1.1\r\nHost: localhost:" + std::to_string(port) + "\r\nConnection: close\r\n\r\n";
   boost::asio::write(socket, boost::asio::buffer(request));
   std::string response;
   boost::system::error_code ec;

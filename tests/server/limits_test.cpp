@@ -176,7 +176,9 @@ TEST(Limits, OverlongNamesAreRefusedBeforeAnySearchAndTelemetryGoesOn) {
     const auto m = watcher->wait_type("telemetry", 5s);
     ASSERT_TRUE(m) << "telemetry stopped after step " << last;
     const std::int64_t step = m->message["step"].get<std::int64_t>();
-    if (last >= 0) ASSERT_EQ(step, last + 1) << "a gap in the watcher's telemetry";
+    if (last >= 0) {
+      ASSERT_EQ(step, last + 1) << "a gap in the watcher's telemetry";
+    }
     last = step;
     ++frames;
   }

@@ -75,7 +75,7 @@ TEST(SimHost, ModelFaultGoesToFailedAndResetRecovers) {
   json e = request(c, json{{"type", "setpoint"}, {"values", {{"fuse.trip", 2.0}}}}, "range");
   EXPECT_EQ(e["code"], "out_of_range");
   EXPECT_EQ(e["field"], "values/fuse.trip");
-  EXPECT_NE(e["message"].get<std::string>().find("maximum 1"), std::string::npos);
+  EXPECT_NE(e["message"].get<std::string>().find("outside its range [0, 1]"), std::string::npos) << e["message"];
   ASSERT_EQ(request(c, json{{"type", "setpoint"}, {"values", {{"fuse.trip", 1.0}}}}, "trip")["type"], "ack");
   const auto failed = c.wait_for([](const json& m) { return m["type"] == "status" && m["state"] == "failed"; }, 10s);
   ASSERT_TRUE(failed);
