@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "marops/core/math/angles.hpp"
+#include "marops/core/math/constants.hpp"
 
 namespace marops::models {
 
@@ -18,8 +19,11 @@ WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP s
   real("acceptance_heading", &acceptance_heading_rad_, Causality::parameter, "rad", "heading reached within").min(1e-6);
   real("hold_time", &hold_time_s_, Causality::parameter, "s", "time inside before the next waypoint").min(0.0);
 
-  real_vector({"targetWP.north", "targetWP.east", "targetWP.yaw"}, target_.data(), Causality::input, {"m", "m", "rad"},
-              "station-keeping target position and heading");
+  // Station keeping, not transit: a target within 100 km of the origin of the NED frame.
+  real("targetWP.north", &target_[0], Causality::input, "m", "station-keeping target north").range(-1.0e5, 1.0e5);
+  real("targetWP.east", &target_[1], Causality::input, "m", "station-keeping target east").range(-1.0e5, 1.0e5);
+  real("targetWP.yaw", &target_[2], Causality::input, "rad", "station-keeping target heading")
+      .range(-math::two_pi, math::two_pi);
   real_vector({"vessel.north", "vessel.east", "vessel.yaw"}, vessel_.data(), Causality::input, {"m", "m", "rad"},
               "vessel position and heading (waypoint acceptance)");
 

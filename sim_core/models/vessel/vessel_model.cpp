@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "marops/core/math/constants.hpp"
+
 namespace marops::models {
 
 namespace {
@@ -37,16 +39,25 @@ VesselModel::VesselModel()
                 " (fixed in the ship)");
   }
   // ---- inputs: environment (start values from the scenario; changes ramp over environment_ramp_time) ----
-  real("wave_height", &environment_input_.hs_m, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)");
-  real("peak_period", &environment_input_.tp_s, Causality::input, "s", "spectral peak period Tp (regular: wave period)");
-  real("wave_direction", &environment_input_.wave_direction_rad, Causality::input, "rad", std::string("mean wave direction") + direction_note);
+  // Their ranges are what the model is valid for (check_environment_inputs refuses anything else, reading them from
+  // here); directions within one turn either way.
+  real("wave_height", &environment_input_.hs_m, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)")
+      .range(0.0, 30.0);
+  real("peak_period", &environment_input_.tp_s, Causality::input, "s", "spectral peak period Tp (regular: wave period)")
+      .range(1.0, 40.0);
+  real("wave_direction", &environment_input_.wave_direction_rad, Causality::input, "rad", std::string("mean wave direction") + direction_note)
+      .range(-math::two_pi, math::two_pi);
   integer("wave_spectrum", &wave_spectrum_, Causality::input,
           "0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom table (spectrum_file), 5 measured series "
-          "(wave_series_file)");
-  real("global_cur_vel", &environment_input_.current_speed, Causality::input, "m/s", "current speed");
-  real("global_cur_dir", &environment_input_.current_direction_rad, Causality::input, "rad", std::string("current direction") + direction_note);
-  real("input_global_wind_vel", &environment_input_.wind_speed, Causality::input, "m/s", "mean wind speed at 10 m");
-  real("input_global_wind_dir", &environment_input_.wind_direction_rad, Causality::input, "rad", std::string("wind direction") + direction_note);
+          "(wave_series_file)")
+      .choices({{0, "calm"}, {1, "jonswap"}, {2, "pierson_moskowitz"}, {3, "regular"}, {4, "custom_table"},
+                {5, "measured_series"}});
+  real("global_cur_vel", &environment_input_.current_speed, Causality::input, "m/s", "current speed").range(0.0, 10.0);
+  real("global_cur_dir", &environment_input_.current_direction_rad, Causality::input, "rad", std::string("current direction") + direction_note)
+      .range(-math::two_pi, math::two_pi);
+  real("input_global_wind_vel", &environment_input_.wind_speed, Causality::input, "m/s", "mean wind speed at 10 m").range(0.0, 80.0);
+  real("input_global_wind_dir", &environment_input_.wind_direction_rad, Causality::input, "rad", std::string("wind direction") + direction_note)
+      .range(-math::two_pi, math::two_pi);
 
   // ---- parameters ----
   real("initial_north_position", &initial_north_, Causality::parameter, "m", "initial CG north");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <utility>
 
 #include "marops/core/error.hpp"
 
@@ -150,18 +152,20 @@ void VesselModel::initialize_model() {
 }
 
 void VesselModel::check_environment_inputs() const {
-  auto bad = [&](const char* name, const std::string& what) {
-    throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what);
-  };
+  // The ranges are the inputs' declared min/max (vessel_model.cpp), stated there once.
   const ocean::EnvironmentTarget& e = environment_input_;
-  if (!std::isfinite(e.hs_m) || e.hs_m < 0.0 || e.hs_m > 30.0) bad("wave_height", "must be in [0, 30] m");
-  if (!std::isfinite(e.tp_s) || e.tp_s < 1.0 || e.tp_s > 40.0) bad("peak_period", "must be in [1, 40] s");
-  if (!std::isfinite(e.wave_direction_rad)) bad("wave_direction", "must be finite");
-  if (wave_spectrum_ < 0 || wave_spectrum_ > 5) bad("wave_spectrum", "must be 0..5");
-  if (!std::isfinite(e.current_speed) || e.current_speed < 0.0 || e.current_speed > 10.0) bad("global_cur_vel", "must be in [0, 10] m/s");
-  if (!std::isfinite(e.current_direction_rad)) bad("global_cur_dir", "must be finite");
-  if (!std::isfinite(e.wind_speed) || e.wind_speed < 0.0 || e.wind_speed > 80.0) bad("input_global_wind_vel", "must be in [0, 80] m/s");
-  if (!std::isfinite(e.wind_direction_rad)) bad("input_global_wind_dir", "must be finite");
+  const std::pair<const char*, double> inputs[] = {
+      {"wave_height", e.hs_m},        {"peak_period", e.tp_s},
+      {"wave_direction", e.wave_direction_rad},  {"wave_spectrum", static_cast<double>(wave_spectrum_)},
+      {"global_cur_vel", e.current_speed},   {"global_cur_dir", e.current_direction_rad},
+      {"input_global_wind_vel", e.wind_speed}, {"input_global_wind_dir", e.wind_direction_rad}};
+  for (const auto& [name, value] : inputs) {
+    const VariableDescription& d = *description().find(name);
+    if (std::isfinite(value) && value >= *d.min && value <= *d.max) continue;
+    std::ostringstream what;
+    what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
+    throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what.str());
+  }
 }
 
 void VesselModel::initial_state(double* x) {
