@@ -3,8 +3,43 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "marops/core/time.hpp"
 
 namespace marops::app {
+
+std::string seconds_expectation(bool allow_zero) {
+  std::ostringstream what;
+  what << std::setprecision(12) << (allow_zero ? "a number of seconds >= 0" : "a positive number of seconds") << " up to "
+       << max_seconds;
+  return what.str();
+}
+
+double seconds_option(const std::string& flag, const std::string& text, bool allow_zero) {
+  char* end = nullptr;
+  const double s = text.empty() ? std::nan("") : std::strtod(text.c_str(), &end);
+  const bool whole = !text.empty() && end == text.c_str() + text.size();
+  if (!whole || !std::isfinite(s) || s < 0 || (s == 0 && !allow_zero) || s > max_seconds) {
+    throw_usage(flag + ": expected " + seconds_expectation(allow_zero) + ", got '" + text + "'");
+  }
+  return s;
+}
+
+std::uint64_t seed_option(const std::string& flag, const std::string& text) {
+  const std::string what = flag + ": expected an integer from 0 to " +
+                           std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text + "'";
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) throw_usage(what);
+  errno = 0;
+  const unsigned long long seed = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) throw_usage(what);
+  return static_cast<std::uint64_t>(seed);
+}
 
 int exit_code_for(const Error& e) {
   switch (e.category()) {

@@ -1,11 +1,20 @@
 #pragma once
 // Helpers shared by the CLI commands: scenario path resolution, exit codes, a terminal progress bar.
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
 #include "marops/core/error.hpp"
 
 namespace marops::app {
+
+// "a positive number of seconds up to 9200000000" (">= 0" when zero is allowed): the expectation of a time field.
+std::string seconds_expectation(bool allow_zero = false);
+// A number of seconds given as a command-line option: finite, > 0 (>= 0 when zero is allowed), at most max_seconds
+// (time.hpp). Throws Error(usage) "<flag>: expected ..., got '<text>'".
+double seconds_option(const std::string& flag, const std::string& text, bool allow_zero = false);
+// A seed given as a command-line option: decimal digits only, 0 to 2^64 - 1 (no sign: "-1" is refused, not wrapped).
+std::uint64_t seed_option(const std::string& flag, const std::string& text);
 
 // Exit codes of `marops`: 0 ok, 1 model/solver failure during a run, 2 usage / configuration, 3 I/O.
 int exit_code_for(const Error& e);

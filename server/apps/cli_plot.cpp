@@ -8,62 +8,87 @@
 #include "marops/core/numeric_table.hpp"
 #include "marops/core/system.hpp"
 #include "plot/time_plot.hpp"
+#include "plot_columns.hpp"
 
 namespace marops::app {
 
-namespace {
+namespace fs = std::filesystem;
 
-plot::TimeSeries read_csv(const std::string& path, const std::vector<std::string>& patterns) {
+PlotReport write_svg_plot(const std::string& csv_path, const std::string& svg_path, const PlotRequest& request) {
   NumericTableRules rules;
   rules.header = NumericTableRules::Header::required;
   rules.allow_non_finite = true;  // the recorder writes nan and inf as they are
-  const NumericTable table = read_numeric_table(path, rules);
+  const NumericTable table = read_numeric_table(csv_path, rules);
   const auto& header = table.names;
-  if (header[0] != "time") throw_config(path + ": the first column must be 'time'");
-  std::vector<std::size_t> chosen;
-  for (std::size_t c = 1; c < header.size(); ++c) {
-    bool take = patterns.empty();
-    for (const auto& p : patterns) take = take || glob_match(p, header[c]);
-    if (take) chosen.push_back(c);
-  }
-  if (chosen.empty()) {
-    std::vector<std::string> names(header.begin() + 1, header.end());
+  if (header[0] != "time") throw_config(csv_path + ": the first column must be 'time'");
+  const ColumnInfos infos = read_column_infos((fs::path(csv_path).parent_path() / "variables.json").string());
+  const std::vector<std::string> names(header.begin() + 1, header.end());
+  const ColumnSelection chosen = select_columns(names, request.patterns, infos, request.max_panels);
+  if (chosen.columns.empty()) {
     std::string hint;
-    for (const auto& n : closest_names(patterns.empty() ? "" : patterns.front(), names)) hint += (hint.empty() ? "" : ", ") + n;
-    throw_config(path + ": no column matches the requested patterns" + (hint.empty() ? "" : " (close: " + hint + ")"));
+    for (const auto& n : closest_names(request.patterns.empty() ? "" : request.patterns.front(), names)) {
+      hint += (hint.empty() ? "" : ", ") + n;
+    }
+    throw_config(csv_path + ": no column matches the requested patterns" +
+                 (chosen.parameters_skipped ? " (" + std::to_string(chosen.parameters_skipped) +
+                                                  " parameters matched; a glob leaves parameters out, name one to plot it)"
+                                            : "") +
+                 (hint.empty() ? "" : " (close: " + hint + ")"));
   }
   plot::TimeSeries t;
   t.time = table.column(0);
-  for (auto c : chosen) {
-    t.names.push_back(header[c]);
-    t.values.push_back(table.column(c));
+  for (const std::size_t c : chosen.columns) {
+    const auto info = infos.find(names[c]);
+    const auto [unit, factor] = display_unit(info == infos.end() ? std::string() : info->second.unit, request.degrees);
+    std::vector<double> values = table.column(c + 1);
+    if (factor != 1.0) {
+      for (double& v : values) v *= factor;
+    }
+    t.names.push_back(panel_title(names[c], unit));
+    t.values.push_back(std::move(values));
   }
-  return t;
+  PlotReport report;
+  report.panels = plot::write_time_plot(t, request.title, request.max_panels, svg_path);
+  report.matched = chosen.matched;
+  report.parameters_skipped = chosen.parameters_skipped;
+  report.units_known = !infos.empty();
+  return report;
 }
 
-}  // namespace
-
-int write_svg_plot(const std::string& csv_path, const std::vector<std::string>& patterns, const std::string& svg_path,
-                   const std::string& title, int max_panels) {
-  return plot::write_time_plot(read_csv(csv_path, patterns), title, max_panels, svg_path);
+std::string describe_plot(const PlotReport& r) {
+  std::string text = std::to_string(r.panels) + " panels";
+  if (r.matched > static_cast<std::size_t>(r.panels)) {
+    text += "; " + std::to_string(r.matched) + " columns matched, the first " + std::to_string(r.panels) +
+            " are drawn (narrow the patterns or raise --max-panels)";
+  }
+  if (r.parameters_skipped) text += "; " + std::to_string(r.parameters_skipped) + " parameters left out";
+  if (!r.units_known) text += "; no variables.json next to the CSV: no units, parameters not told apart";
+  return text;
 }
 
 void add_plot_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string csv, out;
-    std::vector<std::string> columns;
+    PlotRequest request;
   };
   auto o = std::make_shared<Options>();
   CLI::App* plot = app.add_subcommand("plot", "Plot columns of a results.csv as an SVG (one panel per variable)");
   plot->add_option("RESULTS", o->csv, "results.csv written by marops run (or a server run folder's)")->required();
-  plot->add_option("--columns", o->columns, "Columns to plot: names or glob patterns, comma-separated (default: all, up to 16)")
+  plot->add_option("--columns", o->request.patterns,
+                   "Columns to plot: names or glob patterns, comma-separated (default: all); a glob leaves "
+                   "parameters out, a plain name plots that column")
       ->delimiter(',');
+  plot->add_option("--max-panels", o->request.max_panels, "Panels at most (the first matching columns)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  plot->add_flag("--deg", o->request.degrees, "Show angles (rad, rad/s, rad/s2) in degrees");
   plot->add_option("--out", o->out, "SVG file to write (default: next to the CSV, plot.svg)");
   plot->callback([o, &exit_code] {
     try {
-      const std::string out = o->out.empty() ? (std::filesystem::path(o->csv).parent_path() / "plot.svg").string() : o->out;
-      const int n = write_svg_plot(o->csv, o->columns, out, o->csv);
-      std::cout << "wrote " << out << " (" << n << " panels)\n";
+      const std::string out = o->out.empty() ? (fs::path(o->csv).parent_path() / "plot.svg").string() : o->out;
+      o->request.title = o->csv;
+      const PlotReport report = write_svg_plot(o->csv, out, o->request);
+      std::cout << "wrote " << out << " (" << describe_plot(report) << ")\n";
       exit_code = 0;
     } catch (const Error& e) {
       std::cerr << "marops plot: " << to_string(e.category()) << ": " << e.what() << "\n";

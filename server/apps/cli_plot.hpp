@@ -1,7 +1,9 @@
 #pragma once
-// `marops plot RESULTS.csv [--columns PATTERN,...] [--out FILE.svg]`: time plots of recorded variables as a
-// self-contained SVG (one panel per variable, shared time axis). No plotting library needed.
+// `marops plot RESULTS.csv [--columns PATTERN,...] [--max-panels N] [--deg] [--out FILE.svg]`: time plots of recorded
+// variables as a self-contained SVG (one panel per variable, shared time axis, titles with units). The columns and
+// units follow plot_columns.hpp (glob patterns plot outputs, not parameters). No plotting library needed.
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -9,8 +11,24 @@ namespace marops::app {
 
 void add_plot_command(CLI::App& app, int& exit_code);
 
-// Writes the SVG; returns the number of panels. Throws marops::Error on a bad file or a pattern matching nothing.
-int write_svg_plot(const std::string& csv_path, const std::vector<std::string>& column_patterns,
-                   const std::string& svg_path, const std::string& title, int max_panels = 16);
+struct PlotRequest {
+  std::vector<std::string> patterns;  // names or glob patterns; empty: every column
+  int max_panels = 16;
+  bool degrees = false;  // angles (units starting with rad) in degrees
+  std::string title;
+};
+
+struct PlotReport {
+  int panels = 0;
+  std::size_t matched = 0;             // columns that matched (more than panels when the limit cut them)
+  std::size_t parameters_skipped = 0;  // parameters a glob matched and left out
+  bool units_known = false;            // variables.json was found next to the CSV
+};
+
+// Writes the SVG. Throws marops::Error on a bad file or when no column is left to plot.
+PlotReport write_svg_plot(const std::string& csv_path, const std::string& svg_path, const PlotRequest& request);
+
+// What a user is told about a plot: "N panels", and when columns were left out, how many and why.
+std::string describe_plot(const PlotReport& report);
 
 }  // namespace marops::app

@@ -4,6 +4,4 @@
 namespace marops::app {
 // `marops run SCENARIO ...`: batch run, results.csv + scenario.json in --out, a printed summary.
 void add_run_command(CLI::App& app, int& exit_code);
-// `marops inspect SCENARIO`: every instance with its variables.
-void add_inspect_command(CLI::App& app, int& exit_code);
 }  // namespace marops::app

@@ -38,6 +38,7 @@ struct Sweep {
   std::string scenario;
   std::optional<double> duration_s;
   double statistics_from_s = 0.0;
+  std::string statistics_from_where;  // file and JSON path of statistics_from_s, for its errors
   std::vector<std::string> statistics;
   std::vector<Factor> factors;
   std::vector<ValueOverride> fixed_sets;
@@ -88,8 +89,16 @@ Sweep read_sweep(const std::string& path) {
   Sweep s;
   s.file = path;
   s.scenario = (fs::path(path).parent_path() / root.at("scenario").string("the scenario file (a string, relative to this file)")).string();
-  if (const auto d = root.find("duration_s")) s.duration_s = d->positive();
-  if (const auto from = root.find("statistics_from_s")) s.statistics_from_s = from->number("a number of seconds");
+  const std::string seconds = seconds_expectation();
+  if (const auto d = root.find("duration_s")) {
+    s.duration_s = d->positive(seconds);
+    if (*s.duration_s > max_seconds) d->expected(seconds, config::JsonProblem::out_of_range);
+  }
+  s.statistics_from_where = root.where() + " (statistics_from_s, default 0)";
+  if (const auto from = root.find("statistics_from_s")) {
+    s.statistics_from_s = from->non_negative("a number of seconds >= 0");
+    s.statistics_from_where = from->where();
+  }
   const auto statistics = root.at("statistics");
   s.statistics = statistics.strings("a variable name");
   if (s.statistics.empty()) statistics.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
@@ -174,23 +183,53 @@ Stats statistics_of(std::vector<double> v) {
   return s;
 }
 
+// The overrides of one case: the sweep's fixed values, then each factor's level.
+ScenarioOverrides case_overrides(const Sweep& sweep, const std::vector<std::size_t>& level_index) {
+  ScenarioOverrides o;
+  o.duration_s = sweep.duration_s;
+  o.sets = sweep.fixed_sets;
+  for (std::size_t f = 0; f < sweep.factors.size(); ++f) {
+    const auto& factor = sweep.factors[f];
+    const auto& values = factor.levels[level_index[f]].second;
+    for (std::size_t k = 0; k < factor.variables.size(); ++k) {
+      std::ostringstream v;
+      v << std::setprecision(17) << values[k];
+      o.sets.emplace_back(factor.variables[k], v.str(), factor.origins[k]);
+    }
+  }
+  return o;
+}
+
+// A CSV field: quoted, with quotes doubled and line breaks as spaces.
+std::string csv_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += "\"\"";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
 int run_sweep(const std::string& path, const std::string& out_dir, int jobs, bool quiet) {
   const Sweep sweep = read_sweep(path);
   const auto cases = enumerate(sweep);
   fs::create_directories(out_dir);
-  // Validate once (names, values) before spending time on the runs.
+  // Validate once with the first case (names, values, the statistics window, parameters at initialization) before
+  // spending time on the runs: a configuration error is one error, not a failure of every case.
   {
-    ScenarioOverrides o;
-    o.duration_s = sweep.duration_s;
-    o.sets = sweep.fixed_sets;
-    for (const auto& f : sweep.factors) {
-      for (std::size_t k = 0; k < f.variables.size(); ++k) {
-        o.sets.emplace_back(f.variables[k], std::to_string(f.levels[0].second[k]), f.origins[k]);
-      }
-    }
-    Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), o);
+    Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), case_overrides(sweep, cases.front().level_index));
     expand_patterns(s.execution->system(), sweep.statistics);
     if (s.duration <= 0) throw_config(path + ": the scenario has no duration; set duration_s in the sweep");
+    check_events_before_end(s);
+    if (!(sweep.statistics_from_s < to_seconds(s.duration))) {
+      std::ostringstream what;
+      what << sweep.statistics_from_where << ": the statistics window is empty: expected a time before the end of the run ("
+           << to_seconds(s.duration) << " s), got " << sweep.statistics_from_s;
+      throw_config(what.str());
+    }
+    initialize_scenario(s);
+    s.execution->terminate();
   }
 
   std::vector<std::vector<Stats>> results(cases.size());
@@ -200,28 +239,20 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
   ProgressBar bar(!quiet && stderr_is_terminal());
   auto worker = [&] {
     for (std::size_t c = next++; c < cases.size(); c = next++) {
-      ScenarioOverrides o;
-      o.duration_s = sweep.duration_s;
-      o.sets = sweep.fixed_sets;
-      for (std::size_t f = 0; f < sweep.factors.size(); ++f) {
-        const auto& factor = sweep.factors[f];
-        const auto& values = factor.levels[cases[c].level_index[f]].second;
-        for (std::size_t k = 0; k < factor.variables.size(); ++k) {
-          std::ostringstream v;
-          v << std::setprecision(17) << values[k];
-          o.sets.emplace_back(factor.variables[k], v.str(), factor.origins[k]);
-        }
-      }
       try {
-        Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), o);
+        Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), case_overrides(sweep, cases[c].level_index));
         const auto names = expand_patterns(s.execution->system(), sweep.statistics);
         auto collector = std::make_shared<SampleCollector>(names, s.start_time + from_seconds(sweep.statistics_from_s));
         s.execution->add_observer(collector);
-        s.execution->initialize();
+        initialize_scenario(s);
         s.execution->run_until(s.start_time + s.duration);
         s.execution->terminate();
-        for (const auto& v : collector->samples()) results[c].push_back(statistics_of(v));
+        for (const auto& v : collector->samples()) {
+          if (v.empty()) throw Error(ErrorCategory::usage, "no samples in the statistics window");
+          results[c].push_back(statistics_of(v));
+        }
       } catch (const std::exception& e) {
+        results[c].clear();
         failures[c] = e.what();
       }
       const std::size_t finished = ++done;
@@ -243,7 +274,7 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
     for (const char* k : {"mean", "std", "min", "p25", "median", "p75", "max"}) csv << "," << n << "." << k;
   }
   csv << ",error\n" << std::setprecision(10);
-  int failed = 0;
+  std::size_t failed = 0;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     csv << c;
     for (std::size_t f = 0; f < sweep.factors.size(); ++f) csv << "," << sweep.factors[f].levels[cases[c].level_index[f]].first;
@@ -255,13 +286,15 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
       const Stats& s = results[c][v];
       csv << "," << s.mean << "," << s.stddev << "," << s.min << "," << s.p25 << "," << s.median << "," << s.p75 << "," << s.max;
     }
-    csv << "," << (failures[c].empty() ? "" : "\"" + failures[c] + "\"") << "\n";
+    csv << "," << (failures[c].empty() ? "" : csv_quoted("failed: " + failures[c])) << "\n";
     if (!failures[c].empty()) {
       ++failed;
       std::cerr << "case " << c << " (" << cases[c].label << ") failed: " << failures[c] << "\n";
     }
   }
-  if (failed == 0) {
+  // The box plot shows every case that ran; a failed case keeps its place, marked "failed".
+  const bool plotted = failed < cases.size();
+  if (plotted) {
     std::string factor_names;
     for (const auto& f : sweep.factors) factor_names += (factor_names.empty() ? "" : "/") + f.name;
     std::vector<std::string> labels;
@@ -276,10 +309,11 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
   if (!quiet) {
     std::cout << "sweep: " << cases.size() << " cases, " << failed << " failed\n"
               << "  " << (fs::path(out_dir) / "sweep.csv").string() << "\n";
-    if (failed == 0) std::cout << "  " << (fs::path(out_dir) / "boxplot.svg").string() << "\n";
-    for (std::size_t c = 0; c < cases.size() && failed == 0; ++c) {
+    if (plotted) std::cout << "  " << (fs::path(out_dir) / "boxplot.svg").string() << "\n";
+    for (std::size_t c = 0; c < cases.size(); ++c) {
       std::cout << "  " << std::left << std::setw(40) << cases[c].label << std::right;
-      for (std::size_t v = 0; v < names.size(); ++v) {
+      if (!failures[c].empty()) std::cout << "  failed";
+      for (std::size_t v = 0; v < results[c].size(); ++v) {
         std::cout << "  mean " << std::setprecision(4) << results[c][v].mean << " std " << results[c][v].stddev;
       }
       std::cout << "\n";

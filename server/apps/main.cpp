@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_hydro.hpp"
+#include "cli_inspect.hpp"
 #include "cli_plot.hpp"
 #include "cli_run.hpp"
 #include "cli_sweep.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   marops::app::add_run_command(app, exit_code);
   marops::app::add_inspect_command(app, exit_code);
+  marops::app::add_types_command(app, exit_code);
   marops::app::add_plot_command(app, exit_code);
   marops::app::add_sweep_command(app, exit_code);
   marops::app::add_hydro_command(app, exit_code);

@@ -60,7 +60,7 @@ ReplayResult replay_run(const ReplayOptions& options) {
 
   result.output = options.output.empty() ? (dir / "replay.csv").string() : options.output;
   execution.add_observer(std::make_shared<CsvRecorder>(result.output, scenario.record_patterns, scenario.record_decimation));
-  execution.initialize();
+  initialize_scenario(scenario);
   std::size_t next = 0;
   const auto push_due = [&] {
     while (next < commands.size() && commands[next].step == execution.step_count()) {

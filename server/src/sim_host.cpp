@@ -80,7 +80,7 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
     execution.add_observer(run->record->command_log());
   }
   execution.use_inbox(inbox_);
-  execution.initialize();  // throws: the caller keeps the previous run
+  initialize_scenario(run->scenario);  // throws: the caller keeps the previous run
   generation_ = loaded->generation;
   inbox_->open(generation_);  // set-points checked against the previous scenario are refused from here on
   run->loaded = loaded;

@@ -7,6 +7,7 @@ add_library(marops_config
   src/extends.cpp
   src/sections.cpp
   src/scenario.cpp
+  src/paths.cpp
 )
 target_include_directories(marops_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(marops_config PUBLIC marops_core nlohmann_json::nlohmann_json)

@@ -150,7 +150,8 @@ void NativeComponent::setup(const SetupContext& context) {
 }
 
 void NativeComponent::fail_parameter(const std::string& name, const std::string& what) const {
-  throw_config(context_.instance_name + " (" + description_.type_name + "): parameter '" + name + "' " + what);
+  throw ParameterError(context_.instance_name + " (" + description_.type_name + "): parameter '" + name + "' " + what,
+                       context_.instance_name, name);
 }
 
 void NativeComponent::initialize() {

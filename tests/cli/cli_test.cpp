@@ -11,34 +11,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(MAROPS_BIN) + " " + args + " 2>&1";
-  Result r{-1, {}};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string source(const std::string& relative) { return std::string(MAROPS_SOURCE_DIR) + "/" + relative; }
-
-fs::path temp_dir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("marops_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+using marops::cli_test::Result;
+using marops::cli_test::run;
+using marops::cli_test::source;
+using marops::cli_test::temp_dir;
 
 }  // namespace
 
@@ -140,7 +121,7 @@ TEST(Cli, PlotWritesOnePanelPerVariable) {
   std::size_t polylines = 0;
   for (std::size_t p = s.find("<polyline"); p != std::string::npos; p = s.find("<polyline", p + 1)) ++polylines;
   EXPECT_EQ(polylines, 2u);  // msd.x and msd.v, the scenario's recording list
-  EXPECT_NE(s.find(">msd.v<"), std::string::npos);
+  EXPECT_NE(s.find(">msd.v [m/s]<"), std::string::npos) << s;  // the title carries the unit
   const Result bad = run("plot " + (out / "results.csv").string() + " --columns nothing.here");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("no column matches"), std::string::npos) << bad.output;

@@ -21,7 +21,7 @@ const std::string scenario_path = std::string(MAROPS_SOURCE_DIR) + "/scenarios/g
 
 nlohmann::json read_scenario() {
   // gunnerus_crane.json extends gunnerus_dp.json: read it with the extension resolved.
-  return marops::read_scenario_document(scenario_path);
+  return marops::read_scenario_document(scenario_path, marops::models::builtin_registry());
 }
 
 std::string instance_of(const std::string& full) { return full.substr(0, full.find('.')); }

@@ -1,9 +1,13 @@
 #include "extends.hpp"
 
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
 
 #include "marops/config/json_reader.hpp"
 #include "marops/config/scenario.hpp"
+#include "paths.hpp"
 
 namespace marops::config {
 
@@ -58,36 +62,63 @@ void merge_alarms(json& merged, const JsonReader& alarms) {
 
 }  // namespace
 
+FileParameterTest file_parameter_test(const ComponentRegistry& registry) {
+  // One component per type is created to read its declarations (cheap: construction only declares variables).
+  auto files = std::make_shared<std::map<std::string, std::set<std::string>>>();
+  return [&registry, files](const std::string& type, const std::string& name) {
+    if (!registry.contains(type)) return false;
+    auto found = files->find(type);
+    if (found == files->end()) {
+      std::set<std::string> names;
+      for (const auto& v : registry.create(type)->description().variables) {
+        if (v.file_path) names.insert(v.name);
+      }
+      found = files->emplace(type, std::move(names)).first;
+    }
+    return found->second.count(name) > 0;
+  };
+}
+
 // Top-level scalars (name, description, steps, duration, seed, tolerance), recording and operator_inputs replace the
 // base's; connections and events are appended; components, environment and alarms merge as above. The base's
-// parameter_set paths are rewritten relative to the extending file. Chains are allowed, cycles are errors.
-json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain) {
+// parameter_set paths and file-valued parameters are rewritten relative to the extending file. Chains are allowed,
+// cycles are errors.
+json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain,
+                     const FileParameterTest& is_file_parameter) {
   if (!document.is_object() || !document.contains("extends")) return document;
   const JsonReader root(document, file);
   const JsonReader ext = root.at("extends");
-  const fs::path base_path = fs::path(file).parent_path() / ext.string("the file name of the extended scenario");
+  const std::string written = ext.string("the file name of the extended scenario");
+  if (written.empty()) ext.expected("the file name of the extended scenario", JsonProblem::out_of_range);
+  const fs::path base_path = fs::path(file).parent_path() / written;
   const std::string base_file = base_path.lexically_normal().string();
   for (const auto& c : chain) {
     if (c == base_file) ext.fail("'extends' forms a cycle through '" + base_file + "'");
   }
   chain.push_back(base_file);
-  json base = resolve_extends(read_json_file(base_file, ext.where()), base_file, chain);
+  json base = resolve_extends(read_json_file(base_file, ext.where()), base_file, chain, is_file_parameter);
   if (!base.is_object()) JsonReader(base, base_file).expected("a scenario (an object)");
   const fs::path base_dir = fs::path(base_file).parent_path();
   const fs::path own_dir = fs::path(file).parent_path();
+  // Paths in the base are relative to the base's file: rewrite them relative to this file's folder.
+  const auto rebase = [&](json& name) {
+    if (!name.is_string() || name.get<std::string>().empty()) return;
+    name = path_relative_to(base_dir / name.get<std::string>(), own_dir);
+  };
   if (base.contains("components") && base["components"].is_array()) {
     for (auto& c : base["components"]) {
-      if (!c.is_object() || !c.contains("parameter_set")) continue;
-      const auto rebase = [&](json& name) {
-        if (!name.is_string()) return;
-        const fs::path target = (base_dir / name.get<std::string>()).lexically_normal();
-        name = target.lexically_relative(own_dir.empty() ? fs::path(".") : own_dir).string();
-      };
-      json& sets = c["parameter_set"];
-      if (sets.is_array()) {
-        for (json& name : sets) rebase(name);
-      } else {
-        rebase(sets);
+      if (!c.is_object()) continue;
+      if (c.contains("parameter_set")) {
+        json& sets = c["parameter_set"];
+        if (sets.is_array()) {
+          for (json& name : sets) rebase(name);
+        } else {
+          rebase(sets);
+        }
+      }
+      if (!c.contains("parameters") || !c["parameters"].is_object() || !c.contains("type") || !c["type"].is_string()) continue;
+      for (auto& [key, value] : c["parameters"].items()) {
+        if (is_file_parameter(c["type"].get<std::string>(), key)) rebase(value);
       }
     }
   }
@@ -116,9 +147,9 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
 
 namespace marops {
 
-nlohmann::json read_scenario_document(const std::string& path) {
+nlohmann::json read_scenario_document(const std::string& path, const ComponentRegistry& registry) {
   std::vector<std::string> chain{std::filesystem::path(path).lexically_normal().string()};
-  return config::resolve_extends(config::read_json_file(path), path, chain);
+  return config::resolve_extends(config::read_json_file(path), path, chain, config::file_parameter_test(registry));
 }
 
 }  // namespace marops

@@ -1,10 +1,13 @@
 #include "marops/config/scenario.hpp"
 
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
 #include "extends.hpp"
 #include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
+#include "paths.hpp"
 #include "sections.hpp"
 #include "values.hpp"
 
@@ -30,9 +33,31 @@ std::uint64_t mix_seed(std::uint64_t seed, const std::string& name) {
   return z ^ (z >> 31);
 }
 
+// A number in messages: up to 12 significant digits, no trailing zeros (9.2e9 s is "9200000000").
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << std::setprecision(12) << x;
+  return out.str();
+}
+
 time_ns seconds_to_ns(const JsonReader& n, bool allow_zero) {
-  const double s = allow_zero ? n.non_negative("a number of seconds >= 0") : n.positive("a positive number of seconds");
+  const std::string what = std::string(allow_zero ? "a number of seconds >= 0" : "a positive number of seconds") +
+                           " up to " + number_text(max_seconds);
+  const double s = allow_zero ? n.non_negative(what) : n.positive(what);
+  if (s > max_seconds) n.expected(what, config::JsonProblem::out_of_range);
   return from_seconds(s);
+}
+
+// Records where each value of a "parameters" object came from (array elements as name[1], name[2], ... as applied).
+void record_origins(const JsonReader& parameters, const std::string& instance, Scenario& s) {
+  for (const auto& [key, n] : parameters.members()) {
+    if (n.json().is_array()) {
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        s.value_origins[instance + "." + key + "[" + std::to_string(i + 1) + "]"] = n.at(i).where();
+      }
+    }
+    s.value_origins[instance + "." + key] = n.where();
+  }
 }
 
 void read_integrator(const JsonReader& in, double tolerance, SetupContext& context) {
@@ -54,13 +79,14 @@ void read_integrator(const JsonReader& in, double tolerance, SetupContext& conte
 
 // One component: created, set up, its parameter set and parameters applied, added to the system. Returns the merged
 // parameters for the resolved scenario.
-json add_component(const JsonReader& c, const Scenario& s, const fs::path& directory, const ComponentRegistry& registry,
+json add_component(const JsonReader& c, Scenario& s, const fs::path& directory, const ComponentRegistry& registry,
                    System& system) {
   // parameter_set_resolved_from: informational, in resolved scenarios (written next to the results of a run).
   c.allow_keys({"name", "type", "parameter_set", "parameters", "step_s", "integrator", "description",
                 "parameter_set_resolved_from"});
   const std::string name = c.at("name").string("an instance name");
   if (system.has_instance(name)) c.at("name").fail("instance '" + name + "' is defined twice");
+  s.instance_origins[name] = c.where();
   const std::string type = c.at("type").string("a component type");
   std::unique_ptr<Component> component;
   try {
@@ -112,16 +138,17 @@ json add_component(const JsonReader& c, const Scenario& s, const fs::path& direc
         if (!v || !v->file_path || !value.is_string() || value.get<std::string>().empty()) continue;
         const fs::path data_file(value.get<std::string>());
         if (data_file.is_absolute()) continue;
-        const fs::path target = (set_path.parent_path() / data_file).lexically_normal();
-        value = target.lexically_relative(directory.empty() ? fs::path(".") : directory).generic_string();
+        value = config::path_relative_to(set_path.parent_path() / data_file, directory);
       }
       const JsonReader set_params(set_values, set_path.string(), "/parameters");
       config::apply_parameters(*component, name, set_params);
+      record_origins(set_params, name, s);
       for (const auto& [k, v] : set_values.items()) merged[k] = v;
     }
   }
   if (const auto params = c.find("parameters")) {
     config::apply_parameters(*component, name, *params);
+    record_origins(*params, name, s);
     for (const auto& [k, v] : params->json().items()) merged[k] = v;
   }
   try {
@@ -147,12 +174,14 @@ void add_connections(const JsonReader& connections, System& system) {
   }
 }
 
-void add_events(const JsonReader& events, time_ns start_time, Execution& execution) {
+void add_events(const JsonReader& events, Scenario& s, Execution& execution) {
+  const time_ns start_time = s.start_time;
   for (const auto& e : events.elements()) {
     e.allow_keys({"time_s", "set", "ramp", "value", "duration_s", "description"});
     TimedEvent ev;
     ev.origin = e.where();
     ev.time = start_time + seconds_to_ns(e.at("time_s"), true);
+    s.event_times.push_back({ev.time, e.at("time_s").where()});
     if (e.has("set") == e.has("ramp")) e.fail("an event has exactly one of \"set\" or \"ramp\" (the variable to change)");
     if (e.has("set")) {
       ev.kind = TimedEvent::Kind::set;
@@ -177,7 +206,7 @@ Scenario load_scenario(const std::string& path, const ComponentRegistry& registr
 Scenario load_scenario_json(const json& document, const std::string& file, const ComponentRegistry& registry,
                             const ScenarioOverrides& overrides) {
   std::vector<std::string> chain{fs::path(file).lexically_normal().string()};
-  const json expanded = config::resolve_extends(document, file, chain);
+  const json expanded = config::resolve_extends(document, file, chain, config::file_parameter_test(registry));
   const JsonReader root(expanded, file);
   root.allow_keys({"name", "description", "base_step_s", "start_time_s", "duration_s", "seed", "tolerance",
                    "components", "connections", "events", "recording", "operator_inputs", "environment", "alarms",
@@ -194,6 +223,10 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   s.duration = overrides.duration_s ? from_seconds(*overrides.duration_s)
                                     : (root.has("duration_s") ? seconds_to_ns(root.at("duration_s"), true) : 0);
   if (s.duration < 0) throw_config(file + ": duration must be >= 0");
+  if (to_seconds(s.start_time) + to_seconds(s.duration) > max_seconds) {
+    throw_config(file + ": start_time_s + duration_s must not exceed " + number_text(max_seconds) +
+                 " s, got " + number_text(to_seconds(s.start_time) + to_seconds(s.duration)));
+  }
   s.seed = overrides.seed ? *overrides.seed : (root.has("seed") ? root.at("seed").unsigned_integer() : 0);
   s.tolerance = root.has("tolerance") ? root.at("tolerance").positive() : 1e-6;
 
@@ -219,6 +252,7 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
     const json stored = config::apply_override(*system, value);
     const VariableHandle h = system->resolve(value.variable);
     const std::string& instance = system->name(h.instance);
+    s.value_origins[instance + "." + system->variable(h).name] = value.origin.empty() ? value.variable : value.origin;
     for (auto& rc : resolved["components"]) {
       if (rc["name"] == instance) rc["parameters"][system->variable(h).name] = stored;
     }
@@ -228,7 +262,7 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   system->build();
 
   auto execution = std::make_unique<Execution>(std::move(system), s.base_step, s.start_time);
-  if (const auto events = root.find("events")) add_events(*events, s.start_time, *execution);
+  if (const auto events = root.find("events")) add_events(*events, s, *execution);
 
   if (const auto r = root.find("recording")) {
     r->allow_keys({"variables", "decimation"});
@@ -256,6 +290,34 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   s.resolved = std::move(resolved);
   s.execution = std::move(execution);
   return s;
+}
+
+void initialize_scenario(Scenario& scenario) {
+  try {
+    scenario.execution->initialize();
+  } catch (const ParameterError& e) {
+    const std::string key = e.instance() + "." + e.parameter();
+    if (const auto set = scenario.value_origins.find(key); set != scenario.value_origins.end()) {
+      throw_config(set->second + ": " + e.what());
+    }
+    const auto entry = scenario.instance_origins.find(e.instance());
+    if (entry == scenario.instance_origins.end()) throw;
+    const System& system = scenario.execution->system();
+    const bool declared = system.has_instance(e.instance()) &&
+                          system.component(system.instance_index(e.instance())).description().find(e.parameter()) != nullptr;
+    throw_config(entry->second + ": " + e.what() +
+                 (declared ? " (the model's default: the scenario does not set it)" : ""));
+  }
+}
+
+void check_events_before_end(const Scenario& scenario) {
+  const time_ns end = scenario.start_time + scenario.duration;
+  for (const auto& e : scenario.event_times) {
+    if (e.time < end) continue;
+    throw_config(e.origin + ": expected an event time before the end of the run (" +
+                 number_text(to_seconds(scenario.duration)) + " s), got " +
+                 number_text(to_seconds(e.time - scenario.start_time)));
+  }
 }
 
 }  // namespace marops

@@ -3,6 +3,7 @@
 // protocol error message) the category becomes a code.
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace marops {
 
@@ -23,6 +24,20 @@ class Error : public std::runtime_error {
 
  private:
   ErrorCategory category_;
+};
+
+// A parameter a component refused at initialization (NativeComponent::fail_parameter): a configuration error that also
+// names the instance and the parameter, so that the layer which applied the value can name where it came from.
+class ParameterError : public Error {
+ public:
+  ParameterError(const std::string& message, std::string instance, std::string parameter)
+      : Error(ErrorCategory::config, message), instance_(std::move(instance)), parameter_(std::move(parameter)) {}
+  const std::string& instance() const noexcept { return instance_; }
+  const std::string& parameter() const noexcept { return parameter_; }  // as the model names it ("m", "init[2]")
+
+ private:
+  std::string instance_;
+  std::string parameter_;
 };
 
 [[noreturn]] inline void throw_config(const std::string& m) { throw Error(ErrorCategory::config, m); }

@@ -6,6 +6,7 @@
 // the file, the JSON path and what was expected:
 //   scenarios/x.json: /components/2/parameters/m: expected a number, got string "heavy"
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,6 +54,15 @@ struct Scenario {
   std::vector<EnvironmentBinding> environment;    // environment field -> the variable it sets
   std::vector<AlarmSpec> alarms;
   std::unique_ptr<Execution> execution;      // set up, parameters applied, events added; not yet initialized
+  // Where each value given before initialization came from, by "instance.variable" (array elements "name[2]"): the
+  // file and JSON path of the scenario or parameter set entry, or the origin of an override; later sources win.
+  std::map<std::string, std::string> value_origins;
+  std::map<std::string, std::string> instance_origins;  // instance -> file and JSON path of its component entry
+  struct EventTime {
+    time_ns time;
+    std::string origin;  // file and JSON path of the event's time_s
+  };
+  std::vector<EventTime> event_times;
 };
 
 // Loads, validates and assembles. Throws Error(config) with file and JSON path, Error(io) when a file is unreadable.
@@ -62,9 +72,19 @@ Scenario load_scenario(const std::string& path, const ComponentRegistry& registr
 Scenario load_scenario_json(const nlohmann::json& document, const std::string& file,
                             const ComponentRegistry& registry, const ScenarioOverrides& overrides = {});
 
+// Initializes the scenario's execution. A parameter a model refuses (ParameterError) becomes Error(config) led by where
+// its value was set, "<file>: /components/0/parameters/m: msd (MassSpringDamper): parameter 'm' must be >= 1e-12 kg,
+// got -1" (an override's origin, or the component entry for a parameter left at the model's default).
+void initialize_scenario(Scenario& scenario);
+
+// For runs of a fixed length (marops run, marops sweep; the server runs open-ended): refuses, as Error(config) naming
+// file, JSON path and time, an event that starts at or after start + duration, where it would never take effect.
+void check_events_before_end(const Scenario& scenario);
+
 // Reads a scenario file and resolves "extends" (docs/scenarios.md): the returned document stands alone and can be
-// edited and passed to load_scenario_json with the same file name. Throws like load_scenario.
-nlohmann::json read_scenario_document(const std::string& path);
+// edited and passed to load_scenario_json with the same file name. The registry tells which parameters name files
+// (rewritten relative to the file). Throws like load_scenario.
+nlohmann::json read_scenario_document(const std::string& path, const ComponentRegistry& registry);
 
 // Parses a value text for a variable of the given type ("1.5", "true", "3", "text"). Throws Error(config)
 // "<what>: expected ..., got '<text>'".

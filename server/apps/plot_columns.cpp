@@ -1,0 +1,73 @@
+#include "plot_columns.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "marops/config/json_reader.hpp"
+#include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
+
+namespace marops::app {
+
+void write_column_infos(const System& system, const std::vector<std::string>& names, const std::string& path) {
+  nlohmann::json columns = nlohmann::json::array();
+  for (const auto& name : names) {
+    const VariableHandle h = system.resolve(name);
+    const auto& v = system.variable(h);
+    columns.push_back({{"name", name}, {"causality", to_string(v.causality)}, {"unit", v.unit}});
+  }
+  std::ofstream out(path);
+  out << nlohmann::json{{"description", "the recorded variables of results.csv (marops run)"}, {"columns", columns}}.dump(1)
+      << "\n";
+  if (!out) throw Error(ErrorCategory::io, "cannot write '" + path + "'");
+}
+
+ColumnInfos read_column_infos(const std::string& path) {
+  ColumnInfos infos;
+  if (!std::filesystem::exists(path)) return infos;
+  const nlohmann::json document = config::read_json_file(path);
+  const config::JsonReader root(document, path);
+  root.allow_keys({"description", "columns"});
+  for (const auto& c : root.at("columns").elements()) {
+    c.allow_keys({"name", "causality", "unit"});
+    infos[c.at("name").string()] = ColumnInfo{c.at("causality").string(), c.at("unit").string()};
+  }
+  return infos;
+}
+
+ColumnSelection select_columns(const std::vector<std::string>& names, const std::vector<std::string>& patterns,
+                               const ColumnInfos& infos, int max_panels) {
+  const std::vector<std::string> wanted = patterns.empty() ? std::vector<std::string>{"*"} : patterns;
+  ColumnSelection s;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    bool exact = false, glob = false;
+    for (const auto& p : wanted) {
+      if (p == names[c]) exact = true;
+      else if (p.find_first_of("*?") != std::string::npos && glob_match(p, names[c])) glob = true;
+    }
+    if (!exact && !glob) continue;
+    if (!exact) {
+      const auto info = infos.find(names[c]);
+      if (info != infos.end() && info->second.causality == "parameter") {
+        ++s.parameters_skipped;
+        continue;
+      }
+    }
+    ++s.matched;
+    if (static_cast<int>(s.columns.size()) < max_panels) s.columns.push_back(c);
+  }
+  return s;
+}
+
+std::pair<std::string, double> display_unit(const std::string& unit, bool degrees) {
+  if (degrees && unit.compare(0, 3, "rad") == 0) return {"deg" + unit.substr(3), math::rad_to_deg(1.0)};
+  return {unit, 1.0};
+}
+
+std::string panel_title(const std::string& name, const std::string& unit) {
+  return unit.empty() || unit == "1" ? name : name + " [" + unit + "]";
+}
+
+}  // namespace marops::app

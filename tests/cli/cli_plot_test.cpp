@@ -1,0 +1,80 @@
+// `marops plot` and `marops run --plot`: which columns a glob plots (outputs, not parameters), what is said when the
+// panel limit cuts the selection, units in the titles, angles in degrees with --deg.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using marops::cli_test::read_text;
+using marops::cli_test::Result;
+using marops::cli_test::run;
+using marops::cli_test::source;
+using marops::cli_test::temp_dir;
+using marops::cli_test::write_text;
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::size_t count_of(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto p = text.find(part); p != std::string::npos; p = text.find(part, p + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(CliPlot, GlobPlotsOutputsNotParametersWithUnits) {
+  // msd.* records 5 parameters (m, k, c, x0, v0), the input force and the outputs x, v, a.
+  const fs::path out = temp_dir("plot_glob");
+  const Result r = run("run " + source("scenarios/examples/mass_spring_damper.json") + " --record 'msd.*' --plot --out " +
+                       out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "(4 panels; 5 parameters left out)")) << r.output;
+  const std::string svg = read_text(out / "plot.svg");
+  EXPECT_EQ(count_of(svg, "<polyline"), 4u);
+  for (const char* title : {">msd.force [N]<", ">msd.x [m]<", ">msd.v [m/s]<", ">msd.a [m/s2]<"}) {
+    EXPECT_TRUE(contains(svg, title)) << title << "\n" << svg;
+  }
+  EXPECT_FALSE(contains(svg, ">msd.k")) << svg;
+
+  // The panel limit is said, with how many matched; a plain name plots a parameter.
+  const std::string csv = (out / "results.csv").string();
+  const Result cut = run("plot " + csv + " --columns 'msd.*' --max-panels 2 --out " + (out / "cut.svg").string());
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  EXPECT_TRUE(contains(cut.output, "2 panels; 4 columns matched, the first 2 are drawn")) << cut.output;
+  const Result named = run("plot " + csv + " --columns msd.k,msd.x --out " + (out / "named.svg").string());
+  ASSERT_EQ(named.exit_code, 0) << named.output;
+  EXPECT_TRUE(contains(read_text(out / "named.svg"), ">msd.k [N/m]<"));
+  const Result only_parameters = run("plot " + csv + " --columns 'msd.?0' --out " + (out / "none.svg").string());
+  EXPECT_EQ(only_parameters.exit_code, 2) << only_parameters.output;
+  EXPECT_TRUE(contains(only_parameters.output, "2 parameters matched; a glob leaves parameters out")) << only_parameters.output;
+  fs::remove_all(out);
+}
+
+TEST(CliPlot, DegreesForAngles) {
+  // A hand-written record: an angle from 0 to 200 deg (in rad), a rate, and a length that --deg leaves alone.
+  const fs::path dir = temp_dir("plot_deg");
+  write_text(dir / "results.csv", "time,v.roll,v.rate,v.x\n0,0,0,0\n1,3.4906585039886591,0.5,2\n");
+  write_text(dir / "variables.json", R"({"columns": [{"name": "v.roll", "causality": "output", "unit": "rad"},
+    {"name": "v.rate", "causality": "output", "unit": "rad/s"}, {"name": "v.x", "causality": "output", "unit": "m"}]})");
+  const Result r = run("plot " + (dir / "results.csv").string() + " --deg");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string svg = read_text(dir / "plot.svg");
+  EXPECT_TRUE(contains(svg, ">v.roll [deg]<")) << svg;
+  EXPECT_TRUE(contains(svg, ">v.rate [deg/s]<")) << svg;
+  EXPECT_TRUE(contains(svg, ">v.x [m]<")) << svg;
+  EXPECT_TRUE(contains(svg, ">200<")) << "the axis ends at 200 deg\n" << svg;
+  const Result radians = run("plot " + (dir / "results.csv").string());
+  ASSERT_EQ(radians.exit_code, 0) << radians.output;
+  EXPECT_TRUE(contains(read_text(dir / "plot.svg"), ">v.roll [rad]<"));
+  // Without variables.json (a file from elsewhere) the plot works and says what it cannot know.
+  fs::remove(dir / "variables.json");
+  const Result bare = run("plot " + (dir / "results.csv").string());
+  ASSERT_EQ(bare.exit_code, 0) << bare.output;
+  EXPECT_TRUE(contains(bare.output, "no variables.json next to the CSV")) << bare.output;
+  fs::remove_all(dir);
+}
