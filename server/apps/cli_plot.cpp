@@ -30,9 +30,10 @@ PlotReport write_svg_plot(const std::string& csv_path, const std::string& svg_pa
       hint += (hint.empty() ? "" : ", ") + n;
     }
     throw_config(csv_path + ": no column matches the requested patterns" +
-                 (chosen.parameters_skipped ? " (" + std::to_string(chosen.parameters_skipped) +
-                                                  " parameters matched; a glob leaves parameters out, name one to plot it)"
-                                            : "") +
+                 (chosen.not_outputs_skipped
+                      ? " (" + std::to_string(chosen.not_outputs_skipped) +
+                            " parameters or inputs matched; a glob plots outputs only, name a column to plot it)"
+                      : "") +
                  (hint.empty() ? "" : " (close: " + hint + ")"));
   }
   plot::TimeSeries t;
@@ -50,7 +51,7 @@ PlotReport write_svg_plot(const std::string& csv_path, const std::string& svg_pa
   PlotReport report;
   report.panels = plot::write_time_plot(t, request.title, request.max_panels, svg_path);
   report.matched = chosen.matched;
-  report.parameters_skipped = chosen.parameters_skipped;
+  report.not_outputs_skipped = chosen.not_outputs_skipped;
   report.units_known = !infos.empty();
   return report;
 }
@@ -61,7 +62,9 @@ std::string describe_plot(const PlotReport& r) {
     text += "; " + std::to_string(r.matched) + " columns matched, the first " + std::to_string(r.panels) +
             " are drawn (narrow the patterns or raise --max-panels)";
   }
-  if (r.parameters_skipped) text += "; " + std::to_string(r.parameters_skipped) + " parameters left out";
+  if (r.not_outputs_skipped) {
+    text += "; " + std::to_string(r.not_outputs_skipped) + " parameters and inputs left out (a glob plots outputs)";
+  }
   if (!r.units_known) text += "; no variables.json next to the CSV: no units, parameters not told apart";
   return text;
 }
@@ -75,8 +78,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   CLI::App* plot = app.add_subcommand("plot", "Plot columns of a results.csv as an SVG (one panel per variable)");
   plot->add_option("RESULTS", o->csv, "results.csv written by marops run (or a server run folder's)")->required();
   plot->add_option("--columns", o->request.patterns,
-                   "Columns to plot: names or glob patterns, comma-separated (default: all); a glob leaves "
-                   "parameters out, a plain name plots that column")
+                   "Columns to plot: names or glob patterns, comma-separated (default: all outputs); a glob plots "
+                   "outputs only, a plain name plots that column")
       ->delimiter(',');
   plot->add_option("--max-panels", o->request.max_panels, "Panels at most (the first matching columns)")
       ->capture_default_str()

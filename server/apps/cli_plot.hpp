@@ -1,7 +1,7 @@
 #pragma once
 // `marops plot RESULTS.csv [--columns PATTERN,...] [--max-panels N] [--deg] [--out FILE.svg]`: time plots of recorded
 // variables as a self-contained SVG (one panel per variable, shared time axis, titles with units). The columns and
-// units follow plot_columns.hpp (glob patterns plot outputs, not parameters). No plotting library needed.
+// units follow plot_columns.hpp (glob patterns plot outputs, not parameters or inputs). No plotting library needed.
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <string>
@@ -21,7 +21,7 @@ struct PlotRequest {
 struct PlotReport {
   int panels = 0;
   std::size_t matched = 0;             // columns that matched (more than panels when the limit cut them)
-  std::size_t parameters_skipped = 0;  // parameters a glob matched and left out
+  std::size_t not_outputs_skipped = 0;  // parameters and inputs a glob matched and left out
   bool units_known = false;            // variables.json was found next to the CSV
 };
 

@@ -158,7 +158,7 @@ int run_scenario(const RunOptions& o) {
   if (!o.quiet) print_summary(scenario, e, wall_s, pacer.get(), out, recorder->rows_written(), false);
   if (o.plot) {
     PlotRequest request;
-    request.patterns = scenario.record_patterns;  // what was asked for: a glob leaves parameters out, a name does not
+    request.patterns = scenario.record_patterns;  // what was asked for: a glob plots outputs, a name any column
     request.degrees = o.degrees;
     request.title = scenario.name;
     const PlotReport report = write_svg_plot((out / "results.csv").string(), (out / "plot.svg").string(), request);
@@ -205,7 +205,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_flag("--quiet", options->quiet, "Print nothing but errors");
   run->add_flag("--plot", options->plot,
                 "Also write DIR/plot.svg with the recorded variables (up to 16 panels; a glob in the recording list "
-                "leaves parameters out)");
+                "plots outputs only)");
   run->add_flag("--deg", options->degrees, "With --plot: show angles (rad, rad/s, rad/s2) in degrees");
   run->callback([options, rt, &exit_code] {
     options->realtime_given = rt->count() > 0;

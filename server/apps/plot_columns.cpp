@@ -50,8 +50,8 @@ ColumnSelection select_columns(const std::vector<std::string>& names, const std:
     if (!exact && !glob) continue;
     if (!exact) {
       const auto info = infos.find(names[c]);
-      if (info != infos.end() && info->second.causality == "parameter") {
-        ++s.parameters_skipped;
+      if (info != infos.end() && info->second.causality != "output") {
+        ++s.not_outputs_skipped;
         continue;
       }
     }

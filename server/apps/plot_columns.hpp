@@ -1,9 +1,9 @@
 #pragma once
 // Which recorded columns a time plot shows, and in what unit. marops run writes DIR/variables.json next to
 // results.csv (each recorded variable's causality and unit); marops plot reads it when it is there.
-//   - A glob pattern (with * or ?) plots outputs, inputs and locals that match, never parameters (constant over a
-//     run); a name without wildcards plots that column whatever it is. Without variables.json nothing is known, so
-//     every match is kept.
+//   - A glob pattern (with * or ?) plots the outputs that match, not parameters (constant over a run) nor inputs; a
+//     name without wildcards plots that column whatever it is. Without variables.json nothing is known, so every
+//     match is kept.
 //   - At most max_panels columns are drawn; when more match, the selection says so (the caller prints it).
 //   - With degrees, a column in rad, rad/s or rad/s^2 (any unit that starts with "rad") is shown in degrees.
 #include <cstddef>
@@ -30,7 +30,7 @@ ColumnInfos read_column_infos(const std::string& path);
 struct ColumnSelection {
   std::vector<std::size_t> columns;  // indices into the names given, in their order, at most max_panels
   std::size_t matched = 0;           // columns that matched before the panel limit
-  std::size_t parameters_skipped = 0;
+  std::size_t not_outputs_skipped = 0;  // parameters and inputs a glob matched
 };
 // names: the CSV's column names without "time". Empty patterns mean "*".
 ColumnSelection select_columns(const std::vector<std::string>& names, const std::vector<std::string>& patterns,

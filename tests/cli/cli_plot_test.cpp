@@ -1,4 +1,4 @@
-// `marops plot` and `marops run --plot`: which columns a glob plots (outputs, not parameters), what is said when the
+// `marops plot` and `marops run --plot`: which columns a glob plots (outputs, not parameters or inputs), what is said when the
 // panel limit cuts the selection, units in the titles, angles in degrees with --deg.
 #include <gtest/gtest.h>
 
@@ -28,30 +28,32 @@ std::size_t count_of(const std::string& text, const std::string& part) {
 }  // namespace
 
 TEST(CliPlot, GlobPlotsOutputsNotParametersWithUnits) {
-  // msd.* records 5 parameters (m, k, c, x0, v0), the input force and the outputs x, v, a.
+  // msd.* records 5 parameters (m, k, c, x0, v0), the input force and the outputs x, v, a: a glob plots the outputs.
   const fs::path out = temp_dir("plot_glob");
   const Result r = run("run " + source("scenarios/examples/mass_spring_damper.json") + " --record 'msd.*' --plot --out " +
                        out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "(4 panels; 5 parameters left out)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "(3 panels; 6 parameters and inputs left out (a glob plots outputs))")) << r.output;
   const std::string svg = read_text(out / "plot.svg");
-  EXPECT_EQ(count_of(svg, "<polyline"), 4u);
-  for (const char* title : {">msd.force [N]<", ">msd.x [m]<", ">msd.v [m/s]<", ">msd.a [m/s2]<"}) {
+  EXPECT_EQ(count_of(svg, "<polyline"), 3u);
+  for (const char* title : {">msd.x [m]<", ">msd.v [m/s]<", ">msd.a [m/s2]<"}) {
     EXPECT_TRUE(contains(svg, title)) << title << "\n" << svg;
   }
   EXPECT_FALSE(contains(svg, ">msd.k")) << svg;
+  EXPECT_FALSE(contains(svg, ">msd.force")) << svg;
 
   // The panel limit is said, with how many matched; a plain name plots a parameter.
   const std::string csv = (out / "results.csv").string();
   const Result cut = run("plot " + csv + " --columns 'msd.*' --max-panels 2 --out " + (out / "cut.svg").string());
   ASSERT_EQ(cut.exit_code, 0) << cut.output;
-  EXPECT_TRUE(contains(cut.output, "2 panels; 4 columns matched, the first 2 are drawn")) << cut.output;
-  const Result named = run("plot " + csv + " --columns msd.k,msd.x --out " + (out / "named.svg").string());
+  EXPECT_TRUE(contains(cut.output, "2 panels; 3 columns matched, the first 2 are drawn")) << cut.output;
+  const Result named = run("plot " + csv + " --columns msd.k,msd.force,msd.x --out " + (out / "named.svg").string());
   ASSERT_EQ(named.exit_code, 0) << named.output;
   EXPECT_TRUE(contains(read_text(out / "named.svg"), ">msd.k [N/m]<"));
+  EXPECT_TRUE(contains(read_text(out / "named.svg"), ">msd.force [N]<"));
   const Result only_parameters = run("plot " + csv + " --columns 'msd.?0' --out " + (out / "none.svg").string());
   EXPECT_EQ(only_parameters.exit_code, 2) << only_parameters.output;
-  EXPECT_TRUE(contains(only_parameters.output, "2 parameters matched; a glob leaves parameters out")) << only_parameters.output;
+  EXPECT_TRUE(contains(only_parameters.output, "2 parameters or inputs matched; a glob plots outputs only")) << only_parameters.output;
   fs::remove_all(out);
 }
 
