@@ -60,7 +60,7 @@ std::string describe_plot(const PlotReport& r) {
   std::string text = std::to_string(r.panels) + " panels";
   if (r.matched > static_cast<std::size_t>(r.panels)) {
     text += "; " + std::to_string(r.matched) + " columns matched, the first " + std::to_string(r.panels) +
-            " are drawn (narrow the patterns or raise --max-panels)";
+            " are drawn: narrow the patterns or raise --max-panels";
   }
   if (r.not_outputs_skipped) {
     text += "; " + std::to_string(r.not_outputs_skipped) + " parameters and inputs left out (a glob plots outputs)";
