@@ -6,6 +6,8 @@
 #include <cmath>
 #include <deque>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <mutex>
 #include <ostream>
@@ -18,6 +20,7 @@
 
 #include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/core/math/percentile.hpp"
 #include "ws_client.hpp"
 
@@ -82,6 +85,28 @@ ConsoleProfile load_console_profile(const std::string& path, const std::string& 
     p.keyframes.push_back(std::move(frame));
   }
   return p;
+}
+
+std::string format_status_line(const ConsoleStatus& st) {
+  std::ostringstream line;
+  line << std::fixed << "set-points";
+  for (std::size_t i = 0; i < st.setpoint_names.size(); ++i) {
+    line << " " << st.setpoint_names[i] << " ";
+    if (i < st.setpoints.size() && std::isfinite(st.setpoints[i])) line << std::setprecision(3) << st.setpoints[i];
+    else line << "-";
+  }
+  if (st.joints.size() == 4) {
+    line << " | slew " << std::setprecision(1) << math::rad_to_deg(st.joints[0]) << " deg" << std::setprecision(3);
+    for (std::size_t k = 1; k < 4; ++k) line << " cl" << k << " " << st.joints[k] << " m";
+  }
+  line << " | rt ";
+  if (st.round_trip_s >= 0) line << std::setprecision(1) << st.round_trip_s * 1e3 << " ms";
+  else line << "-";
+  line << " | alarms ";
+  if (st.alarms.empty()) line << "none";
+  for (std::size_t i = 0; i < st.alarms.size(); ++i) line << (i ? "," : "") << st.alarms[i];
+  if (!st.refused.empty()) line << " | refused: " << st.refused;
+  return line.str();
 }
 
 namespace {
@@ -154,7 +179,23 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
   int decimation = 1;
   std::vector<std::size_t> column(n, 0);  // telemetry column of each profile variable
 
-  client.send(json{{"type", "subscribe"}, {"id", "sub"}, {"variables", profile.variables}});
+  // The keyboard console also watches the crane's joints (state[1..4]) for its status line, when the scenario has them.
+  std::vector<std::string> watched = profile.variables;
+  std::vector<std::string> joint_names;
+  if (options.keys) {
+    for (int k = 1; k <= 4; ++k) joint_names.push_back(options.instance + ".state[" + std::to_string(k) + "]");
+    const auto& all = welcome["variables"];
+    const bool present = std::all_of(joint_names.begin(), joint_names.end(), [&](const std::string& name) {
+      return std::any_of(all.begin(), all.end(), [&](const json& v) { return v.value("name", "") == name; });
+    });
+    if (present) watched.insert(watched.end(), joint_names.begin(), joint_names.end());
+    else joint_names.clear();
+  }
+  ConsoleStatus status;
+  for (const auto& v : profile.variables) status.setpoint_names.push_back(v.substr(v.find('.') + 1));
+  status.setpoints.assign(n, std::nan(""));
+  std::vector<std::size_t> joint_column(joint_names.size(), 0);
+  client.send(json{{"type", "subscribe"}, {"id", "sub"}, {"variables", watched}});
   const auto subscribed = client.wait_reply("sub", std::chrono::seconds(5));
   if (!subscribed || subscribed->message["type"] != "subscribed") {
     throw std::runtime_error("subscribe refused: " + (subscribed ? subscribed->message.dump() : std::string("no reply")));
@@ -163,6 +204,9 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
   const auto& names = subscribed->message["variables"];
   for (std::size_t v = 0; v < n; ++v) {
     column[v] = static_cast<std::size_t>(std::find(names.begin(), names.end(), profile.variables[v]) - names.begin());
+  }
+  for (std::size_t k = 0; k < joint_names.size(); ++k) {
+    joint_column[k] = static_cast<std::size_t>(std::find(names.begin(), names.end(), joint_names[k]) - names.begin());
   }
   client.send(json{{"type", "control_acquire"}, {"id", "acquire"}, {"token", options.token}});
   const auto acquired = client.wait_reply("acquire", std::chrono::seconds(5));
@@ -179,6 +223,14 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
     if (type == "error") {
       ++report.errors;
       if (report.first_error.empty()) report.first_error = m.dump();
+      status.refused = m.value("message", m.dump());
+      return false;
+    }
+    if (type == "alarm") {
+      const std::string name = m.value("name", "");
+      auto& active = status.alarms;
+      active.erase(std::remove(active.begin(), active.end(), name), active.end());
+      if (m.value("active", false)) active.push_back(name);
       return false;
     }
     if (type != "telemetry") return type != "status";  // keep other messages (acks, alarms) in the queue
@@ -188,14 +240,21 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
     last_step = step;
     report.frames_dropped_by_server = m["dropped"].get<std::int64_t>();
     const auto& values = m["values"];
+    status.joints.clear();
+    for (std::size_t k = 0; k < joint_column.size(); ++k) {
+      const bool known = joint_column[k] < values.size() && values[joint_column[k]].is_number();
+      status.joints.push_back(known ? values[joint_column[k]].get<double>() : std::nan(""));
+    }
     for (std::size_t v = 0; v < n; ++v) {
       if (column[v] >= values.size() || !values[column[v]].is_number()) continue;
       const double shown = values[column[v]].get<double>();
+      status.setpoints[v] = shown;
       auto& q = pending[v];
       // The newest pending value equal to what the frame shows; older ones were superseded before a step boundary.
       for (std::size_t k = q.size(); k-- > 0;) {
         if (q[k].value == shown) {
           latencies.push_back(std::chrono::duration<double>(r.at - q[k].sent).count());
+          status.round_trip_s = latencies.back();
           q.erase(q.begin(), q.begin() + static_cast<long>(k) + 1);
           break;
         }
@@ -275,12 +334,22 @@ ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log) {
       }
       if (quit || (options.keys_duration_s > 0 && t > options.keys_duration_s)) break;
       send_values(keyboard);
+      // The live status line, about 4 times a second, overwritten in place.
+      if (tick % std::max<std::int64_t>(1, static_cast<std::int64_t>(rate_hz / 4)) == 0) {
+        std::string line;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          line = format_status_line(status);
+        }
+        log << "\r" << line << "\x1b[K" << std::flush;
+      }
     } else {
       if (t > profile.duration_s()) break;
       send_values(profile.values_at(t));
     }
     std::this_thread::sleep_until(start + std::chrono::duration_cast<clock_type::duration>(period * static_cast<double>(tick + 1)));
   }
+  if (options.keys) log << "\n";
   // Leave the crane still, let the last frames arrive, give the lease back.
   send_values(std::vector<double>(n, 0.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));

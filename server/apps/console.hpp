@@ -70,6 +70,19 @@ struct ConsoleReport {
   double server_rtf_total = 0.0;
 };
 
+// What the keyboard console shows on its live status line (refreshed about 4 times a second).
+struct ConsoleStatus {
+  std::vector<std::string> setpoint_names;  // short names (without the instance)
+  std::vector<double> setpoints;            // in force: as the last telemetry frame shows them (NaN: none yet)
+  std::vector<double> joints;               // the crane's state[1..4]: slew angle (rad), strokes cl1..cl3 (m); may be empty
+  double round_trip_s = -1.0;               // the last set-point round trip (< 0: none yet)
+  std::vector<std::string> alarms;          // active alarms by name
+  std::string refused;                      // the server's last refusal of a value (error message), "" for none
+};
+// One line, no line break: "set-points slew 0.25 boom 0 ... | slew 12.3 deg cl1 1.234 m ... | rt 4.8 ms | alarms
+// none | refused: ...". Angles in degrees.
+std::string format_status_line(const ConsoleStatus& status);
+
 // Runs the console; throws std::runtime_error when it cannot connect or take control.
 ConsoleReport run_console(const ConsoleOptions& options, std::ostream& log);
 void print_console_report(const ConsoleReport& report, std::ostream& out);

@@ -151,7 +151,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   console->add_option("--url", console_args->url, "Server WebSocket URL")->capture_default_str();
   auto* profile = console->add_option("--profile", console_args->profile, "Time-stamped set-point profile (e.g. scenarios/consoles/slew_and_extend.json)")
                       ->check(CLI::ExistingFile);
-  auto* keys = console->add_flag("--keys", console_args->keys, "Drive from the keyboard (a/d w/s i/k j/l u/o, space, q)");
+  auto* keys = console->add_flag("--keys", console_args->keys, "Drive from the keyboard (a/d w/s i/k j/l u/o, space, q) with a live status line: set-points in force, slew angle and strokes, round trip, alarms, refused values");
   profile->excludes(keys);
   console->add_option("--rate", console_args->rate_hz, "Set-point rate, Hz (default: the profile's, else 50)")->check(CLI::Range(0.1, 1000.0));
   console->add_option("--instance", console_args->instance, "Crane instance the profile's short names belong to")->capture_default_str();

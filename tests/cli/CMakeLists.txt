@@ -20,3 +20,6 @@ marops_add_test(test_plot SOURCES plot_svg_test.cpp LIBS marops_app pugixml::pug
 
 # The committed Gunnerus hydrodynamic database against a recomputation (server/apps/cli_hydro: the same settings).
 marops_add_test(test_hydro_cli SOURCES hydro_database_test.cpp LIBS marops_app LABELS cli)
+
+# The keyboard console's status line (server/apps/console.cpp), a pure function.
+marops_add_test(test_console_status SOURCES console_status_test.cpp LIBS marops_app LABELS cli)
