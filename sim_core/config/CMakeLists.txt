@@ -8,6 +8,7 @@ add_library(marops_config
   src/sections.cpp
   src/scene.cpp
   src/scenario.cpp
+  src/paths.cpp
 )
 target_include_directories(marops_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The scene's hull is read, scaled and meshed with the seakeeping library (always built: see models/CMakeLists.txt).

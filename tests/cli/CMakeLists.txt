@@ -1,6 +1,7 @@
 # End-to-end tests of the `marops` command line (runs the real binary).
 if(TARGET marops)
-  marops_add_test(test_cli SOURCES cli_test.cpp LIBS marops_core LABELS cli)
+  marops_add_test(test_cli SOURCES cli_test.cpp cli_errors_test.cpp cli_plot_test.cpp cli_first_use_test.cpp
+                 LIBS marops_core nlohmann_json::nlohmann_json LABELS cli)
   target_compile_definitions(test_cli PRIVATE MAROPS_BIN="$<TARGET_FILE:marops>")
   add_dependencies(test_cli marops)
 endif()
@@ -19,3 +20,6 @@ marops_add_test(test_plot SOURCES plot_svg_test.cpp LIBS marops_app pugixml::pug
 
 # The committed Gunnerus hydrodynamic database against a recomputation (server/apps/cli_hydro: the same settings).
 marops_add_test(test_hydro_cli SOURCES hydro_database_test.cpp LIBS marops_app LABELS cli)
+
+# The keyboard console's status line (server/apps/console.cpp), a pure function.
+marops_add_test(test_console_status SOURCES console_status_test.cpp LIBS marops_app LABELS cli)
