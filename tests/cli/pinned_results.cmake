@@ -27,8 +27,8 @@ cmake_minimum_required(VERSION 3.25)
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|CRANEPIN"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||CASE2PIN")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|991f90e9791faee52fc8761a8e9c48db0a24163be55829497a25f86e6800e475"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||b3ca2cd03a41d20a222f43f544dd53ec332278f267a6a5491e483afeff541973")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")
