@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <sstream>
 #include <utility>
 
@@ -128,6 +129,7 @@ void VesselModel::initialize_model() {
   } else if (wave_spectrum_ == 5) {
     fail_parameter("wave_series_file", "is required when wave_spectrum is 5 (measured series)");
   }
+  resolve_environment_ranges();
   check_environment_inputs();
   environment_.configure(settings, context().seed);
   environment_.start(to_seconds(context().start_time), environment_target());
@@ -151,20 +153,35 @@ void VesselModel::initialize_model() {
   refresh_wave_coefficients(to_seconds(context().start_time), initial_heading_);
 }
 
+namespace {
+// The environment inputs in the order of VesselModel::environment_ranges_.
+constexpr const char* environment_input_names[] = {"wave_height",    "peak_period",           "wave_direction",
+                                                   "wave_spectrum",  "global_cur_vel",        "global_cur_dir",
+                                                   "input_global_wind_vel", "input_global_wind_dir"};
+}  // namespace
+
+void VesselModel::resolve_environment_ranges() {
+  // The ranges are the inputs' declared min/max (vessel_model.cpp), stated there once; looked up once here so that the
+  // check before every step neither searches nor allocates.
+  for (std::size_t i = 0; i < environment_ranges_.size(); ++i) {
+    environment_ranges_[i] = description().find(environment_input_names[i]);
+  }
+}
+
 void VesselModel::check_environment_inputs() const {
-  // The ranges are the inputs' declared min/max (vessel_model.cpp), stated there once.
   const ocean::EnvironmentTarget& e = environment_input_;
-  const std::pair<const char*, double> inputs[] = {
-      {"wave_height", e.hs_m},        {"peak_period", e.tp_s},
-      {"wave_direction", e.wave_direction_rad},  {"wave_spectrum", static_cast<double>(wave_spectrum_)},
-      {"global_cur_vel", e.current_speed},   {"global_cur_dir", e.current_direction_rad},
-      {"input_global_wind_vel", e.wind_speed}, {"input_global_wind_dir", e.wind_direction_rad}};
-  for (const auto& [name, value] : inputs) {
-    const VariableDescription& d = *description().find(name);
+  const double values[] = {e.hs_m,          e.tp_s,
+                           e.wave_direction_rad, static_cast<double>(wave_spectrum_),
+                           e.current_speed, e.current_direction_rad,
+                           e.wind_speed,    e.wind_direction_rad};
+  static_assert(std::size(values) == std::size(environment_input_names));
+  for (std::size_t i = 0; i < environment_ranges_.size(); ++i) {
+    const VariableDescription& d = *environment_ranges_[i];
+    const double value = values[i];
     if (std::isfinite(value) && value >= *d.min && value <= *d.max) continue;
     std::ostringstream what;
     what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
-    throw_model(instance_name() + " (VesselModel): input '" + name + "' " + what.str());
+    throw_model(instance_name() + " (VesselModel): input '" + environment_input_names[i] + "' " + what.str());
   }
 }
 

@@ -128,6 +128,7 @@ class VesselModel : public ContinuousComponent {
                              const double* current_rate, double* xdot) const;
   double mean_drift_of(double omega, double beta, int dof) const;
   ocean::EnvironmentTarget environment_target() const;
+  void resolve_environment_ranges();      // the environment inputs' declared ranges, looked up once at initialize
   void check_environment_inputs() const;  // throws Error(model) naming the input
   static int ratio_dof_index(int k) { return k + 2; }  // damping_ratio_ = heave, roll, pitch
 
@@ -159,6 +160,7 @@ class VesselModel : public ContinuousComponent {
   PointForce body_force_[body_force_count];
   PointForce ned_force_[ned_force_count];
   ocean::EnvironmentTarget environment_input_;  // the environment inputs but wave_spectrum (its kind)
+  std::array<const VariableDescription*, 8> environment_ranges_{};  // their descriptions (resolve_environment_ranges)
   std::int64_t wave_spectrum_ = 0;
 
   // ---- outputs ----
