@@ -184,16 +184,6 @@ int list_types(const std::vector<std::string>& wanted, bool as_json) {
   return 0;
 }
 
-template <class F>
-int guarded(const char* command, F&& f) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    std::cerr << "marops " << command << ": " << to_string(e.category()) << ": " << e.what() << "\n";
-    return exit_code_for(e);
-  }
-}
-
 }  // namespace
 
 void add_inspect_command(CLI::App& app, int& exit_code) {

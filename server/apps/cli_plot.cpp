@@ -87,16 +87,13 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   plot->add_flag("--deg", o->request.degrees, "Show angles (rad, rad/s, rad/s2) in degrees");
   plot->add_option("--out", o->out, "SVG file to write (default: next to the CSV, plot.svg)");
   plot->callback([o, &exit_code] {
-    try {
+    exit_code = guarded("plot", [&] {
       const std::string out = o->out.empty() ? (fs::path(o->csv).parent_path() / "plot.svg").string() : o->out;
       o->request.title = o->csv;
       const PlotReport report = write_svg_plot(o->csv, out, o->request);
       std::cout << "wrote " << out << " (" << describe_plot(report) << ")\n";
-      exit_code = 0;
-    } catch (const Error& e) {
-      std::cerr << "marops plot: " << to_string(e.category()) << ": " << e.what() << "\n";
-      exit_code = exit_code_for(e);
-    }
+      return 0;
+    });
   });
 }
 

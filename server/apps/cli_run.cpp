@@ -167,19 +167,6 @@ int run_scenario(const RunOptions& o) {
   return code;
 }
 
-template <class F>
-int guarded(const char* command, F&& f) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    std::cerr << "marops " << command << ": " << to_string(e.category()) << ": " << e.what() << "\n";
-    return exit_code_for(e);
-  } catch (const std::exception& e) {
-    std::cerr << "marops " << command << ": " << e.what() << "\n";
-    return 1;
-  }
-}
-
 }  // namespace
 
 void add_run_command(CLI::App& app, int& exit_code) {

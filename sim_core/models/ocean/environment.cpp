@@ -255,42 +255,45 @@ void Environment::wave_weights(double t, double& w_target, double& w_origin) con
   }
 }
 
-double Environment::elevation(double t, double north, double east) const {
-  double w0, w1;
-  wave_weights(t, w0, w1);
+namespace {
+
+// The elevation of the two component sets blended with weights w0 (sets[0]) and w1 (sets[1]); cosine(set, i) is the
+// cosine of component i's phase. Coherent sets share their phases, so only set 0's are read.
+template <class Cosine>
+double blended_elevation(const std::vector<WaveComponent> (&sets)[2], bool coherent, double w0, double w1,
+                         Cosine&& cosine) {
   double eta = 0.0;
-  const auto& a = sets_[0];
-  const auto& b = sets_[1];
-  if (w1 == 0.0 || coherent_) {
+  const auto& a = sets[0];
+  const auto& b = sets[1];
+  if (w1 == 0.0 || coherent) {
     const bool blend = w1 != 0.0;
     for (std::size_t i = 0; i < a.size(); ++i) {
       const double amp = blend ? w0 * a[i].amplitude + w1 * b[i].amplitude : a[i].amplitude;
-      eta += amp * std::cos(a[i].omega * t + a[i].k_north * north + a[i].k_east * east + a[i].phase);
+      eta += amp * cosine(0, i);
     }
     return eta;
   }
-  for (const auto& c : a) eta += w0 * c.amplitude * std::cos(c.omega * t + c.k_north * north + c.k_east * east + c.phase);
-  for (const auto& c : b) eta += w1 * c.amplitude * std::cos(c.omega * t + c.k_north * north + c.k_east * east + c.phase);
+  for (std::size_t i = 0; i < a.size(); ++i) eta += w0 * a[i].amplitude * cosine(0, i);
+  for (std::size_t i = 0; i < b.size(); ++i) eta += w1 * b[i].amplitude * cosine(1, i);
   return eta;
+}
+
+}  // namespace
+
+double Environment::elevation(double t, double north, double east) const {
+  double w0, w1;
+  wave_weights(t, w0, w1);
+  return blended_elevation(sets_, coherent_, w0, w1, [&](int set, std::size_t i) {
+    const WaveComponent& c = sets_[set][i];
+    return std::cos(c.omega * t + c.k_north * north + c.k_east * east + c.phase);
+  });
 }
 
 double Environment::elevation_from_phases(double t, const double* cos_set0, const double* cos_set1) const {
   double w0, w1;
   wave_weights(t, w0, w1);
-  double eta = 0.0;
-  const auto& a = sets_[0];
-  const auto& b = sets_[1];
-  if (w1 == 0.0 || coherent_) {
-    const bool blend = w1 != 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double amp = blend ? w0 * a[i].amplitude + w1 * b[i].amplitude : a[i].amplitude;
-      eta += amp * cos_set0[i];
-    }
-    return eta;
-  }
-  for (std::size_t i = 0; i < a.size(); ++i) eta += w0 * a[i].amplitude * cos_set0[i];
-  for (std::size_t i = 0; i < b.size(); ++i) eta += w1 * b[i].amplitude * cos_set1[i];
-  return eta;
+  return blended_elevation(sets_, coherent_, w0, w1,
+                           [&](int set, std::size_t i) { return set == 0 ? cos_set0[i] : cos_set1[i]; });
 }
 
 void Environment::current_ned(double t, double& vn, double& ve, double& an, double& ae) const {
