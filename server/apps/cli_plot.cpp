@@ -21,7 +21,7 @@ PlotReport write_svg_plot(const std::string& csv_path, const std::string& svg_pa
   const NumericTable table = read_numeric_table(csv_path, rules);
   const auto& header = table.names;
   if (header[0] != "time") throw_config(csv_path + ": the first column must be 'time'");
-  const ColumnInfos infos = read_column_infos((fs::path(csv_path).parent_path() / "variables.json").string());
+  const ColumnInfos infos = config::read_column_infos((fs::path(csv_path).parent_path() / "variables.json").string());
   const std::vector<std::string> names(header.begin() + 1, header.end());
   const ColumnSelection chosen = select_columns(names, request.patterns, infos, request.max_panels);
   if (chosen.columns.empty()) {

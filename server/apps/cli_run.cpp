@@ -114,7 +114,7 @@ int run_scenario(const RunOptions& o) {
                                                 scenario.record_decimation);
   e.add_observer(recorder);
   // Causality and unit of each recorded column, for marops plot (plot_columns.hpp).
-  write_column_infos(e.system(), expand_patterns(e.system(), scenario.record_patterns), (out / "variables.json").string());
+  config::write_column_infos(e.system(), expand_patterns(e.system(), scenario.record_patterns), (out / "variables.json").string());
 
   std::unique_ptr<RealTimePacer> pacer;
   if (o.realtime_given) {

@@ -1,6 +1,7 @@
 #pragma once
-// Which recorded columns a time plot shows, and in what unit. marops run writes DIR/variables.json next to
-// results.csv (each recorded variable's causality and unit); marops plot reads it when it is there.
+// Which recorded columns a time plot shows, and in what unit. marops run and the server's run records write
+// DIR/variables.json next to results.csv (each recorded variable's causality and unit, config/column_infos.hpp);
+// marops plot reads it when it is there.
 //   - A glob pattern (with * or ?) plots the outputs that match, not parameters (constant over a run) nor inputs; a
 //     name without wildcards plots that column whatever it is. Without variables.json nothing is known, so every
 //     match is kept.
@@ -11,21 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "marops/core/system.hpp"
+#include "marops/config/column_infos.hpp"
 
 namespace marops::app {
 
-struct ColumnInfo {
-  std::string causality;  // "output", "parameter", ... (to_string(Causality))
-  std::string unit;       // as declared ("" or "1" for none)
-};
-using ColumnInfos = std::map<std::string, ColumnInfo>;
-
-// Writes the causality and unit of each named variable of the system as JSON; throws Error(io) when it cannot.
-void write_column_infos(const System& system, const std::vector<std::string>& names, const std::string& path);
-// Reads a file written by write_column_infos; an absent file gives an empty map. Throws Error(config) naming the file
-// and JSON path for a malformed one.
-ColumnInfos read_column_infos(const std::string& path);
+// The columns' causality and unit (marops/config/column_infos.hpp).
+using config::ColumnInfo;
+using config::ColumnInfos;
 
 struct ColumnSelection {
   std::vector<std::size_t> columns;  // indices into the names given, in their order, at most max_panels

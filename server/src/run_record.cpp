@@ -4,6 +4,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "marops/config/column_infos.hpp"
 #include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
 #include "marops/core/execution.hpp"
@@ -64,6 +65,11 @@ RunRecordWriter::RunRecordWriter(const std::string& runs_dir, const json& resolv
 
 std::shared_ptr<Observer> RunRecordWriter::results_recorder(const std::vector<std::string>& patterns, int decimation) const {
   return std::make_shared<CsvRecorder>(run_results_path(directory_), patterns, decimation);
+}
+
+void RunRecordWriter::write_column_infos(const System& system, const std::vector<std::string>& patterns) const {
+  config::write_column_infos(system, expand_patterns(system, patterns),
+                             (fs::path(directory_) / config::column_infos_file).string());
 }
 
 std::shared_ptr<Observer> RunRecordWriter::command_log() const {

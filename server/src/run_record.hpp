@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "marops/core/observer.hpp"
+#include "marops/core/system.hpp"
 
 namespace marops::server {
 
@@ -60,6 +61,8 @@ class RunRecordWriter {
   // The observers that write results.csv and commands.jsonl.
   std::shared_ptr<Observer> results_recorder(const std::vector<std::string>& patterns, int decimation) const;
   std::shared_ptr<Observer> command_log() const;
+  // Writes variables.json (the recorded columns' causality and unit, marops/config/column_infos.hpp) for marops plot.
+  void write_column_infos(const System& system, const std::vector<std::string>& patterns) const;
   void finish(const RunInfo& info) const;  // writes run.json
 
  private:

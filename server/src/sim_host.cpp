@@ -79,6 +79,7 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
     run->record = std::make_unique<RunRecordWriter>(options_.runs_dir, run->scenario.resolved);
     loaded->info.run_id = run->record->id();
     execution.add_observer(run->record->results_recorder(run->scenario.record_patterns, run->scenario.record_decimation));
+    run->record->write_column_infos(execution.system(), run->scenario.record_patterns);
     execution.add_observer(run->record->command_log());
   }
   execution.use_inbox(inbox_);

@@ -9,6 +9,7 @@ add_library(marops_config
   src/scene.cpp
   src/scenario.cpp
   src/paths.cpp
+  src/column_infos.cpp
 )
 target_include_directories(marops_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The scene's hull is read, scaled and meshed with the seakeeping library (always built: see models/CMakeLists.txt).

@@ -2,6 +2,7 @@
 // recovers) while the server stays up; range checks from the variable's min/max; run records.
 #include <fstream>
 
+#include "marops/config/column_infos.hpp"
 #include "marops/core/error.hpp"
 #include "marops/core/native_component.hpp"
 #include "marops/models/register.hpp"
@@ -129,6 +130,11 @@ TEST(SimHost, RunFolderHoldsScenarioResultsCommandsAndRunInfo) {
     s.stop();
     EXPECT_TRUE(std::filesystem::exists(run_dir / "scenario.json"));
     EXPECT_TRUE(std::filesystem::exists(run_dir / "results.csv"));
+    // variables.json as marops run writes it: every recorded column with its causality and unit, for marops plot.
+    const marops::config::ColumnInfos columns = marops::config::read_column_infos((run_dir / "variables.json").string());
+    ASSERT_EQ(columns.count("msd.force"), 1u);
+    EXPECT_EQ(columns.at("msd.force").causality, "input");
+    EXPECT_EQ(columns.at("msd.force").unit, "N");
     std::ifstream log(run_dir / "commands.jsonl");
     std::string line;
     ASSERT_TRUE(std::getline(log, line));
