@@ -18,31 +18,13 @@
 #include "marops/core/math/percentile.hpp"
 #include "marops/models/register.hpp"
 #include "plot/box_plot.hpp"
+#include "sweep_file.hpp"
 
 namespace marops::app {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Factor {
-  std::string name;
-  std::vector<std::string> variables;
-  std::vector<std::string> origins;  // where each variable is named in the sweep file, for error messages
-  double scale = 1.0;  // applied to every level value (e.g. degrees -> rad)
-  std::vector<std::pair<std::string, std::vector<double>>> levels;
-};
-
-struct Sweep {
-  std::string file;
-  std::string scenario;
-  std::optional<double> duration_s;
-  double statistics_from_s = 0.0;
-  std::string statistics_from_where;  // file and JSON path of statistics_from_s, for its errors
-  std::vector<std::string> statistics;
-  std::vector<Factor> factors;
-  std::vector<ValueOverride> fixed_sets;
-};
 
 struct Case {
   std::vector<std::size_t> level_index;  // per factor
@@ -54,71 +36,6 @@ struct Stats {
   double mean = 0, stddev = 0, min = 0, p25 = 0, median = 0, p75 = 0, max = 0;
   std::size_t samples = 0;
 };
-
-Factor read_factor(const config::OrderedJsonReader& f) {
-  Factor factor;
-  factor.name = f.at("name").string("a factor name");
-  const auto set = f.at("set");
-  factor.variables = set.strings("a variable name");
-  if (factor.variables.empty()) set.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
-  for (std::size_t k = 0; k < factor.variables.size(); ++k) factor.origins.push_back(set.at(k).where());
-  if (const auto scale = f.find("scale")) factor.scale = scale->number();
-  const auto levels = f.at("levels");
-  if (levels.members().empty()) levels.expected("an object label -> values", config::JsonProblem::out_of_range);
-  const std::string one_per_variable = "a number or an array of " + std::to_string(factor.variables.size()) + " numbers";
-  for (const auto& [label, values] : levels.members()) {
-    std::vector<double> v;
-    if (values.json().is_number()) {
-      v.assign(factor.variables.size(), values.number());  // one value for every variable of the factor
-    } else if (values.json().is_array() && values.size() == factor.variables.size()) {
-      for (const auto& x : values.elements()) v.push_back(x.number());
-    } else {
-      values.expected(one_per_variable);
-    }
-    for (double& x : v) x *= factor.scale;
-    factor.levels.emplace_back(label, v);
-  }
-  return factor;
-}
-
-Sweep read_sweep(const std::string& path) {
-  // Ordered: the levels of a factor are run (and shown) in the order written.
-  const auto document = config::read_json_file<nlohmann::ordered_json>(path);
-  const config::OrderedJsonReader root(document, path);
-  root.allow_keys({"scenario", "duration_s", "statistics_from_s", "statistics", "factors", "set", "description"});
-  Sweep s;
-  s.file = path;
-  s.scenario = (fs::path(path).parent_path() / root.at("scenario").string("the scenario file (a string, relative to this file)")).string();
-  const std::string seconds = seconds_expectation();
-  if (const auto d = root.find("duration_s")) {
-    s.duration_s = d->positive(seconds);
-    if (*s.duration_s > max_seconds) d->expected(seconds, config::JsonProblem::out_of_range);
-  }
-  s.statistics_from_where = root.where() + " (statistics_from_s, default 0)";
-  if (const auto from = root.find("statistics_from_s")) {
-    s.statistics_from_s = from->non_negative("a number of seconds >= 0");
-    s.statistics_from_where = from->where();
-  }
-  const auto statistics = root.at("statistics");
-  s.statistics = statistics.strings("a variable name");
-  if (s.statistics.empty()) statistics.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
-  if (const auto set = root.find("set")) {
-    for (const auto& [name, v] : set->members()) {
-      std::string text;
-      if (v.json().is_boolean()) {
-        text = v.boolean() ? "true" : "false";
-      } else {
-        v.number("a number or a boolean");
-        text = v.json().dump();
-      }
-      s.fixed_sets.emplace_back(name, text, v.where());
-    }
-  }
-  const auto factors = root.at("factors");
-  for (const auto& f : factors.elements()) s.factors.push_back(read_factor(f));
-  if (s.factors.empty()) factors.expected("a non-empty array of factors", config::JsonProblem::out_of_range);
-  return s;
-}
 
 std::vector<Case> enumerate(const Sweep& s) {
   std::vector<Case> cases(1);

@@ -204,6 +204,11 @@ Scenario load_scenario(const std::string& path, const ComponentRegistry& registr
   return load_scenario_json(config::read_json_file(path), path, registry, overrides);
 }
 
+Scenario load_scenario_text(std::string_view text, const std::string& file, const ComponentRegistry& registry,
+                            const ScenarioOverrides& overrides) {
+  return load_scenario_json(config::parse_json(text, file), file, registry, overrides);
+}
+
 Scenario load_scenario_json(const json& document, const std::string& file, const ComponentRegistry& registry,
                             const ScenarioOverrides& overrides) {
   std::vector<std::string> chain{fs::path(file).lexically_normal().string()};

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -72,6 +73,10 @@ Scenario load_scenario(const std::string& path, const ComponentRegistry& registr
 // The same from an already parsed document (file is used for messages and relative paths).
 Scenario load_scenario_json(const nlohmann::json& document, const std::string& file,
                             const ComponentRegistry& registry, const ScenarioOverrides& overrides = {});
+// The same from the text of a scenario: parsed as load_scenario parses a file (syntax errors and the nesting limit as
+// config::parse_json), file naming it in messages and anchoring relative paths; the file itself is never read.
+Scenario load_scenario_text(std::string_view text, const std::string& file, const ComponentRegistry& registry,
+                            const ScenarioOverrides& overrides = {});
 
 // Initializes the scenario's execution. A parameter a model refuses (ParameterError) becomes Error(config) led by where
 // its value was set, "<file>: /components/0/parameters/m: msd (MassSpringDamper): parameter 'm' must be >= 1e-12 kg,
