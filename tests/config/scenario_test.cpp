@@ -236,3 +236,30 @@ TEST_F(ScenarioFiles, DeeplyNestedJsonIsRefusedNamingFileAndPath) {
 }
 
 }  // namespace marops
+
+// load_scenario_text reads nothing for the main document: its name only anchors relative paths and leads messages.
+TEST(ScenarioText, LoadsFromTextUnderAVirtualName) {
+  const std::string file = std::string(MAROPS_SOURCE_DIR) + "/scenarios/not_a_file.json";
+  ASSERT_FALSE(fs::exists(file));
+  Scenario s = load_scenario_text(minimal, file, models::builtin_registry());
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.file, file);
+  try {
+    load_scenario_text("{\"name\":", file, models::builtin_registry());
+    FAIL() << "a truncated document was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::config);
+    EXPECT_NE(std::string(e.what()).find(file + ":1:9: invalid JSON"), std::string::npos) << e.what();
+  }
+}
+
+// Found by the scenario fuzzer (tests/fuzz): any scenario with "extends" read freed memory (the component created to
+// learn which parameters name files died before its variables were read). Fails under AddressSanitizer without the fix.
+TEST(ScenarioText, FuzzExtendsReadsComponentDeclarationsSafely) {
+  const std::string file = std::string(MAROPS_SOURCE_DIR) + "/scenarios/fuzz.json";
+  Scenario s = load_scenario_text(
+      R"({"name":"x","base_step_s":0.01,"duration_s":1,"extends":"gunnerus_dp.json","components":[]})", file,
+      models::builtin_registry());
+  EXPECT_EQ(s.name, "x");
+  EXPECT_GT(s.execution->system().size(), 0u);  // the base's components
+}

@@ -1,6 +1,7 @@
 // libFuzzer harness of the protocol decoder: one client text frame per input. A refusal is a ProtocolError; anything
 // else escaping (a crash, a sanitizer report, another exception) is a finding. A message that decodes must encode and
-// decode again to the same type (the encoder writes only what the decoder accepts).
+// decode again to the same type (the encoder writes only what the decoder accepts); a refusal must encode as the error
+// reply the server sends for it.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 
 #include "marops/protocol/client_messages.hpp"
 #include "marops/protocol/protocol.hpp"
+#include "marops/protocol/server_messages.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace p = marops::protocol;
@@ -17,8 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   p::DecodedMessage decoded;
   try {
     decoded = p::decode_client_message(text);
-  } catch (const p::ProtocolError&) {
-    return 0;  // refused with an error code: the documented outcome for a bad frame
+  } catch (const p::ProtocolError& e) {
+    (void)p::encode_error(e);  // the reply to the refused frame
+    return 0;                  // refused with an error code: the documented outcome for a bad frame
   }
   const std::string again = p::encode(decoded.message, decoded.id);
   try {

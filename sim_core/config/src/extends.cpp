@@ -70,7 +70,9 @@ FileParameterTest file_parameter_test(const ComponentRegistry& registry) {
     auto found = files->find(type);
     if (found == files->end()) {
       std::set<std::string> names;
-      for (const auto& v : registry.create(type)->description().variables) {
+      // The component must outlive the loop: a temporary in the range expression would die before the first element.
+      const auto component = registry.create(type);
+      for (const auto& v : component->description().variables) {
         if (v.file_path) names.insert(v.name);
       }
       found = files->emplace(type, std::move(names)).first;
