@@ -26,6 +26,6 @@ for name in "${names[@]}"; do
   execs=$(grep -oE "stat::number_of_executed_units: *[0-9]+" "$findings/log.txt" | awk '{print $2}' | tail -1)
   [ -n "$execs" ] || execs=$(grep -oE "#[0-9]+" "$findings/log.txt" | tail -1 | tr -d '#')
   crashes=$(find "$findings" -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' | wc -l)
-  rate=$(( seconds > 0 ? ${execs:-0} / seconds : ${execs:-0} ))
-  printf '%-14s %12s %10s %8s %10s\n' "$name" "${execs:-0}" "$rate" "$crashes" "$seconds"
+  rate=$(grep -oE "stat::average_exec_per_sec: *[0-9]+" "$findings/log.txt" | awk '{print $2}' | tail -1)
+  printf '%-14s %12s %10s %8s %10s\n' "$name" "${execs:-0}" "${rate:-?}" "$crashes" "$seconds"
 done
