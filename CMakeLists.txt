@@ -33,7 +33,8 @@ if(MAROPS_FUZZ)
   endif()
   # Every library is instrumented for coverage and checked by ASan + UBSan; only the harnesses link libFuzzer's main
   # (tests/fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(MAROPS_TSAN)

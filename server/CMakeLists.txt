@@ -3,7 +3,8 @@
 #                           alarms (no CLI, no model by name)
 #   client/  marops_client  the C++ WebSocket client library for marops.v1 (scripts, the console, tests)
 #   apps/    marops         the command-line applications (run, inspect, sweep, plot, hydro, replay, console, serve);
-#                           marops_app is every application but main.cpp (and marops_sweep_file, below), so tests link the same code; apps/plot/
+#                           marops_app is every application but main.cpp (the sweep file reader and cli_common are
+#                           marops_sweep_file, below), so tests link the same code; apps/plot/
 #                           is the one SVG writer and the figures (time plots, box plots, line plots)
 file(GLOB marops_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(marops_server STATIC ${marops_server_sources})
@@ -19,7 +20,8 @@ target_link_libraries(marops_client PUBLIC marops_protocol Boost::headers websoc
 file(GLOB marops_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot/*.cpp)
 # marops_sweep_file: the sweep file reader and the CLI helpers it uses, on the config layer alone (no server, no
 # sockets), so that the sweep file's fuzz harness (tests/fuzz) links it without the rest of the applications.
-set(marops_sweep_file_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_file.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_common.cpp)
+set(marops_sweep_file_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_common.cpp)
 add_library(marops_sweep_file STATIC ${marops_sweep_file_sources})
 target_include_directories(marops_sweep_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
 target_link_libraries(marops_sweep_file PUBLIC marops_config)
