@@ -1,6 +1,8 @@
 #include "sweep_file.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "marops/config/json_reader.hpp"
@@ -32,7 +34,15 @@ Factor read_factor(const config::OrderedJsonReader& f) {
     } else {
       values.expected(one_per_variable);
     }
-    for (double& x : v) x *= factor.scale;
+    for (double& x : v) {
+      x *= factor.scale;
+      // A finite level times a finite scale can overflow; refused here, where the level is, not as the variable's "inf".
+      if (!std::isfinite(x)) {
+        std::ostringstream what;
+        what << "levels whose values times the scale (" << factor.scale << ") are finite";
+        values.expected(what.str(), config::JsonProblem::out_of_range);
+      }
+    }
     factor.levels.emplace_back(label, v);
   }
   return factor;

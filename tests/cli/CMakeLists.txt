@@ -23,3 +23,6 @@ marops_add_test(test_hydro_cli SOURCES hydro_database_test.cpp LIBS marops_app L
 
 # The keyboard console's status line (server/apps/console.cpp), a pure function.
 marops_add_test(test_console_status SOURCES console_status_test.cpp LIBS marops_app LABELS cli)
+
+# The sweep file reader (server/apps/sweep_file.cpp), on the config layer alone.
+marops_add_test(test_sweep_file SOURCES sweep_file_test.cpp LIBS marops_sweep_file LABELS cli)
