@@ -235,8 +235,6 @@ TEST_F(ScenarioFiles, DeeplyNestedJsonIsRefusedNamingFileAndPath) {
   EXPECT_NE(m3.find("deep_objects.json: /a/a/a"), std::string::npos) << m3.substr(0, 300);
 }
 
-}  // namespace marops
-
 // load_scenario_text reads nothing for the main document: its name only anchors relative paths and leads messages.
 TEST(ScenarioText, LoadsFromTextUnderAVirtualName) {
   const std::string file = std::string(MAROPS_SOURCE_DIR) + "/scenarios/not_a_file.json";
@@ -263,3 +261,5 @@ TEST(ScenarioText, FuzzExtendsReadsComponentDeclarationsSafely) {
   EXPECT_EQ(s.name, "x");
   EXPECT_GT(s.execution->system().size(), 0u);  // the base's components
 }
+
+}  // namespace marops
