@@ -17,10 +17,12 @@ jobs="${JOBS:-$(nproc)}"
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libsundials-dev libboost-dev libboost-system-dev nlohmann-json3-dev libwebsocketpp-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema chromium)
+# Only for the tests: clang and libFuzzer build the fuzz harnesses of tests/fuzz (.ci/fuzz).
+test_packages=(clang-14 libfuzzer-14-dev)
 
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "${packages[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   command -v node >/dev/null 2>&1 || missing+=(nodejs npm)
@@ -69,7 +71,7 @@ case "$mode" in
     exec "$build_dir/server/marops" serve "$@"
     ;;
   test)
-    install_missing
+    install_missing "${test_packages[@]}"
     build_web
     configure_and_build -DMAROPS_BUILD_TESTS=ON
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" "$@"
