@@ -77,8 +77,9 @@ TEST(VesselDrift, RegularWaveMeanForceIsTheTableTimesAmplitudeSquared) {
     Harness h(1, dir);
     h.set_text("hydro_database", "drift_db.txt");
     h.set("wave_drift_scale", drift_scale);
-    // Held in the horizontal plane by stiff linear damping (a drift velocity of ~1e-3 m/s and rad/s at most), so the
-    // first-order force stays a pure sinusoid at a fixed point and heading.
+    // Held by stiff linear damping of the body surge, sway and yaw velocities (the drift alone would move it by
+    // ~1e-6 m/s). Heave and roll still carry the CG ~3 m east and turn it ~0.025 rad over the run through the
+    // kinematics (NED velocity = R(angles) nu), which detunes the first-order force's phase a little.
     for (const char* dof : {"surge", "sway", "yaw"}) h.set(std::string("linear_damping_") + dof, hold_damping);
     h.set("wave_spectrum", 3);
     h.set("wave_height", 2.0 * amplitude);
@@ -106,13 +107,14 @@ TEST(VesselDrift, RegularWaveMeanForceIsTheTableTimesAmplitudeSquared) {
   const BodyLoad mean = mean_force(1.0, expected, peak);
   BodyLoad zero_expected{}, zero_peak{};
   const BodyLoad mean0 = mean_force(0.0, zero_expected, zero_peak);
-  // The first-order force of the held vessel, averaged over whole periods sampled 160 times each, leaves a residual
-  // (measured 0.25 % of the sway and yaw peaks, the same with and without the drift): within 0.5 % of the peak.
+  // The first-order force of the held vessel, averaged over whole periods sampled 160 times each, would average to
+  // zero at a fixed point; the slow kinematic displacement above leaves a residual (measured 0.23 % of the sway peak,
+  // 0.08 % of the yaw peak, nearly the same with and without the drift): within 0.5 % of the peak.
   EXPECT_NEAR(mean.x, expected.x, 0.005 * peak.x);
   EXPECT_NEAR(mean.y, expected.y, 0.005 * peak.y);
   EXPECT_NEAR(mean.n, expected.n, 0.005 * peak.n);
   // The drift itself: the difference of the two runs, whose motions differ only by the drift's slow push against
-  // the holding damping (yaw ~5e-4 rad over the run): 1 % of D a^2 (measured: surge 0, sway 0.02 %, yaw 0.5 %).
+  // the holding damping: 1 % of D a^2 (measured: surge 0, sway 0.02 %, yaw 0.5 %).
   EXPECT_NEAR(mean.x - mean0.x, expected.x, 0.01 * std::fabs(expected.x));
   EXPECT_NEAR(mean.y - mean0.y, expected.y, 0.01 * std::fabs(expected.y));
   EXPECT_NEAR(mean.n - mean0.n, expected.n, 0.01 * std::fabs(expected.n));
