@@ -152,7 +152,8 @@ TEST(VesselDrift, DriftFollowsTheHeadingConvention) {
   h.initialize();
   h.run(20.0, 0.05);
   const double beta = 30.0 * pi / 180.0;  // a table heading: the interpolation is exact there
-  const BodyLoad e = at_cg(h, d * std::cos(beta) * amplitude * amplitude, d * std::sin(beta) * amplitude * amplitude, 0);
+  const double a2 = amplitude * amplitude;
+  const BodyLoad e = at_cg(h, d * std::cos(beta) * a2, d * std::sin(beta) * a2, 0);
   const BodyLoad f = wave_force(h);
   // Linear interpolation at a node, rounding only: 1e-9 relative.
   EXPECT_NEAR(f.x, e.x, 1e-9 * std::fabs(e.x));
