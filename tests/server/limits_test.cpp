@@ -81,6 +81,15 @@ TEST(Limits, SustainedFloodIsClosed) {
   for (int i = 0; i < 2000 && c->is_open(); ++i) c->send(std::string(R"({"type":"ping"})"));
   EXPECT_TRUE(c->wait_closed(10s));
   EXPECT_EQ(c->close_code(), 1008);  // policy violation
+  // Before the close the client was told why: a rate_limited error saying the connection closes (the queue keeps what
+  // arrived before the close).
+  const auto told = c->wait_for(
+      [](const json& m) {
+        return m["type"] == "error" && m["code"] == "rate_limited" &&
+               m["message"].get<std::string>().find("closing") != std::string::npos;
+      },
+      1s);
+  EXPECT_TRUE(told);
   expect_alive(*bystander);
 }
 
