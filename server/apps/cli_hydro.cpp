@@ -138,6 +138,7 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
   s.frequencies_rad_s = hy::HullDatabaseSettings::linear_frequencies(o.frequencies, o.omega_min, o.omega_max);
   s.headings_rad = hy::HullDatabaseSettings::headings_every(o.heading_step_deg * kPi / 180.0);
   s.panels_per_section = o.panels;
+  s.forward_speed_m_s = o.forward_speed_m_s;
   if (!o.parameters.empty()) {
     const nlohmann::json json = config::read_json_file(o.parameters);
     const config::JsonReader params = config::JsonReader(json, o.parameters).at("parameters");
@@ -172,10 +173,20 @@ int write_hydro_plots(const sk::HydroDatabase& db, const std::string& dir) {
   std::filesystem::create_directories(dir);
   const auto path = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
   const std::string x_label = "wave frequency w [rad/s]";
-  const std::string tag = db.content_hash.empty() ? "" : " (database " + db.content_hash + ")";
-  plot::write_line_plot(matrix_panels(db, false), "added mass A(w), body axes about the reference point" + tag, x_label,
-                        path("added_mass.svg"));
-  plot::write_line_plot(matrix_panels(db, true), "radiation damping B(w)" + tag, x_label, path("damping.svg"));
+  const bool moving = db.forward_speed_m_s != 0.0;
+  // At speed A and B are tabulated against the encounter frequency (docs/models/hydro_database.md).
+  const std::string radiation_x_label = moving ? "encounter frequency w_e [rad/s]" : x_label;
+  std::string tag = db.content_hash.empty() ? "" : "database " + db.content_hash;
+  if (moving) {
+    char speed[64];
+    std::snprintf(speed, sizeof speed, "forward speed %.4g m/s", db.forward_speed_m_s);
+    tag += (tag.empty() ? "" : ", ") + std::string(speed);
+  }
+  if (!tag.empty()) tag = " (" + tag + ")";
+  plot::write_line_plot(matrix_panels(db, false), "added mass A(w), body axes about the reference point" + tag,
+                        radiation_x_label, path("added_mass.svg"));
+  plot::write_line_plot(matrix_panels(db, true), "radiation damping B(w)" + tag, radiation_x_label,
+                        path("damping.svg"));
   plot::write_line_plot(vector_panels(db, db.excitation, false),
                         "wave excitation per metre of amplitude, by heading (0 following, 90 to starboard)" + tag,
                         x_label, path("excitation.svg"));
@@ -215,6 +226,9 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--omega-max", o->hydro.omega_max, "Highest frequency, rad/s (default 3)");
   cmd->add_option("--heading-step-deg", o->hydro.heading_step_deg, "Heading step from 0 to 360 deg (default 10)");
   cmd->add_option("--panels", o->hydro.panels, "Panels per half section (default 24)");
+  cmd->add_option("--speed", o->hydro.forward_speed_m_s,
+                  "Forward speed, m/s (default 0): Salvesen-Tuck-Faltinsen speed terms, A and B at the encounter "
+                  "frequency, excitation and RAOs per wave frequency; one speed per database file (no --wamit)");
   cmd->add_option("--viscosity", o->hydro.kinematic_viscosity_m2_s,
                   "With --scale-to-parameters: kinematic viscosity of the water for the viscous roll damping, m^2/s "
                   "(default 1.19e-6, sea water at 15 deg C)");
@@ -289,6 +303,11 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
       write_database_files(db, o->out, o->wamit, o->plot);
       std::printf("computed %zu frequencies x %zu headings in %.1f s -> %s (content hash %s)\n", db.frequency_count(),
                   db.heading_count(), seconds, o->out.c_str(), hash.c_str());
+      if (db.forward_speed_m_s != 0.0) {
+        std::printf("forward speed %.6g m/s (Froude number %.3f on the waterline length %.4g m)\n",
+                    db.forward_speed_m_s, db.forward_speed_m_s / std::sqrt(db.gravity_m_s2 * db.length_reference_m),
+                    db.length_reference_m);
+      }
       if (db.viscous_roll_damping) {
         std::printf("viscous roll damping (Ikeda, zero speed, no bilge keels): friction %.4g N m s, eddy %.4g kg m^2\n",
                     db.viscous_roll_damping->linear_n_m_s, db.viscous_roll_damping->quadratic_kg_m2);

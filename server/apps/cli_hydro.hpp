@@ -20,6 +20,7 @@ struct HydroOptions {
   std::size_t frequencies = 40;
   double omega_min = 0.2, omega_max = 3.0, heading_step_deg = 10.0;
   int panels = 24;
+  double forward_speed_m_s = 0.0;  // --speed: strip theory at this forward speed (0: zero speed, as before)
   // Viscous roll damping (Ikeda), with a parameter set only (it needs the radii of gyration).
   double kinematic_viscosity_m2_s = 1.19e-6;
   double roll_amplitude_deg = 3.0;

@@ -6,6 +6,7 @@
 #include "marops/core/error.hpp"
 #include "marops/models/hydro/roll_damping.hpp"
 #include "marops/models/hydro/strip_theory.hpp"
+#include "marops/models/seakeeping/forward_speed.hpp"
 #include "marops/models/seakeeping/hull_sections.hpp"
 #include "marops/models/seakeeping/hydrostatics.hpp"
 #include "marops/models/seakeeping/motion_rao.hpp"
@@ -52,6 +53,9 @@ void check_settings(const HullDatabaseSettings& s) {
     }
   }
   if (s.panels_per_section < 0) throw_config("hull database: panels per section must be >= 0");
+  if (!std::isfinite(s.forward_speed_m_s) || !(s.min_encounter_frequency_rad_s > 0.0))
+    throw_config("hull database: the forward speed must be finite and the lowest encounter frequency > 0, got " +
+                 number(s.forward_speed_m_s) + " m/s and " + number(s.min_encounter_frequency_rad_s) + " rad/s");
   if (s.roll_damping) {
     if (!s.radii_of_gyration_m) throw_config("hull database: viscous roll damping needs the radii of gyration");
     if (!(s.roll_damping->kinematic_viscosity_m2_s > 0.0) || !(s.roll_damping->reference_amplitude_rad > 0.0))
@@ -121,6 +125,11 @@ std::string canonical_settings_text(const HullDatabaseSettings& s) {
   t += "frequencies_rad_s " + number_list(s.frequencies_rad_s) + "\n";
   t += "headings_rad " + number_list(s.headings_rad) + "\n";
   t += "panels_per_section " + std::to_string(s.panels_per_section) + "\n";
+  // Only at speed: a zero-speed database keeps the text, and so the content hash, it had before speeds existed.
+  if (s.forward_speed_m_s != 0.0) {
+    t += "forward_speed_m_s " + number(s.forward_speed_m_s) + " min_encounter_frequency_rad_s " +
+         number(s.min_encounter_frequency_rad_s) + "\n";
+  }
   if (s.radii_of_gyration_m) {
     const auto& r = *s.radii_of_gyration_m;
     t += "radii_of_gyration_m " + number(r.x()) + " " + number(r.y()) + " " + number(r.z()) + "\n";
@@ -194,6 +203,8 @@ seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
   in.rho = s.water_density_kg_m3;
   in.g = s.gravity_m_s2;
   in.panels_per_section = s.panels_per_section;
+  in.speed_m_s = s.forward_speed_m_s;
+  in.min_encounter_frequency_rad_s = s.min_encounter_frequency_rad_s;
   for (double psi : s.headings_rad) in.headings.push_back(psi == 0.0 ? 0.0 : kTwoPi - psi);
 
   seakeeping::HydroDatabase db;
@@ -204,6 +215,8 @@ seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
   db.frequencies_rad_s = s.frequencies_rad_s;
   db.headings_rad = s.headings_rad;
   db.content_hash = hull_database_hash(s);
+  db.forward_speed_m_s = s.forward_speed_m_s;
+  const double speed = s.forward_speed_m_s;
 
   // Shift to G (r = G - O, WAMIT z up), then flip to body axes: one matrix P = diag(s) T, A_body = P^T A_O P.
   const Matrix6d t = shift_matrix(Eigen::Vector3d(0.0, 0.0, s.kg_m - s.draught_m));
@@ -221,14 +234,28 @@ seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
   db.added_mass.resize(n_w);
   db.damping.resize(n_w);
   db.excitation.assign(n_w * n_h, seakeeping::Vector6cd::Zero());
+  // At speed: per (heading, frequency) the encounter frequency and A(U), B(U) there, for the motion RAOs.
+  std::vector<double> encounter(speed != 0.0 ? n_w * n_h : 0);
+  std::vector<seakeeping::RadiationCoefficients> encounter_coefficients(encounter.size());
   for (std::size_t i = 0; i < n_w; ++i) {
     in.omegas = {s.frequencies_rad_s[i]};
     const StripTheoryResult r = strip_theory(in);
     if (i == 0) db.added_mass_infinite = to_body(r.added_mass_infinite);
     db.added_mass[i] = to_body(r.added_mass[0]);
     db.damping[i] = to_body(r.damping[0]);
+    if (speed != 0.0) {
+      const seakeeping::RadiationCoefficients c =
+          seakeeping::with_forward_speed(db.added_mass[i], db.damping[i], speed, s.frequencies_rad_s[i]);
+      db.added_mass[i] = c.added_mass;
+      db.damping[i] = c.damping;
+    }
     for (std::size_t h = 0; h < n_h; ++h) {
       db.excitation[db.at(h, i)] = p.transpose().cast<std::complex<double>>() * r.excitation(0, h);
+      if (speed == 0.0) continue;
+      encounter[db.at(h, i)] = r.encounter_frequency[0][h];
+      encounter_coefficients[db.at(h, i)] =
+          seakeeping::with_forward_speed(to_body(r.encounter_added_mass[0][h]), to_body(r.encounter_damping[0][h]),
+                                         speed, r.encounter_frequency[0][h]);
     }
     if (s.progress) s.progress(i + 1, n_w);
   }
@@ -238,7 +265,16 @@ seakeeping::HydroDatabase compute_hull_database(const HullDatabaseSettings& s) {
     const Eigen::Vector3d k = *s.radii_of_gyration_m;
     const Eigen::Matrix3d inertia = (mass * k.cwiseProduct(k)).asDiagonal();
     const Matrix6d m = seakeeping::rigid_body_mass_matrix(mass, Eigen::Vector3d::Zero(), inertia);
-    db.motion_rao = seakeeping::motion_raos(db, m, Matrix6d::Zero());
+    if (speed == 0.0) {
+      db.motion_rao = seakeeping::motion_raos(db, m, Matrix6d::Zero());
+    } else {
+      db.motion_rao.assign(db.excitation.size(), seakeeping::Vector6cd::Zero());
+      for (std::size_t k = 0; k < db.excitation.size(); ++k) {
+        const auto& c = encounter_coefficients[k];
+        db.motion_rao[k] = seakeeping::solve_motion(encounter[k], m, c.added_mass, c.damping, db.restoring,
+                                                    db.excitation[k]);
+      }
+    }
     if (s.roll_damping) {
       const RollDamping rd = ikeda_roll_damping(hull_roll_damping_input(s));
       const double wn = natural_roll_frequency(db, inertia(0, 0));

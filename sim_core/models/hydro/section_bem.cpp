@@ -266,8 +266,13 @@ Eigen::Matrix3d SectionBem::zero_frequency_added_mass() const {
 }
 
 SectionExcitation SectionBem::excitation(const RadiationSolution& radiation, double sin_beta) const {
-  const double omega = radiation.coefficients.omega;
-  const double K = omega * omega / g_;
+  return excitation(radiation, radiation.coefficients.omega, sin_beta);
+}
+
+SectionExcitation SectionBem::excitation(const RadiationSolution& radiation, double omega_wave,
+                                         double sin_beta) const {
+  const double omega_e = radiation.coefficients.omega;
+  const double K = omega_wave * omega_wave / g_;
   SectionExcitation out;
   for (int i = 0; i < n_body_; ++i) {
     const Panel& p = panels_[static_cast<std::size_t>(i)];
@@ -285,7 +290,8 @@ SectionExcitation SectionBem::excitation(const RadiationSolution& radiation, dou
       const cd dphi0_dn_factor = wave * cd(n(kHeave), -sin_beta * n(kSway));
       const Eigen::Vector3cd phi(side * radiation.potential(i, kSway), radiation.potential(i, kHeave),
                                  side * radiation.potential(i, kRoll));
-      for (int k = 0; k < 3; ++k) out.diffraction(k) += rho_ * omega * omega * phi(k) * dphi0_dn_factor * p.length;
+      for (int k = 0; k < 3; ++k)
+        out.diffraction(k) += rho_ * omega_e * omega_wave * phi(k) * dphi0_dn_factor * p.length;
     }
   }
   return out;

@@ -26,6 +26,7 @@ void HydroDatabase::validate(const std::string& what) const {
   if (!(water_density_kg_m3 > 0.0) || !(gravity_m_s2 > 0.0) || !(length_reference_m > 0.0))
     fail("water density, gravity and reference length must be positive");
   if (!reference_point_m.allFinite()) fail("reference point must be finite");
+  if (!std::isfinite(forward_speed_m_s)) fail("forward speed must be finite");
   if (frequencies_rad_s.empty()) fail("no frequencies");
   for (std::size_t i = 0; i < frequencies_rad_s.size(); ++i) {
     if (!(frequencies_rad_s[i] > 0.0) || !std::isfinite(frequencies_rad_s[i]))

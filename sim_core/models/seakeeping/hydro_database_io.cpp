@@ -132,6 +132,11 @@ std::string format_hydro_database(const HydroDatabase& db) {
     put(out, db.reference_point_m[k]);
   }
   out += "\n";
+  if (db.forward_speed_m_s != 0.0) {  // zero speed writes nothing: the files of zero-speed databases stay as they were
+    out += "forward_speed_m_s ";
+    put(out, db.forward_speed_m_s);
+    out += "\n";
+  }
   if (!db.content_hash.empty()) out += "content_hash " + db.content_hash + "\n";
   out += "frequencies_rad_s " + std::to_string(db.frequency_count()) + "\n";
   for (std::size_t i = 0; i < db.frequency_count(); ++i) {
@@ -218,6 +223,8 @@ HydroDatabase parse_hydro_database(const std::string& text, const std::string& s
       db.length_reference_m = t.number("the reference length");
     } else if (word == "reference_point_m") {
       for (int k = 0; k < 3; ++k) db.reference_point_m[k] = t.number("a reference point coordinate");
+    } else if (word == "forward_speed_m_s") {
+      db.forward_speed_m_s = t.number("the forward speed in m/s");
     } else if (word == "content_hash") {
       if (!t.next(db.content_hash)) t.fail("expected the content hash");
     } else if (word == "frequencies_rad_s") {
@@ -260,7 +267,8 @@ HydroDatabase parse_hydro_database(const std::string& text, const std::string& s
       db.viscous_roll_damping = v;
     } else {
       t.fail("unknown keyword '" + word +
-             "' (expected water_density_kg_m3, gravity_m_s2, length_reference_m, reference_point_m, content_hash, "
+             "' (expected water_density_kg_m3, gravity_m_s2, length_reference_m, reference_point_m, "
+             "forward_speed_m_s, content_hash, "
              "frequencies_rad_s, headings_rad, restoring, added_mass_zero, added_mass_infinite, added_mass, damping, "
              "excitation, mean_drift, motion_rao, viscous_roll_damping or end)");
     }

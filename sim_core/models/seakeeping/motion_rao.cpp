@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cstdio>
+#include <string>
 
 #include "marops/core/error.hpp"
 
@@ -42,6 +43,11 @@ Vector6cd solve_motion(double w, const Matrix6d& mass, const Matrix6d& added_mas
 
 std::vector<Vector6cd> motion_raos(const HydroDatabase& db, const Matrix6d& mass, const Matrix6d& viscous_damping) {
   db.validate("for motion RAOs");
+  // At speed the radiation coefficients are tabulated against the encounter frequency, the excitation against the
+  // wave frequency: a strip-theory database at speed carries its RAOs (hydro/hull_database.hpp).
+  if (db.forward_speed_m_s != 0.0)
+    throw_usage("motion RAOs: the database is for a forward speed of " + std::to_string(db.forward_speed_m_s) +
+                " m/s; this function solves zero-speed databases only");
   std::vector<Vector6cd> out(db.excitation.size());
   for (std::size_t f = 0; f < db.frequency_count(); ++f)
     for (std::size_t h = 0; h < db.heading_count(); ++h)

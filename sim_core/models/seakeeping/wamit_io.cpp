@@ -278,6 +278,10 @@ std::string format_wamit_hst(const HydroDatabase& db, const WamitOptions& o) {
 
 void write_wamit(const HydroDatabase& db, const std::string& stem, const WamitOptions& o) {
   db.validate("to write as WAMIT");
+  // WAMIT's .1/.3 files have no forward speed: a database at speed would be read back as a zero-speed one.
+  if (db.forward_speed_m_s != 0.0)
+    throw_usage("WAMIT export: the database is for a forward speed of " + std::to_string(db.forward_speed_m_s) +
+                " m/s; the WAMIT files hold zero-speed results only (write the project's format instead)");
   write_text(stem + ".1", format_wamit_1(db, o));
   write_text(stem + ".3", format_wamit_3(db, o));
   write_text(stem + ".hst", format_wamit_hst(db, o));

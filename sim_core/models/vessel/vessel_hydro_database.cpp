@@ -47,6 +47,12 @@ void VesselModel::load_hydro_database(const std::string& path) {
                                          std::to_string(raw.water_density_kg_m3) + " kg/m3, " +
                                          std::to_string(raw.gravity_m_s2) + " m/s2)");
   }
+  // Cummins' equation and its fluid-memory fit are the zero-speed ones (docs/models/vessel.md, "Forward speed").
+  if (raw.forward_speed_m_s != 0.0) {
+    fail_parameter("hydro_database", "was computed for a forward speed of " +
+                                         std::to_string(raw.forward_speed_m_s) +
+                                         " m/s; the time-domain model takes a zero-speed database (forward_speed_m_s 0)");
+  }
   seakeeping::HydroDatabase db = seakeeping::complete_headings_by_symmetry(
       seakeeping::move_reference_point(raw, Eigen::Vector3d(lcg_rel_ap_, tcg_rel_cl_, vcg_rel_bl_)));
   // Strip theory leaves surge out (zero row and column): the manoeuvring added mass fills such diagonal entries.

@@ -11,6 +11,10 @@
 //     beta = -psi (anticlockwise, 0 following); the wave phase refers to the CG's horizontal position in both;
 //   - restoring: seakeeping::restoring_matrix of the (scaled) hull about the CG, for a weight equal to rho V;
 //   - motion RAOs (when radii of gyration are given): rigid-body mass rho V about the CG, no viscous damping;
+//   - forward speed U (forward_speed_m_s != 0): the zero-speed sums made symmetric, moved and flipped as above, then
+//     seakeeping::with_forward_speed at the listed frequency (the encounter frequency); the excitation per wave
+//     frequency and heading from strip theory at speed; the RAOs solved at each (omega, heading)'s encounter
+//     frequency with A(U), B(U) there. At U = 0 nothing changes, the content hash included;
 //   - viscous roll damping (when roll_damping is set; needs the radii): Ikeda's friction and eddy components of the
 //     (scaled) stations about the CG's axis (roll_damping.hpp): the friction as a linear term at the natural roll
 //     frequency and the reference amplitude, the eddy term as the quadratic coefficient.
@@ -47,6 +51,8 @@ struct HullDatabaseSettings {
   std::vector<double> frequencies_rad_s = default_frequencies();  // > 0, increasing
   std::vector<double> headings_rad = default_headings();          // database convention, increasing in [0, 2 pi)
   int panels_per_section = 24;
+  double forward_speed_m_s = 0.0;                // along +x (forward); hashed only when != 0
+  double min_encounter_frequency_rad_s = 0.05;   // strip theory's lower bound of |omega_e| (used only at speed)
   std::optional<Eigen::Vector3d> radii_of_gyration_m;  // roll, pitch, yaw about the CG: fills motion_rao
   std::optional<RollDampingSettings> roll_damping;      // fills viscous_roll_damping (needs the radii)
   // Called after each frequency with (done, total); not part of the hash.

@@ -75,6 +75,13 @@ class SectionBem {
 
   // Excitation of the incident wave of SectionExcitation from the radiation potentials (Froude-Krylov + Haskind).
   SectionExcitation excitation(const RadiationSolution& radiation, double sin_beta) const;
+  // The same for a section moving with the hull (strip theory at forward speed): the incident wave has the frequency
+  // omega_wave (its wavenumber k = omega_wave^2 / g in the Froude-Krylov pressure and in d phi_0 / dn), the radiation
+  // potentials are those of the encounter frequency omega_e = radiation.coefficients.omega (negative when the hull
+  // overtakes the waves: then the caller passes the complex conjugate of the potentials at |omega_e|). Diffraction
+  // f_k^D = rho omega_e omega_wave int phi_k(omega_e) e^{kz - i k y sin beta} (n_3 - i sin(beta) n_2) dl; the
+  // overload above is this with omega_wave = omega_e.
+  SectionExcitation excitation(const RadiationSolution& radiation, double omega_wave, double sin_beta) const;
   // The same force for a beam sea travelling towards +y (sin beta = 1) by solving the diffraction problem directly
   // (an independent check of the Haskind form).
   Eigen::Vector3cd diffraction_excitation_direct(double omega) const;

@@ -12,6 +12,13 @@
 //   zeta(x, y, t) = Re[e^{i (omega t - k x cos(beta) - k y sin(beta))}],  k = omega^2 / g,
 // and the exciting force Re[X_j e^{i omega t}] per metre of wave amplitude: X_j's phase is relative to the wave crest
 // at the origin. Surge is not computed by strip theory: row and column 0 are zero (see the docs).
+//
+// Forward speed U along +x (docs/models/hydrodynamics.md, "Forward speed"): the hull oscillates at the encounter
+// frequency omega_e = omega - k U cos(beta). added_mass and damping stay the zero-speed sums of the sectional
+// coefficients at the listed frequency, read as an encounter frequency; the speed terms follow from them by
+// seakeeping::with_forward_speed (applied by the caller, after making the zero-speed sums symmetric). The excitation
+// at U != 0 uses per (omega, beta) the sections' radiation potentials at omega_e and STF's diffraction moment arm
+// x + U / (i omega_e) for pitch and yaw; Froude-Krylov is unchanged. No transom terms.
 #include <complex>
 #include <vector>
 
@@ -38,6 +45,10 @@ struct StripTheoryInput {
   std::vector<double> headings;   // rad, beta as above
   int panels_per_section = 24;    // each contour refined to this many panels (0: the given points as panels)
   BemOptions bem;
+  double speed_m_s = 0.0;  // forward speed along +x; 0: exactly the zero-speed computation
+  // |omega_e| is raised to at least this (sign kept, + at 0): strip theory has no meaning as omega_e -> 0, where the
+  // 2-D heave potential diverges; reached only in following and quartering seas at speed.
+  double min_encounter_frequency_rad_s = 0.05;
 };
 
 struct StripTheoryResult {
@@ -51,6 +62,11 @@ struct StripTheoryResult {
   std::vector<std::vector<Vector6cd>> diffraction;
   // The 2-D coefficients behind the sums: [station index][omega index] (all zero for a station without a section).
   std::vector<std::vector<SectionCoefficients>> section_coefficients;
+  // At U != 0 only (empty at zero speed): [omega index][heading index] the encounter frequency (after the lower
+  // bound of min_encounter_frequency_rad_s) and the zero-speed sums A0, B0 at |omega_e|, for the motions.
+  std::vector<std::vector<double>> encounter_frequency;
+  std::vector<std::vector<Matrix6d>> encounter_added_mass;
+  std::vector<std::vector<Matrix6d>> encounter_damping;
   Vector6cd excitation(std::size_t omega_index, std::size_t heading_index) const {
     return froude_krylov[omega_index][heading_index] + diffraction[omega_index][heading_index];
   }

@@ -31,6 +31,11 @@ struct HydroDatabase {
   // The point the matrices and forces refer to: x forward of the aft perpendicular, y to starboard of the centreline,
   // z up from the baseline (the vessel model's convention for points on the hull).
   Eigen::Vector3d reference_point_m = Eigen::Vector3d::Zero();
+  // Forward speed along +x the database was computed for, m/s (0: zero speed, as every panel-code import). At U != 0
+  // (seakeeping/forward_speed.hpp) added_mass and damping are A(w_e), B(w_e) at the encounter frequency w_e = the
+  // listed frequency; excitation, mean_drift and motion_rao are per WAVE frequency w (the listed frequency) and
+  // heading, their response oscillating at w_e(w, heading) = w - (w^2 / g) U cos(heading).
+  double forward_speed_m_s = 0.0;
 
   std::vector<double> frequencies_rad_s;  // strictly increasing, > 0
   // Wave propagation direction relative to the bow, clockwise seen from above (towards starboard): 0 following sea,
