@@ -1,11 +1,14 @@
 // The database's own file format: exact round trip, error messages, validation and the content hash.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "database_fixture.hpp"
 #include "marops/core/error.hpp"
 #include "marops/models/seakeeping/hydro_database_io.hpp"
+#include "marops/models/seakeeping/motion_rao.hpp"
+#include "marops/models/seakeeping/wamit_io.hpp"
 
 using namespace marops::models::seakeeping;
 
@@ -16,6 +19,7 @@ void expect_identical(const HydroDatabase& a, const HydroDatabase& b) {
   EXPECT_EQ(a.gravity_m_s2, b.gravity_m_s2);
   EXPECT_EQ(a.length_reference_m, b.length_reference_m);
   EXPECT_EQ(a.reference_point_m, b.reference_point_m);
+  EXPECT_EQ(a.forward_speed_m_s, b.forward_speed_m_s);
   EXPECT_EQ(a.frequencies_rad_s, b.frequencies_rad_s);
   EXPECT_EQ(a.headings_rad, b.headings_rad);
   EXPECT_EQ(a.restoring, b.restoring);
@@ -64,6 +68,23 @@ TEST(HydroDatabaseFormat, ViscousRollDampingRoundTripAndValidation) {
   db.viscous_roll_damping = ViscousRollDamping{8472.6, 258400.0 / 3.0};
   expect_identical(db, parse_hydro_database(format_hydro_database(db), "memory"));
   db.viscous_roll_damping->quadratic_kg_m2 = -1.0;
+  EXPECT_THROW(db.validate("test"), marops::Error);
+}
+
+TEST(HydroDatabaseFormat, ForwardSpeedRoundTripAndOlderFiles) {
+  // A database at speed writes forward_speed_m_s and reads it back; a file without the line (every file written before
+  // speeds existed, and every zero-speed one now) reads as speed 0; zero-speed consumers refuse a speed database.
+  auto db = fixture::sample_database(false);
+  const std::string zero_text = format_hydro_database(db);
+  EXPECT_EQ(zero_text.find("forward_speed_m_s"), std::string::npos);
+  EXPECT_EQ(parse_hydro_database(zero_text, "memory").forward_speed_m_s, 0.0);
+  db.forward_speed_m_s = 2.5 / 3.0;
+  const std::string text = format_hydro_database(db);
+  EXPECT_NE(text.find("forward_speed_m_s 0.83333333333333337"), std::string::npos);
+  expect_identical(db, parse_hydro_database(text, "memory"));
+  EXPECT_THROW(motion_raos(db, Matrix6d::Identity(), Matrix6d::Zero()), marops::Error);
+  EXPECT_THROW(write_wamit(db, ::testing::TempDir() + "/marops_speed_db", WamitOptions{}), marops::Error);
+  db.forward_speed_m_s = std::nan("");
   EXPECT_THROW(db.validate("test"), marops::Error);
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "marops/models/seakeeping/hydro_database_io.hpp"
 #include "marops/models/seakeeping/motion_rao.hpp"
 #include "marops/models/seakeeping/radiation_fit.hpp"
 #include "vessel_harness.hpp"
@@ -138,6 +139,28 @@ TimeDomainRao time_domain_rao(double period, double beta, double wave_amp, doubl
                                                                             "database)"
 
 }  // namespace
+
+TEST(VesselCummins, RefusesAForwardSpeedDatabase) {
+  // Cummins' equation and its fluid-memory fit are the zero-speed ones (docs/models/vessel.md, "Forward speed"): a
+  // database computed at speed is an error naming the parameter and the speed, not silently used.
+  REQUIRE_DATABASE();
+  sk::HydroDatabase db = sk::read_hydro_database(std::string(scenario_dir) + "/" + database_file);
+  db.forward_speed_m_s = 2.5;
+  const std::string path = ::testing::TempDir() + "/marops_speed_database.txt";
+  sk::write_hydro_database(db, path);
+  Harness h(1, scenario_dir);
+  configure(h, false);
+  h.set_text("hydro_database", path);
+  std::string message;
+  try {
+    h.initialize();
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("hydro_database"), std::string::npos) << message;
+  EXPECT_NE(message.find("forward speed of 2.5"), std::string::npos) << message;
+  std::remove(path.c_str());
+}
 
 TEST(VesselCummins, UsesTheDatabaseAboutTheCg) {
   REQUIRE_DATABASE();
