@@ -5,11 +5,14 @@
 
 #include <csignal>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "console.hpp"
+#include "marops/core/pacer.hpp"
+#include "realtime.hpp"
 #include "marops/core/error.hpp"
 #include "marops/core/math/constants.hpp"
 #include "replay.hpp"
@@ -60,6 +63,8 @@ struct ServeArgs {
   std::size_t max_clients = 64;
   std::size_t max_message_bytes = 64 * 1024;
   double max_rate = 200.0;
+  int rt_priority = 0;  // 0: normal scheduling
+  int spin_us = 0;
 };
 
 int run_serve(const ServeArgs& a) {
@@ -86,6 +91,8 @@ int run_serve(const ServeArgs& a) {
   host_options.scenarios_dir = scenarios.string();
   host_options.runs_dir = a.runs_dir;
   host_options.rtf = a.rtf;
+  host_options.spin = std::chrono::microseconds(a.spin_us);
+  host_options.rt_priority = a.rt_priority;
   server::SimulationHost host(host_options);
   try {
     host.load_initial(scenario);
@@ -147,6 +154,19 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   serve->add_option("--scenarios", serve_args->scenarios_dir, "Folder `sim load NAME` loads from (default: scenarios/)");
   serve->add_option("--runs", serve_args->runs_dir, "Folder of the run records (runs/<id>/)")->capture_default_str();
   serve->add_flag("--paused", serve_args->paused, "Start paused");
+  serve->add_option("--rt-priority", serve_args->rt_priority,
+                    "Run the stepping thread SCHED_FIFO at this priority and lock the process's memory, where the "
+                    "process may (root or CAP_SYS_NICE; the network thread stays at normal scheduling); without the "
+                    "privilege it keeps normal scheduling and logs one line saying why. Off unless given; given without a "
+                    "value: 10 (docs/pacing.md)")
+      ->expected(0, 1)
+      ->default_str("10")
+      ->check(CLI::Range(server::min_rt_priority, server::max_rt_priority));
+  serve->add_option("--spin-us", serve_args->spin_us,
+                    "Busy-wait the last N microseconds before each step's due time instead of sleeping through "
+                    "them (absorbs the scheduler's wake-up latency; costs up to N us of one core per step); 0: sleep only")
+      ->check(CLI::Range(0, static_cast<int>(max_pacer_spin.count())))
+      ->capture_default_str();
   serve->add_option("--deadman", serve_args->deadman_s, "Dead-man timeout for set-points, s")->check(CLI::Range(0.01, 60.0))->capture_default_str();
   serve->add_option("--lease-timeout", serve_args->lease_timeout_s,
                     "The control lease lapses after this long without a message from its holder, s")

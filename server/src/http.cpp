@@ -72,7 +72,9 @@ std::string health_json(const HostStatus& s, std::size_t clients) {
                                {"total", std::isfinite(s.pacer.total_factor) ? s.pacer.total_factor : 0.0}}},
                   {"lateness_s", json{{"p50", s.pacer.lateness_p50_s}, {"p99", s.pacer.lateness_p99_s},
                                       {"max", s.pacer.lateness_max_s}}},
-                  {"overruns", s.pacer.overruns}, {"paced_steps", s.pacer.paced_steps}};
+                  {"overruns", s.pacer.overruns}, {"paced_steps", s.pacer.paced_steps},
+                  {"pacing", json{{"realtime", s.realtime}, {"spin_s", s.pacer.spin_s},
+                                  {"frames_dropped", s.frames_dropped}, {"contended_drains", s.contended_drains}}}};
   return body.dump();
 }
 

@@ -1,11 +1,15 @@
 #include "sim_host.hpp"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 
 #include "hull_json.hpp"
 #include "marops/core/error.hpp"
 #include "marops/models/register.hpp"
+#include "realtime.hpp"
 #include "run_record.hpp"
 
 namespace marops::server {
@@ -16,18 +20,20 @@ using protocol::ProtocolError;
 using protocol::SimCommand;
 using protocol::SimState;
 
-// One execution with its observers (last values, alarms) and its run record.
+// One execution with its alarm observer, its run record and the reader of the catalogue values each frame carries.
 struct SimulationHost::Run {
   Scenario scenario;
   std::shared_ptr<const LoadedScenario> loaded;
-  std::shared_ptr<LastValueObserver> values;
+  std::vector<std::string> names;  // the catalogue's variables, in order
+  VariableReader values;
   std::shared_ptr<AlarmMonitor> alarms;
   std::unique_ptr<RunRecordWriter> record;
   bool failed = false;
   std::string failure;
 };
 
-SimulationHost::SimulationHost(HostOptions options) : options_(std::move(options)), pacer_(options_.rtf) {}
+SimulationHost::SimulationHost(HostOptions options)
+    : options_(std::move(options)), pacer_(PacerOptions{options_.rtf, std::chrono::milliseconds(1), options_.spin, nullptr}) {}
 
 SimulationHost::~SimulationHost() { stop(); }
 
@@ -68,12 +74,9 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   loaded->info.description = run->scenario.description;
   loaded->info.base_step_s = to_seconds(execution.base_step());
   loaded->hull_json = encode_hull_json(run->scenario.hull, run->scenario.name);
-  std::vector<std::string> names;
-  names.reserve(loaded->catalogue.variables().size());
-  for (const auto& v : loaded->catalogue.variables()) names.push_back(v.name);
-  run->values = std::make_shared<LastValueObserver>(std::move(names));
+  run->names.reserve(loaded->catalogue.variables().size());
+  for (const auto& v : loaded->catalogue.variables()) run->names.push_back(v.name);
   run->alarms = std::make_shared<AlarmMonitor>(run->scenario.alarms);
-  execution.add_observer(run->values);
   execution.add_observer(run->alarms);
   if (!options_.runs_dir.empty()) {
     run->record = std::make_unique<RunRecordWriter>(options_.runs_dir, run->scenario.resolved);
@@ -84,6 +87,8 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   }
   execution.use_inbox(inbox_);
   initialize_scenario(run->scenario);  // throws: the caller keeps the previous run
+  run->values = VariableReader(execution.system(), run->names);
+  frames_.reserve(run->names.size());
   generation_ = loaded->generation;
   inbox_->open(generation_);  // set-points checked against the previous scenario are refused from here on
   run->loaded = loaded;
@@ -92,7 +97,6 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     scenario_ = loaded;
-    values_ = run_->values;
   }
   if (on_scenario_) on_scenario_(loaded);
 }
@@ -125,15 +129,6 @@ std::shared_ptr<const LoadedScenario> SimulationHost::scenario() const {
   return scenario_;
 }
 
-std::shared_ptr<const LastValueObserver::Snapshot> SimulationHost::latest_frame() const {
-  std::shared_ptr<const LastValueObserver> values;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    values = values_;
-  }
-  return values ? values->latest() : nullptr;
-}
-
 HostStatus SimulationHost::status() const {
   HostStatus s;
   {
@@ -142,7 +137,10 @@ HostStatus SimulationHost::status() const {
   }
   s.time = time_.load(std::memory_order_relaxed);
   s.step = step_.load(std::memory_order_relaxed);
-  s.pacer = pacer_.statistics();  // thread-safe in the pacer
+  s.pacer = pacer_.statistics();  // lock-free in the pacer
+  s.frames_dropped = frames_.dropped();
+  s.contended_drains = inbox_->contended_drains();
+  s.realtime = realtime_.load(std::memory_order_relaxed);
   return s;
 }
 
@@ -150,6 +148,7 @@ void SimulationHost::request(const SimCommand& command, Done done) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     requests_.emplace_back(command, std::move(done));
+    attention_.store(true, std::memory_order_release);
   }
   wake_.notify_one();
 }
@@ -183,6 +182,7 @@ void SimulationHost::stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_requested_ = true;
+    attention_.store(true, std::memory_order_release);
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
@@ -203,13 +203,18 @@ void SimulationHost::step_once() {
 }
 
 void SimulationHost::publish_frame() {
-  auto frame = std::make_shared<Frame>();
+  const Execution& execution = *run_->scenario.execution;
+  time_.store(execution.time(), std::memory_order_relaxed);  // the status' clock, without a lock per step
+  step_.store(execution.step_count(), std::memory_order_relaxed);
+  Frame* frame = frames_.begin_write();
+  if (!frame) return;  // the network thread is a ring behind: dropped (the alarm events wait for the next frame)
   frame->generation = run_->loaded->generation;
-  frame->values = run_->values->latest();
-  run_->alarms->take_events(frame->alarms);
-  time_.store(frame->values->time, std::memory_order_relaxed);  // the status' clock, without a lock per step
-  step_.store(frame->values->step, std::memory_order_relaxed);
-  if (on_frame_) on_frame_(frame);
+  frame->time = execution.time();
+  frame->step = execution.step_count();
+  frame->values.resize(run_->values.size());  // within the capacity reserved at the load: no allocation
+  run_->values.read(execution.system(), frame->values.data());
+  run_->alarms->take_events(frame->alarms);   // swaps buffers: no allocation without events
+  frames_.commit();
 }
 
 void SimulationHost::handle(const SimCommand& command, const Done& done) {
@@ -288,11 +293,22 @@ std::optional<ProtocolError> SimulationHost::apply(const SimCommand& command) {
 }
 
 void SimulationHost::thread_main(bool paused) {
+  set_thread_name("marops-step");
+  if (options_.rt_priority != 0) {
+    const RealtimeOutcome rt = apply_realtime(options_.rt_priority, system_realtime_calls());
+    realtime_.store(rt.fifo, std::memory_order_relaxed);
+    if (options_.log) {
+      options_.log(rt.message);
+    } else {
+      std::cerr << rt.message << "\n";
+    }
+  }
   pacer_.start(run_->scenario.execution->time());
   if (paused) pacer_.pause();
   std::vector<std::pair<SimCommand, Done>> requests;
   for (;;) {
-    {
+    // The lock only when something asked for attention (a request, a stop) or nothing runs: a running step takes none.
+    if (paused_ || run_->failed || attention_.load(std::memory_order_acquire)) {
       std::unique_lock<std::mutex> lock(mutex_);
       if (stop_requested_) break;
       if (paused_ || run_->failed) {
@@ -300,6 +316,7 @@ void SimulationHost::thread_main(bool paused) {
         if (stop_requested_) break;
       }
       requests.swap(requests_);
+      attention_.store(false, std::memory_order_relaxed);  // set again under this lock by the next request
     }
     for (const auto& [command, done] : requests) handle(command, done);
     requests.clear();

@@ -5,11 +5,15 @@
 //     with the scenario generation they were validated against (stale ones are refused);
 //   - request(): simulation control (pause, resume, step, reset, set_rtf, load), answered by a callback on the
 //     simulation thread;
-// and it reads back the frames the execution's last-value observer publishes (all catalogue values after a step,
-// with the alarm events of that step), the loaded scenario (catalogue, info) and a status snapshot. Each loaded
+// and it reads back the frames the host publishes into its frame ring (frame_ring.hpp: all catalogue values after a
+// step, with the alarm events of that step), the loaded scenario (catalogue, info) and a status snapshot. Once a run
+// is loaded, the stepping loop neither allocates nor waits for a lock per step: it reads the values straight into a
+// ring slot, wakes the network thread through an eventfd, checks for requests with an atomic flag, and drains the
+// command inbox with a try-lock (docs/pacing.md). Each loaded
 // scenario, and each reset, is one run recorded by the run record (run_record.hpp). A model fault puts the host in the
 // failed state (visible in the status) until a reset or a load; the host itself keeps running.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -21,6 +25,7 @@
 #include <vector>
 
 #include "alarms.hpp"
+#include "frame_ring.hpp"
 #include "marops/core/command.hpp"
 #include "marops/core/observer.hpp"
 #include "marops/core/pacer.hpp"
@@ -39,18 +44,14 @@ struct LoadedScenario {
   std::string hull_json;  // the body of GET /hull.json (hull_json.hpp), encoded once at load
 };
 
-// One step's publication: all catalogue values (same order as catalogue.variables()) from the last-value observer,
-// and the alarms raised or cleared in that step.
-struct Frame {
-  std::uint64_t generation = 0;
-  std::shared_ptr<const LastValueObserver::Snapshot> values;
-  std::vector<AlarmEvent> alarms;
-};
 
 struct HostOptions {
   std::string scenarios_dir;     // `sim load NAME` resolves NAME(.json) inside it, never outside
   std::string runs_dir = "runs";  // empty: record nothing
   double rtf = 1.0;
+  std::chrono::nanoseconds spin{0};  // the pacer's spin budget (pacer.hpp)
+  int rt_priority = 0;               // SCHED_FIFO priority of the stepping thread (realtime.hpp); 0: normal
+  std::function<void(const std::string&)> log;  // where the one real-time scheduling line goes; empty: std::cerr
   const ComponentRegistry* registry = nullptr;  // component types; nullptr: models::builtin_registry()
 };
 
@@ -60,6 +61,9 @@ struct HostStatus {
   std::int64_t step = 0;
   std::string scenario, run_id;
   PacerStatistics pacer;
+  std::uint64_t frames_dropped = 0;  // frames not published because the network thread was a whole ring behind
+  std::int64_t contended_drains = 0;  // step boundaries whose inbox drain found the lock held (commands waited a step)
+  bool realtime = false;             // the stepping thread runs SCHED_FIFO
   std::optional<std::string> failure;
 };
 
@@ -74,9 +78,8 @@ class SimulationHost {
 
   // Loads the first scenario (a file path) before start(); throws marops::Error like load_scenario.
   void load_initial(const std::string& path);
-  // Called on the simulation thread after each step with the new frame; after each load/reset with the scenario;
-  // after each change of state. Set before start().
-  void set_frame_listener(std::function<void(std::shared_ptr<const Frame>)> f) { on_frame_ = std::move(f); }
+  // Called on the simulation thread after each load/reset with the scenario; after each change of state. Set before
+  // start(). Each step's frame goes to frames() instead.
   void set_scenario_listener(std::function<void(std::shared_ptr<const LoadedScenario>)> f) { on_scenario_ = std::move(f); }
   void set_state_listener(std::function<void()> f) { on_state_ = std::move(f); }
 
@@ -85,9 +88,9 @@ class SimulationHost {
   void stop();
 
   std::shared_ptr<const LoadedScenario> scenario() const;
-  // The latest values of the current run (from its last-value observer).
-  std::shared_ptr<const LastValueObserver::Snapshot> latest_frame() const;
   HostStatus status() const;
+  // The frames of every step, for one consumer (the network thread).
+  FrameRing& frames() { return frames_; }
 
   // Where set-points go (thread-safe); its generation is the current scenario's.
   CommandInbox& inbox() { return *inbox_; }
@@ -109,7 +112,6 @@ class SimulationHost {
   const ComponentRegistry& registry() const;
 
   HostOptions options_;
-  std::function<void(std::shared_ptr<const Frame>)> on_frame_;
   std::function<void(std::shared_ptr<const LoadedScenario>)> on_scenario_;
   std::function<void()> on_state_;
 
@@ -120,6 +122,7 @@ class SimulationHost {
   bool paused_ = false;
   std::uint64_t generation_ = 0;
   std::shared_ptr<CommandInbox> inbox_ = std::make_shared<CommandInbox>();
+  FrameRing frames_;
 
   // Shared with other threads.
   mutable std::mutex mutex_;
@@ -127,7 +130,8 @@ class SimulationHost {
   bool stop_requested_ = false;
   std::vector<std::pair<protocol::SimCommand, Done>> requests_;
   std::shared_ptr<const LoadedScenario> scenario_;
-  std::shared_ptr<const LastValueObserver> values_;  // the current run's
+  std::atomic<bool> attention_{false};  // a request or a stop is pending (set under mutex_, read without it)
+  std::atomic<bool> realtime_{false};
   HostStatus status_;  // but time and step:
   std::atomic<time_ns> time_{0};
   std::atomic<std::int64_t> step_{0};

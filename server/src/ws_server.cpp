@@ -1,11 +1,16 @@
 #include "ws_server.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <condition_variable>
 #include <iostream>
 
 #include <boost/asio/ip/address.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -14,6 +19,7 @@
 
 #include "marops/core/version.hpp"
 #include "origin.hpp"
+#include "realtime.hpp"
 #include "session.hpp"
 #include "telemetry.hpp"
 
@@ -70,7 +76,6 @@ class WsServer::Impl {
     });
     endpoint_.set_message_handler([this](Hdl h, Endpoint::message_ptr m) { on_message(h, m); });
 
-    host_.set_frame_listener([this](std::shared_ptr<const Frame> f) { boost::asio::post(io_, [this, f] { on_frame(*f); }); });
     host_.set_scenario_listener([this](std::shared_ptr<const LoadedScenario> s) {
       boost::asio::post(io_, [this, s] { deliver([&](SessionOutput& out) { session_.set_scenario(s, out); }); });
     });
@@ -101,7 +106,13 @@ class WsServer::Impl {
     deadman_timer_ = std::make_unique<boost::asio::steady_timer>(io_);
     arm_status_timer();
     arm_deadman_timer();
+    // The host's frames: its eventfd, duplicated (the descriptor object closes its own), wakes this thread.
+    const int fd = dup(host_.frames().wake_fd());
+    if (fd < 0) throw std::runtime_error(std::string("cannot watch the frame ring: ") + std::strerror(errno));
+    frame_wake_ = std::make_unique<boost::asio::posix::stream_descriptor>(io_, fd);
+    arm_frame_wake();
     thread_ = std::thread([this] {
+      set_thread_name("marops-net");
       try {
         io_.run();
       } catch (const std::exception& e) {
@@ -139,6 +150,10 @@ class WsServer::Impl {
       endpoint_.stop_listening(ec);
       if (status_timer_) status_timer_->cancel();
       if (deadman_timer_) deadman_timer_->cancel();
+      if (frame_wake_) {
+        boost::system::error_code cancel_ec;
+        frame_wake_->cancel(cancel_ec);
+      }
       if (signals_) signals_->cancel();
       for (auto& [hdl, id] : connections_) endpoint_.close(hdl, websocketpp::close::status::going_away, "server stopping", ec);
       // Give the closing handshakes a moment, then stop the loop.
@@ -275,6 +290,20 @@ class WsServer::Impl {
   }
 
   // ---- simulation events (network thread) ----
+  // Each wake-up takes every frame the stepping thread has committed since the last one.
+  void arm_frame_wake() {
+    frame_wake_->async_read_some(boost::asio::buffer(&frame_wake_count_, sizeof frame_wake_count_),
+                                 [this](const boost::system::error_code& ec, std::size_t) {
+                                   if (ec || closing_) return;
+                                   FrameRing& ring = host_.frames();
+                                   while (const Frame* f = ring.front()) {
+                                     on_frame(*f);
+                                     ring.pop();
+                                   }
+                                   arm_frame_wake();
+                                 });
+  }
+
   void on_frame(const Frame& frame) {
     const LoadedScenario* scenario = session_.scenario();
     if (closing_ || !scenario || frame.generation != scenario->generation) return;
@@ -285,7 +314,7 @@ class WsServer::Impl {
     }
     telemetry_.begin(frame);
     for (auto& [hdl, id] : connections_) {
-      Subscription* s = session_.due(id, frame.generation, frame.values->step);
+      Subscription* s = session_.due(id, frame.generation, frame.step);
       if (!s) continue;
       websocketpp::lib::error_code ec;
       auto con = endpoint_.get_con_from_hdl(hdl, ec);
@@ -333,6 +362,8 @@ class WsServer::Impl {
   std::map<ClientId, Hdl> handles_;
   std::unique_ptr<boost::asio::steady_timer> status_timer_, deadman_timer_;
   std::unique_ptr<boost::asio::signal_set> signals_;
+  std::unique_ptr<boost::asio::posix::stream_descriptor> frame_wake_;
+  std::uint64_t frame_wake_count_ = 0;
 
   std::mutex signal_mutex_;
   std::condition_variable signal_cv_;

@@ -32,6 +32,17 @@ void CommandInbox::drain(std::vector<Command>& out) {
   out.swap(pending_);  // pending_ takes out's (cleared) capacity
 }
 
+bool CommandInbox::try_drain(std::vector<Command>& out) {
+  out.clear();
+  std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    contended_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  if (!pending_.empty()) out.swap(pending_);
+  return true;
+}
+
 std::size_t CommandInbox::pending() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return pending_.size();

@@ -231,7 +231,7 @@ void Execution::set_value(const VariableHandle& h, double value, const std::stri
 }
 
 void Execution::apply_commands() {
-  inbox_->drain(drained_);
+  inbox_->try_drain(drained_);  // never waits for a pushing thread: a held lock defers the commands a step
   for (const auto& cmd : drained_) set_value(cmd.target, cmd.real_value, cmd.string_value);
 }
 

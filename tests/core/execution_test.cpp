@@ -237,3 +237,38 @@ TEST(Execution, IntegerAndBooleanConnections) {
 }
 
 }  // namespace marops
+
+namespace marops {
+
+// The stepping thread's drain never waits: a drain that finds the lock held takes nothing and is counted, and the
+// commands come with a later drain; none is lost or applied twice.
+TEST(CommandInbox, TryDrainUnderAConcurrentPusherLosesNothing) {
+  CommandInbox inbox;
+  inbox.open(1);
+  constexpr int pushed = 20000;
+  std::thread pusher([&] {
+    Command c;
+    c.variable = "gain.u";
+    for (int i = 0; i < pushed; ++i) {
+      c.real_value = i;
+      inbox.push(c);
+    }
+  });
+  std::vector<Command> out;
+  std::vector<double> received;
+  std::int64_t refused = 0;
+  while (received.size() < static_cast<std::size_t>(pushed)) {
+    if (!inbox.try_drain(out)) {
+      ++refused;
+      EXPECT_TRUE(out.empty());
+    }
+    for (const auto& c : out) received.push_back(c.real_value);
+  }
+  pusher.join();
+  EXPECT_EQ(received.size(), static_cast<std::size_t>(pushed));
+  for (int i = 0; i < pushed; ++i) ASSERT_EQ(received[static_cast<std::size_t>(i)], i);  // in order, each once
+  EXPECT_EQ(inbox.contended_drains(), refused);
+  EXPECT_EQ(inbox.pending(), 0u);
+}
+
+}  // namespace marops

@@ -2,7 +2,12 @@
 # (CI: -DMAROPS_TSAN=ON, ctest -L server).
 marops_add_test(test_server
   SOURCES server_test.cpp session_test.cpp alarms_test.cpp limits_test.cpp sim_host_test.cpp replay_console_test.cpp http_test.cpp origin_test.cpp
+    realtime_test.cpp
   LIBS marops_app
+  LABELS server)
+
+# The stepping loop's allocation test replaces the global operator new, so it gets an executable of its own.
+marops_add_test(test_server_allocation SOURCES host_allocation_test.cpp LIBS marops_server marops_allocation_counter
   LABELS server)
 
 # The JSON Schemas of docs/protocol/schemas checked against a real session: protocol_transcript records every message

@@ -85,8 +85,8 @@ TEST(Server, SetpointTakesEffectAtTheNextStep) {
   ASSERT_EQ(request(*c, json{{"type", "control_acquire"}}, "acq")["type"], "control");
   ASSERT_EQ(request(*c, json{{"type", "subscribe"}, {"variables", {"msd.force"}}}, "sub")["type"], "subscribed");
   ASSERT_EQ(request(*c, json{{"type", "sim"}, {"command", "pause"}}, "pause")["type"], "ack");
-  // After the pause is acknowledged no step runs: the latest frame is the step the pause stopped at.
-  const std::int64_t paused_step = s.host().latest_frame()->step;
+  // After the pause is acknowledged no step runs: the status' step is the one the pause stopped at.
+  const std::int64_t paused_step = s.host().status().step;
   ASSERT_EQ(request(*c, json{{"type", "setpoint"}, {"values", {{"msd.force", 3.0}}}}, "sp")["type"], "ack");
   // The frame of the step is published before the step's ack: wait for the frame itself.
   c->send(json{{"type", "sim"}, {"command", "step"}, {"id", "step"}});

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Pacing lateness of `marops serve` (figures, never pass/fail), idle and under a synthetic load, for each pacing
+# configuration:
+#   normal    default scheduling, sleep only
+#   spin      default scheduling, --spin-us SPIN_US
+#   rt        --rt-priority RT_PRIORITY (SCHED_FIFO where the process may; the log line says what was granted)
+#   rt+spin   both
+# The load: LOAD busy-loop shell processes (default: one per core, so every core is busy), at normal priority, for
+# the whole measurement; they are stopped afterwards. No client is connected (the server steps, records and
+# publishes its frames to nobody).
+# For each run it prints: paced steps, lateness p50 and p99 (the worst of the /healthz samples taken every
+# SAMPLE_S seconds: the pacer's percentiles cover its last 8192 steps, 82 s at 0.01 s), max, overruns (steps later
+# than 1 ms) over the run, the server's CPU (utime + stime over wall time, % of one core) and the time spent spinning.
+# Usage: bench/bench_pacing.sh [BUILD_DIR]
+#   env DURATION_S (per run, default 60), CONDITIONS ("idle load"), CONFIGS ("normal spin rt rt+spin"), LOAD (nproc),
+#       SPIN_US (100), RT_PRIORITY (10), SAMPLE_S (40), SCENARIO (scenarios/gunnerus_crane.json), PORT (18090).
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$here/build}"
+marops="$build/server/marops"
+duration="${DURATION_S:-60}"
+conditions="${CONDITIONS:-idle load}"
+configs="${CONFIGS:-normal spin rt rt+spin}"
+load_n="${LOAD:-$(nproc)}"
+spin_us="${SPIN_US:-100}"
+rt_priority="${RT_PRIORITY:-10}"
+sample_s="${SAMPLE_S:-40}"
+scenario="${SCENARIO:-$here/scenarios/gunnerus_crane.json}"
+port="${PORT:-18090}"
+ticks=$(getconf CLK_TCK)
+work="$(mktemp -d)"
+pid=""
+load_pids=()
+
+stop_load() {
+  for p in "${load_pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  for p in "${load_pids[@]}"; do wait "$p" 2>/dev/null || true; done
+  load_pids=()
+}
+stop_server() {
+  if [ -n "$pid" ]; then
+    kill -TERM "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    pid=""
+  fi
+}
+trap 'stop_server; stop_load; rm -rf "$work"' EXIT
+
+start_load() {
+  for _ in $(seq "$load_n"); do
+    bash -c 'while :; do :; done' &
+    load_pids+=($!)
+  done
+}
+
+health() { curl -sf "http://127.0.0.1:$port/healthz"; }
+field() { jq -r "($1) // 0" <<<"$2"; }
+
+echo "marops: $marops"
+echo "scenario: $scenario; $duration s per run; load: $load_n busy loops on $(nproc) cores; spin $spin_us us;" \
+     "rt priority $rt_priority"
+echo "machine: $(uptime)"
+printf '%-9s %-8s %7s %9s %9s %9s %6s %7s %7s %s\n' condition config steps p50_ms p99_ms max_ms over1ms cpu_% spin_s \
+       scheduling
+for condition in $conditions; do
+  for config in $configs; do
+    flags=()
+    case "$config" in
+      normal) ;;
+      spin) flags+=(--spin-us "$spin_us") ;;
+      rt) flags+=(--rt-priority "$rt_priority") ;;
+      rt+spin) flags+=(--rt-priority "$rt_priority" --spin-us "$spin_us") ;;
+      *) echo "unknown config $config" >&2; exit 2 ;;
+    esac
+    [ "$condition" = load ] && start_load
+    mkdir -p "$work/runs"
+    "$marops" serve "$scenario" --port "$port" --runs "$work/runs" --web /nonexistent "${flags[@]}" \
+      2>"$work/serve.log" &
+    pid=$!
+    for _ in $(seq 200); do health >/dev/null && break; sleep 0.1; done
+    c0=$(awk '{print $14 + $15}' "/proc/$pid/stat"); t0=$(date +%s.%N)
+    worst_p99=0; worst_p50=0; left="$duration"
+    while [ "$(echo "$left > 0" | bc)" = 1 ]; do
+      chunk=$(echo "if ($left < $sample_s) $left else $sample_s" | bc)
+      sleep "$chunk"
+      left=$(echo "$left - $chunk" | bc)
+      h=$(health)
+      worst_p99=$(echo "$(field .lateness_s.p99 "$h")" "$worst_p99" | awk '{print ($1 > $2) ? $1 : $2}')
+      worst_p50=$(echo "$(field .lateness_s.p50 "$h")" "$worst_p50" | awk '{print ($1 > $2) ? $1 : $2}')
+    done
+    c1=$(awk '{print $14 + $15}' "/proc/$pid/stat"); t1=$(date +%s.%N)
+    h=$(health)
+    # The threads' scheduling classes (TS: normal, FF: SCHED_FIFO) and real-time priorities.
+    sched=$(ps -L -o comm=,cls=,rtprio= -p "$pid" | awk '$1 ~ /marops-/ {printf "%s:%s/%s ", $1, $2, $3}')
+    cpu=$(echo "($c1 - $c0) / $ticks / ($t1 - $t0) * 100" | bc -l)
+    ms() { awk -v x="$1" 'BEGIN { printf "%.3f", x * 1000 }'; }
+    printf '%-9s %-8s %7d %9s %9s %9s %6d %7.1f %7.3f %s\n' "$condition" "$config" "$(field .paced_steps "$h")" \
+      "$(ms "$worst_p50")" "$(ms "$worst_p99")" "$(ms "$(field .lateness_s.max "$h")")" "$(field .overruns "$h")" "$cpu" \
+      "$(field .pacing.spin_s "$h")" "$sched"
+    grep -h "SCHED_FIFO\|real-time" "$work/serve.log" | sed 's/^/    /' || true
+    stop_server
+    stop_load
+    rm -rf "$work/runs"
+  done
+done
