@@ -11,9 +11,14 @@
 # For each run it prints: paced steps, lateness p50 and p99 (the worst of the /healthz samples taken every
 # SAMPLE_S seconds: the pacer's percentiles cover its last 8192 steps, 82 s at 0.01 s), max, overruns (steps later
 # than 1 ms) over the run, the server's CPU (utime + stime over wall time, % of one core) and the time spent spinning.
+# First, unless PROBE_S=0, the platform's floor: a SCHED_FIFO busy loop (python3, under chrt; nothing in the system
+# at normal priority can take its CPU) reads the monotonic clock for PROBE_S seconds and prints the gaps it saw. Gaps
+# there are time the CPU itself was away (a virtual machine's vCPU descheduled by its host, firmware interrupts): no
+# pacing option can get below them.
 # Usage: bench/bench_pacing.sh [BUILD_DIR]
 #   env DURATION_S (per run, default 60), CONDITIONS ("idle load"), CONFIGS ("normal spin rt rt+spin"), LOAD (nproc),
-#       SPIN_US (100), RT_PRIORITY (10), SAMPLE_S (40), SCENARIO (scenarios/gunnerus_crane.json), PORT (18090).
+#       SPIN_US (100), RT_PRIORITY (10), SAMPLE_S (40), SCENARIO (scenarios/gunnerus_crane.json), PORT (18090),
+#       PROBE_S (10), RECORD (1: the server writes its run record, results.csv every step, as by default; 0: --runs '', no record).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
@@ -27,6 +32,7 @@ rt_priority="${RT_PRIORITY:-10}"
 sample_s="${SAMPLE_S:-40}"
 scenario="${SCENARIO:-$here/scenarios/gunnerus_crane.json}"
 port="${PORT:-18090}"
+record="${RECORD:-1}"
 ticks=$(getconf CLK_TCK)
 work="$(mktemp -d)"
 pid=""
@@ -58,8 +64,21 @@ field() { jq -r "($1) // 0" <<<"$2"; }
 
 echo "marops: $marops"
 echo "scenario: $scenario; $duration s per run; load: $load_n busy loops on $(nproc) cores; spin $spin_us us;" \
-     "rt priority $rt_priority"
+     "rt priority $rt_priority; run record: $([ "$record" = 0 ] && echo off || echo on)"
 echo "machine: $(uptime)"
+probe_s="${PROBE_S:-10}"
+if [ "$probe_s" != 0 ]; then
+  echo "platform floor ($probe_s s of a SCHED_FIFO $rt_priority busy loop reading the monotonic clock):"
+  chrt -f "$rt_priority" python3 -c '
+import sys, time
+end = time.monotonic() + float(sys.argv[1]); last = time.monotonic(); gaps = []
+while last < end:
+    t = time.monotonic()
+    if t - last > 0.0005: gaps.append(t - last)
+    last = t
+print("    gaps over 0.5 ms: %d, over 1 ms: %d, max %.1f ms" % (len(gaps), sum(g > 1e-3 for g in gaps), 1e3 * max(gaps, default=0)))
+' "$probe_s" || echo "    (chrt -f refused: no real-time privilege here)"
+fi
 printf '%-9s %-8s %7s %9s %9s %9s %6s %7s %7s %s\n' condition config steps p50_ms p99_ms max_ms over1ms cpu_% spin_s \
        scheduling
 for condition in $conditions; do
@@ -74,7 +93,9 @@ for condition in $conditions; do
     esac
     [ "$condition" = load ] && start_load
     mkdir -p "$work/runs"
-    "$marops" serve "$scenario" --port "$port" --runs "$work/runs" --web /nonexistent "${flags[@]}" \
+    runs_dir="$work/runs"
+    [ "$record" = 0 ] && runs_dir=""
+    "$marops" serve "$scenario" --port "$port" --runs "$runs_dir" --web /nonexistent "${flags[@]}" \
       2>"$work/serve.log" &
     pid=$!
     for _ in $(seq 200); do health >/dev/null && break; sleep 0.1; done

@@ -4,7 +4,8 @@
 #   - set-point round-trip latency p50/p99/max (console: set-point sent -> first telemetry frame showing it) with
 #     1, 10 and 50 clients (the console plus 0, 9, 49 observers subscribed at the full step rate),
 #   - telemetry throughput received by the observers,
-#   - server CPU (utime + stime over wall time) and memory (VmRSS, VmHWM).
+#   - server CPU (utime + stime over wall time) and memory (VmRSS, VmHWM),
+#   - at the end, the contended inbox drains and dropped frames of the whole run (bench/bench_pacing.sh: lateness under load).
 # Usage: bench/bench_server.sh [BUILD_DIR] (default build-server); env PACING_S (default 60), SCENARIO, PORT.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -44,3 +45,5 @@ for clients in 1 10 50; do
   grep -E 'VmRSS|VmHWM' "/proc/$pid/status" | tr -s ' ' | tr '\n' ' '; echo
 done
 
+echo "== after the client runs: pacing (frames dropped, step boundaries whose drain met a push: docs/pacing.md) =="
+curl -s "http://127.0.0.1:$port/healthz" | jq -c '{lateness_s, overruns, paced_steps, pacing}'
