@@ -17,7 +17,7 @@ ColumnSelection select_columns(const std::vector<std::string>& names, const std:
     if (!exact && !glob) continue;
     if (!exact) {
       const auto info = infos.find(names[c]);
-      if (info != infos.end() && info->second.causality != "output") {
+      if (info != infos.end() && info->second.causality != Causality::output) {
         ++s.not_outputs_skipped;
         continue;
       }

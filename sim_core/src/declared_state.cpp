@@ -7,15 +7,12 @@
 
 namespace marops {
 
-const char* to_string(StateKind k) {
-  switch (k) {
-    case StateKind::real: return "real";
-    case StateKind::integer: return "integer";
-    case StateKind::text: return "text";
-    case StateKind::opaque: return "opaque";
-  }
-  return "?";
-}
+const EnumNames<StateKind, 4> state_kind_names{{{StateKind::real, "real"},
+                                                {StateKind::integer, "integer"},
+                                                {StateKind::text, "text"},
+                                                {StateKind::opaque, "opaque"}}};
+
+const char* to_string(StateKind k) { return name_of(state_kind_names, k); }
 
 const StateEntry* ComponentState::find(const std::string& name) const {
   return find_by_name<StateEntry>(entries, name);

@@ -149,6 +149,40 @@ NativeComponent::VariableBuilder NativeComponent::string(const std::string& name
 }
 #undef MAROPS_DECLARE
 
+NativeComponent::VariableBuilder NativeComponent::parameter(const std::string& name, double* member, double start,
+                                                            const std::string& unit, const std::string& description) {
+  *member = start;
+  return real(name, member, Causality::parameter, unit, description);
+}
+NativeComponent::VariableBuilder NativeComponent::parameter(const std::string& name, std::int64_t* member,
+                                                            std::int64_t start, const std::string& description) {
+  *member = start;
+  return integer(name, member, Causality::parameter, description);
+}
+NativeComponent::VariableBuilder NativeComponent::parameter(const std::string& name, bool* member, bool start,
+                                                            const std::string& description) {
+  *member = start;
+  return boolean(name, member, Causality::parameter, description);
+}
+NativeComponent::VariableBuilder NativeComponent::parameter_vector(const std::vector<std::string>& names,
+                                                                   double* first, const std::vector<double>& starts,
+                                                                   const std::vector<std::string>& units,
+                                                                   const std::string& description) {
+  if (starts.size() != names.size()) {
+    throw_usage(description_.type_name + ": parameter_vector '" + (names.empty() ? std::string() : names.front()) +
+                "' needs one default per element");
+  }
+  std::copy(starts.begin(), starts.end(), first);
+  return real_vector(names, first, Causality::parameter, units, description);
+}
+
+void NativeComponent::parameter_array(const std::string& name, double* first, const std::vector<double>& starts,
+                                      const std::string& unit, const std::string& description,
+                                      std::optional<double> min, std::optional<double> max) {
+  std::copy(starts.begin(), starts.end(), first);
+  real_array(name, first, static_cast<int>(starts.size()), Causality::parameter, unit, description, min, max);
+}
+
 NativeComponent::VariableBuilder NativeComponent::refine(const std::string& name) {
   for (std::size_t i = 0; i < description_.variables.size(); ++i) {
     if (description_.variables[i].name == name) return VariableBuilder(description_, i);

@@ -4,36 +4,23 @@
 
 namespace marops {
 
-const char* to_string(VariableType t) {
-  switch (t) {
-    case VariableType::real: return "real";
-    case VariableType::integer: return "integer";
-    case VariableType::boolean: return "boolean";
-    case VariableType::string: return "string";
-  }
-  return "?";
-}
+const EnumNames<VariableType, 4> variable_type_names{{{VariableType::real, "real"},
+                                                      {VariableType::integer, "integer"},
+                                                      {VariableType::boolean, "boolean"},
+                                                      {VariableType::string, "string"}}};
+const EnumNames<Causality, 4> causality_names{{{Causality::parameter, "parameter"},
+                                               {Causality::input, "input"},
+                                               {Causality::output, "output"},
+                                               {Causality::local, "local"}}};
+const EnumNames<Variability, 5> variability_names{{{Variability::constant, "constant"},
+                                                   {Variability::fixed, "fixed"},
+                                                   {Variability::tunable, "tunable"},
+                                                   {Variability::discrete, "discrete"},
+                                                   {Variability::continuous, "continuous"}}};
 
-const char* to_string(Causality c) {
-  switch (c) {
-    case Causality::parameter: return "parameter";
-    case Causality::input: return "input";
-    case Causality::output: return "output";
-    case Causality::local: return "local";
-  }
-  return "?";
-}
-
-const char* to_string(Variability v) {
-  switch (v) {
-    case Variability::constant: return "constant";
-    case Variability::fixed: return "fixed";
-    case Variability::tunable: return "tunable";
-    case Variability::discrete: return "discrete";
-    case Variability::continuous: return "continuous";
-  }
-  return "?";
-}
+const char* to_string(VariableType t) { return name_of(variable_type_names, t); }
+const char* to_string(Causality c) { return name_of(causality_names, c); }
+const char* to_string(Variability v) { return name_of(variability_names, v); }
 
 const VariableDescription* ModelDescription::find(const std::string& name) const {
   return find_by_name<VariableDescription>(variables, name);

@@ -11,14 +11,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using marops::cli_test::read_text;
-using marops::cli_test::Result;
-using marops::cli_test::run;
-using marops::cli_test::source;
-using marops::cli_test::temp_dir;
-using marops::cli_test::write_text;
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using namespace marops::cli_test;  // cli_support.hpp
 
 // A one-component scenario: a mass-spring-damper with the given parameters and events, 1 s at 10 ms.
 std::string msd_scenario(const std::string& parameters, const std::string& events = "[]") {

@@ -13,14 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using marops::cli_test::read_text;
-using marops::cli_test::Result;
-using marops::cli_test::run;
-using marops::cli_test::source;
-using marops::cli_test::temp_dir;
-using marops::cli_test::write_text;
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using namespace marops::cli_test;  // cli_support.hpp
 
 // The first ```json block of docs/tutorial.md: the scenario the tutorial builds.
 std::string tutorial_scenario() {

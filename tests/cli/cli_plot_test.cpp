@@ -10,14 +10,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using marops::cli_test::read_text;
-using marops::cli_test::Result;
-using marops::cli_test::run;
-using marops::cli_test::source;
-using marops::cli_test::temp_dir;
-using marops::cli_test::write_text;
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using namespace marops::cli_test;  // cli_support.hpp
 
 std::size_t count_of(const std::string& text, const std::string& part) {
   std::size_t n = 0;
@@ -78,5 +71,17 @@ TEST(CliPlot, DegreesForAngles) {
   const Result bare = run("plot " + (dir / "results.csv").string());
   ASSERT_EQ(bare.exit_code, 0) << bare.output;
   EXPECT_TRUE(contains(bare.output, "no variables.json next to the CSV")) << bare.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliPlot, RefusesAnUnknownCausalityInVariablesJson) {
+  const fs::path dir = temp_dir("plot_bad_causality");
+  write_text(dir / "results.csv", "time,v.x\n0,0\n1,2\n");
+  write_text(dir / "variables.json", R"({"columns": [{"name": "v.x", "causality": "outptu", "unit": "m"}]})");
+  const Result r = run("plot " + (dir / "results.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "variables.json")) << r.output;
+  EXPECT_TRUE(contains(r.output, "/columns/0/causality")) << r.output;
+  EXPECT_TRUE(contains(r.output, "expected one of parameter, input, output, local, got 'outptu'")) << r.output;
   fs::remove_all(dir);
 }

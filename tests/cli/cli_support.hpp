@@ -1,5 +1,6 @@
 #pragma once
-// Runs the `marops` binary as a user would: the command line, its exit code and its output (stdout and stderr).
+// Runs the `marops` binary as a user would: the command line, its exit code and its output (stdout and stderr); and
+// the small helpers every command-line test uses (source files, a fresh folder, text files, contains).
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +30,8 @@ inline Result run(const std::string& args, const std::filesystem::path& cwd = {}
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 inline std::string source(const std::string& relative) { return std::string(MAROPS_SOURCE_DIR) + "/" + relative; }
 

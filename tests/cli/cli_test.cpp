@@ -1,25 +1,18 @@
 // Runs the `marops` binary as a user would and checks its files, messages and exit codes.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "cli_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using marops::cli_test::Result;
-using marops::cli_test::run;
-using marops::cli_test::source;
-using marops::cli_test::temp_dir;
+using namespace marops::cli_test;  // cli_support.hpp
 
 }  // namespace
 

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <unistd.h>
 
 #include "marops/config/scenario.hpp"
@@ -16,6 +15,8 @@
 #include "marops/models/register.hpp"
 #include "marops/models/seakeeping/hull_placement.hpp"
 #include "marops/models/seakeeping/hydrostatics.hpp"
+
+#include "../common/mesh_checks.hpp"
 
 namespace marops {
 
@@ -29,18 +30,6 @@ const std::string kSource = MAROPS_SOURCE_DIR;
 Eigen::Vector3d vertex(const SceneHull& h, int i) {
   const auto& v = h.vertices[static_cast<std::size_t>(i)];
   return {v[0], v[1], v[2]};
-}
-
-int unbalanced_edges(const SceneHull& h) {
-  std::map<std::pair<int, int>, int> count;
-  for (const auto& t : h.triangles)
-    for (int k = 0; k < 3; ++k) ++count[{t[k], t[(k + 1) % 3]}];
-  int bad = 0;
-  for (const auto& [edge, n] : count) {
-    const auto reverse = count.find({edge.second, edge.first});
-    if (reverse == count.end() || reverse->second != n) ++bad;
-  }
-  return bad;
 }
 
 // The table the scene hull must be: the offsets scaled to vesselModel's particulars (as the database's hull).
@@ -105,7 +94,7 @@ TEST(SceneHull, GunnerusIsTheScaledTableClosedInBodyAxes) {
   EXPECT_EQ(h.vertices.size(), 1514u);
   EXPECT_EQ(h.triangles.size(), 3026u);
   // Closed and consistently wound: every edge is used as often in each direction.
-  EXPECT_EQ(unbalanced_edges(h), 0);
+  EXPECT_EQ(marops::testing::unbalanced_edges(h.triangles), 0);
   Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();  // zero for a closed surface
   for (const auto& t : h.triangles) {
     const Eigen::Vector3d a = vertex(h, t[0]), b = vertex(h, t[1]), c = vertex(h, t[2]);

@@ -2,6 +2,7 @@ marops_add_test(test_core
   SOURCES
     time_test.cpp
     native_component_test.cpp
+    enum_names_test.cpp
     declared_state_test.cpp
     cvode_integrator_test.cpp
     system_test.cpp

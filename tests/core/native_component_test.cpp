@@ -81,6 +81,58 @@ TEST(NativeComponent, RealVectorBindsNamedElements) {
   EXPECT_THROW(Planar(true), Error);
 }
 
+namespace {
+// Parameters declared in one row with their defaults: a real, an integer, a boolean, a vector and an array; the
+// members have no initializer of their own. bad_defaults gives a vector one default too few.
+class Rows : public NativeComponent {
+ public:
+  explicit Rows(bool bad_defaults = false) : NativeComponent("Rows") {
+    parameter("mass", &mass, 2.5, "kg", "mass").min(0.0);
+    parameter("mode", &mode, 3, "mode").range(0, 5);
+    parameter("on", &on, true, "switch");
+    parameter_vector({"k.x", "k.y"}, k, {10.0, 20.0}, {"N/m"}, "stiffness");
+    parameter_array("w", w, {0.5, 1.5, 2.5}, "", "weights", 0.0, 3.0);
+    if (bad_defaults) parameter_vector({"bad.a", "bad.b"}, k, {1.0}, {"m"}, "bad");
+  }
+  double mass;
+  std::int64_t mode;
+  bool on;
+  double k[2];
+  double w[3];
+
+ protected:
+  void on_step(time_ns, time_ns) override {}
+};
+}  // namespace
+
+TEST(NativeComponent, ParameterRowsSetTheMemberAndDescribeIt) {
+  Rows r;
+  EXPECT_EQ(r.mass, 2.5);
+  EXPECT_EQ(r.mode, 3);
+  EXPECT_TRUE(r.on);
+  EXPECT_EQ(r.k[1], 20.0);
+  EXPECT_EQ(r.w[2], 2.5);
+  const auto& d = r.description();
+  const auto* mass = d.find("mass");
+  ASSERT_NE(mass, nullptr);
+  EXPECT_EQ(mass->causality, Causality::parameter);
+  EXPECT_EQ(mass->variability, Variability::fixed);
+  EXPECT_EQ(mass->unit, "kg");
+  EXPECT_EQ(mass->start_real, 2.5);
+  EXPECT_EQ(*mass->min, 0.0);
+  EXPECT_EQ(d.find("mode")->type, VariableType::integer);
+  EXPECT_EQ(d.find("mode")->start_real, 3.0);
+  EXPECT_EQ(*d.find("mode")->max, 5.0);
+  EXPECT_EQ(d.find("on")->type, VariableType::boolean);
+  EXPECT_EQ(d.find("on")->start_real, 1.0);
+  EXPECT_EQ(d.find("k.x")->start_real, 10.0);
+  EXPECT_EQ(d.find("k.y")->unit, "N/m");
+  EXPECT_EQ(d.find("w[1]")->start_real, 0.5);
+  EXPECT_EQ(*d.find("w[3]")->max, 3.0);
+  EXPECT_EQ(d.find("w[2]")->causality, Causality::parameter);
+  EXPECT_THROW(Rows(true), Error);
+}
+
 TEST(NativeComponent, EnforcesLifecycleOrder) {
   Gain g;
   EXPECT_THROW(g.initialize(), Error);  // before setup

@@ -13,7 +13,7 @@ namespace marops::testing {
 class Gain : public NativeComponent {
  public:
   Gain() : NativeComponent("Gain", "y = gain * u") {
-    real("gain", &gain, Causality::parameter, "", "gain");
+    parameter("gain", &gain, 1.0, "", "gain");
     real("u", &u, Causality::input, "", "input");
     real("y", &y, Causality::output, "", "output");
     integer("steps", &steps, Causality::output, "steps taken");
@@ -21,7 +21,7 @@ class Gain : public NativeComponent {
     integer("count_in", &count_in, Causality::input, "integer input");
     string("label", &label, Causality::parameter, "a string");
   }
-  double gain = 1.0, u = 0.0, y = 0.0;
+  double gain, u = 0.0, y = 0.0;
   std::int64_t steps = 0, count_in = 0;
   bool flag = false;
   std::string label;

@@ -90,8 +90,11 @@ class Harness {
   marops::time_ns time_ = 0;
 };
 
-// Independent chain of the crane as Eigen transforms (see crane_kinematics_test.cpp): the frame at the outer-boom axis
-// start; the tip is at (0, 0, -(l3 + d4)) in it.
+// Independent chain of the crane as Eigen transforms (for the kinematics tests against the closed form): Rz(theta1),
+// move to the main-boom pivot (-a behind the axis, -b lateral in the slewed frame since the closed form puts the boom
+// plane at +b along (sin theta1, -cos theta1), height l0 + l1), raise the boom by theta2 (rotation about the local -y
+// axis), along the main boom l2, knuckle theta3, then c along the outer boom's normal. The result is the frame at the
+// outer-boom axis start; the tip is at (0, 0, -(l3 + d4)) in it.
 inline Eigen::Isometry3d chain_to_outer_boom(const marops::models::crane::CraneGeometry& g,
                                              const marops::models::crane::JointPosition& q) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

@@ -7,26 +7,15 @@
 
 #include "marops/models/crane/crane_kinematics.hpp"
 
+#include "crane_harness.hpp"
+
 namespace mc = marops::models::crane;
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180.0;
+using crane_test::chain_to_outer_boom;
 
-// The chain as transforms: Rz(theta1), move to the main-boom pivot (-a behind the axis, -b lateral in the slewed frame
-// since the closed form puts the boom plane at +b along (sin theta1, -cos theta1), height l0 + l1), raise the boom by
-// theta2 (rotation about the local -y axis), along the main boom l2, knuckle theta3, then c along the outer boom's
-// normal and (l3 + d4) down the outer-boom axis.
-Eigen::Isometry3d chain_to_outer_boom(const mc::CraneGeometry& g, const mc::JointPosition& q) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.rotate(Eigen::AngleAxisd(q.theta1_rad, Eigen::Vector3d::UnitZ()));
-  t.translate(Eigen::Vector3d(-g.a_m, -g.b_m, g.l0_m + g.l1_m));
-  t.rotate(Eigen::AngleAxisd(-q.theta2_rad, Eigen::Vector3d::UnitY()));
-  t.translate(Eigen::Vector3d(g.l2_m, 0, 0));
-  t.rotate(Eigen::AngleAxisd(-q.theta3_rad, Eigen::Vector3d::UnitY()));
-  t.translate(Eigen::Vector3d(g.c_m, 0, 0));
-  return t;
-}
+constexpr double deg = 3.14159265358979323846 / 180.0;
 
 Eigen::Vector3d chain_tip(const mc::CraneGeometry& g, const mc::JointPosition& q) {
   return chain_to_outer_boom(g, q) * Eigen::Vector3d(0, 0, -(g.l3_m + q.d4_m));

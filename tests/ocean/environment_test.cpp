@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "marops/core/math/dft.hpp"
+#include "marops/models/ocean/measured_waves.hpp"
 
 using namespace marops::models::ocean;
 

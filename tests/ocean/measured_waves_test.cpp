@@ -15,9 +15,9 @@ constexpr double pi = 3.14159265358979323846;
 
 // The decomposition as it was before the O(N log N) transform (the former fft.cpp's direct DFT for lengths that are not
 // powers of two, same operations): the reference for the before/after bound below.
-std::vector<HarmonicComponent> harmonics_before(const std::vector<double>& eta, double dt) {
+std::vector<WaveComponent> harmonics_before(const std::vector<double>& eta, double dt) {
   const std::size_t n = eta.size();
-  std::vector<HarmonicComponent> out;
+  std::vector<WaveComponent> out;
   const double d_omega = 2.0 * pi / (static_cast<double>(n) * dt);
   for (std::size_t k = 1; k < n / 2 + 1; ++k) {
     if (2 * k == n) continue;
@@ -26,14 +26,18 @@ std::vector<HarmonicComponent> harmonics_before(const std::vector<double>& eta, 
       const double angle = -2.0 * pi * static_cast<double>((k * j) % n) / static_cast<double>(n);
       sum += eta[j] * std::complex<double>(std::cos(angle), std::sin(angle));
     }
-    out.push_back({d_omega * static_cast<double>(k), 2.0 * std::abs(sum) / static_cast<double>(n), std::arg(sum)});
+    WaveComponent c;
+    c.omega = d_omega * static_cast<double>(k);
+    c.amplitude = 2.0 * std::abs(sum) / static_cast<double>(n);
+    c.phase = std::arg(sum);
+    out.push_back(c);
   }
   return out;
 }
 
-double synthesis(const std::vector<HarmonicComponent>& h, double t) {
+double synthesis(const std::vector<WaveComponent>& h, double t) {
   double eta = 0.0;
-  for (const auto& c : h) eta += c.amplitude_m * std::cos(c.omega_rad_s * t + c.phase_rad);
+  for (const auto& c : h) eta += c.amplitude * std::cos(c.omega * t + c.phase);
   return eta;
 }
 
@@ -80,9 +84,9 @@ TEST(MeasuredWaves, SyntheticSeriesOfKnownSinesIsRecovered) {
     const auto h = harmonics_from_series(eta, dt, 0.0, 100.0, 3);
     ASSERT_EQ(h.size(), 3u);
     for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(h[c].omega_rad_s, bins[c] * dw, 1e-12);
-      EXPECT_NEAR(h[c].amplitude_m, amps[c], 1e-9);
-      EXPECT_NEAR(std::remainder(h[c].phase_rad - phases[c], 2.0 * pi), 0.0, 1e-8);
+      EXPECT_NEAR(h[c].omega, bins[c] * dw, 1e-12);
+      EXPECT_NEAR(h[c].amplitude, amps[c], 1e-9);
+      EXPECT_NEAR(std::remainder(h[c].phase - phases[c], 2.0 * pi), 0.0, 1e-8);
     }
   }
 }
@@ -98,5 +102,5 @@ TEST(MeasuredWaves, BandLimitsAndCountAreApplied) {
   EXPECT_EQ(low.size(), 50u);
   const auto top = harmonics_from_series(eta, dt, 0.0, 10.0, 1);
   ASSERT_EQ(top.size(), 1u);
-  EXPECT_NEAR(top[0].omega_rad_s, 10 * dw, 1e-12);
+  EXPECT_NEAR(top[0].omega, 10 * dw, 1e-12);
 }

@@ -6,24 +6,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <map>
+
+#include "../common/mesh_checks.hpp"
 
 namespace sk = marops::models::seakeeping;
 
 namespace {
 
-// Directed edges whose count differs from that of the reverse edge: zero for a closed, consistently wound surface.
-int unbalanced_edges(const sk::HullMesh& mesh) {
-  std::map<std::pair<int, int>, int> count;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++count[{t[k], t[(k + 1) % 3]}];
-  int bad = 0;
-  for (const auto& [edge, n] : count) {
-    const auto reverse = count.find({edge.second, edge.first});
-    if (reverse == count.end() || reverse->second != n) ++bad;
-  }
-  return bad;
-}
+using marops::testing::unbalanced_edges;
 
 // Volume enclosed by a closed surface (divergence theorem with F = (0, 0, z): V = sum over triangles of z_c n_z A).
 double enclosed_volume(const sk::HullMesh& mesh) {
@@ -46,7 +36,7 @@ TEST(HullMesh, BoxIsClosedAndFacesOut) {
   const auto mesh = sk::hull_mesh(box);
   EXPECT_EQ(mesh.vertices.size(), 12u);
   ASSERT_EQ(mesh.triangles.size(), 20u);
-  EXPECT_EQ(unbalanced_edges(mesh), 0);
+  EXPECT_EQ(unbalanced_edges(mesh.triangles), 0);
   const Eigen::Vector3d centre(5.0, 0.0, 1.0);
   double area = 0.0;
   for (const auto& t : mesh.triangles) {
@@ -72,7 +62,7 @@ TEST(HullMesh, ZeroWidthCellsCloseOnTheCentreline) {
   const auto mesh = sk::hull_mesh(hull);
   EXPECT_EQ(mesh.vertices.size(), 7u);  // station 0's keel vertex is used by no triangle
   EXPECT_EQ(mesh.triangles.size(), 10u);
-  EXPECT_EQ(unbalanced_edges(mesh), 0);
+  EXPECT_EQ(unbalanced_edges(mesh.triangles), 0);
   EXPECT_NEAR(enclosed_volume(mesh), 1.0 / 3.0 + 1.0, 1e-12);
   for (const auto& t : mesh.triangles) {
     const auto on_centreline = [&](int i) { return mesh.vertices[i].y() == 0.0; };
@@ -89,7 +79,7 @@ TEST(HullMesh, StepInTheSheerIsClosedByATransverseFace) {
   hull.waterlines_m = {0.0, 1.0, 2.0};
   hull.half_breadth_m = {{1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, {std::nan(""), 1.0, 1.0}};
   const auto mesh = sk::hull_mesh(hull);
-  EXPECT_EQ(unbalanced_edges(mesh), 0);
+  EXPECT_EQ(unbalanced_edges(mesh.triangles), 0);
   EXPECT_NEAR(enclosed_volume(mesh), 4.0 + 2.0, 1e-12);
 }
 
@@ -112,6 +102,6 @@ TEST(HullMesh, BodyAxesMoveTheOriginFlipZAndKeepTheNormalsOutward) {
     const Eigen::Vector3d a = body.vertices[t[0]], b = body.vertices[t[1]], c = body.vertices[t[2]];
     EXPECT_GT((b - a).cross(c - a).dot((a + b + c) / 3.0 - centre), 0.0);
   }
-  EXPECT_EQ(unbalanced_edges(body), 0);
+  EXPECT_EQ(unbalanced_edges(body.triangles), 0);
   EXPECT_NEAR(enclosed_volume(body), 10.0 * 4.0 * 2.0, 1e-12);
 }

@@ -133,7 +133,7 @@ TEST(SimHost, RunFolderHoldsScenarioResultsCommandsAndRunInfo) {
     // variables.json as marops run writes it: every recorded column with its causality and unit, for marops plot.
     const marops::config::ColumnInfos columns = marops::config::read_column_infos((run_dir / "variables.json").string());
     ASSERT_EQ(columns.count("msd.force"), 1u);
-    EXPECT_EQ(columns.at("msd.force").causality, "input");
+    EXPECT_EQ(columns.at("msd.force").causality, marops::Causality::input);
     EXPECT_EQ(columns.at("msd.force").unit, "N");
     std::ifstream log(run_dir / "commands.jsonl");
     std::string line;

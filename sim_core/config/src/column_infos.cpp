@@ -30,7 +30,10 @@ ColumnInfos read_column_infos(const std::string& path) {
   root.allow_keys({"description", "columns"});
   for (const auto& c : root.at("columns").elements()) {
     c.allow_keys({"name", "causality", "unit"});
-    infos[c.at("name").string()] = ColumnInfo{c.at("causality").string(), c.at("unit").string()};
+    const JsonReader causality = c.at("causality");
+    const auto value = value_named(causality_names, causality.string());
+    if (!value) causality.fail("expected one of " + all_names(causality_names) + ", got '" + causality.string() + "'");
+    infos[c.at("name").string()] = ColumnInfo{*value, c.at("unit").string()};
   }
   return infos;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -16,20 +17,42 @@ double checked(double value, std::int64_t& rejected) {
 }
 }  // namespace
 
+// ---------------------------------------------------------------- TipCompensator
+
+TipCompensator::TipCompensator(std::string type_name, std::string description)
+    : NativeComponent(std::move(type_name), std::move(description)) {
+  parameter("gain", &gain_, 1.0, "", "compensation gain (1: full)").range(0.0, 2.0).variability(Variability::tunable);
+}
+
+void TipCompensator::declare_tip_position() {
+  real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
+}
+
+void TipCompensator::declare_cg() {
+  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
+}
+
+void TipCompensator::declare_cmd(const std::string& description) {
+  boolean("cmd", &cmd_, Causality::input, description);
+}
+
+void TipCompensator::declare_rejected() {
+  integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+}
+
 // ---------------------------------------------------------------- TipSetPoint
 
-TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that cancels the vessel-induced tip motion") {
-  real("gain", &gain_, Causality::parameter, "", "compensation gain (1: full)").range(0.0, 2.0).variability(Variability::tunable);
-  real("washout_time_constant", &washout_time_constant_s_, Causality::parameter, "s",
-       "high-pass of the induced velocity so slow vessel drift is not followed (0: off)")
+TipSetPoint::TipSetPoint() : TipCompensator("TipSetPoint", "tip velocity that cancels the vessel-induced tip motion") {
+  parameter("washout_time_constant", &washout_time_constant_s_, 0.0, "s",
+            "high-pass of the induced velocity so slow vessel drift is not followed (0: off)")
       .min(0.0);
-  real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
+  declare_tip_position();
   real_vector({"shipMotionSurgeSpeed", "shipMotionSwaySpeed", "shipMotionHeaveSpeed"}, ship_speed_body_.data(),
               Causality::input, {"m/s"}, "vessel speeds in surge, sway, heave (down)");
   real_vector({"shipMotionRollSpeed", "shipMotionPitchSpeed", "shipMotionYawSpeed"}, ship_rate_body_.data(),
               Causality::input, {"rad/s"}, "vessel body rates p, q, r");
-  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
-  boolean("cmd", &cmd_, Causality::input, "enable tip compensation");
+  declare_cg();
+  declare_cmd("enable tip compensation");
   for (int i = 0; i < 3; ++i) {
     real("tipSetPoint[" + std::to_string(i + 1) + "]", &tip_set_point_[i], Causality::output, "m/s",
          "desired tip velocity rel ship (x fwd, y stbd, z up)")
@@ -38,7 +61,7 @@ TipSetPoint::TipSetPoint() : NativeComponent("TipSetPoint", "tip velocity that c
                      "shipMotionPitchSpeed", "shipMotionYawSpeed", "input_cg_x_rel_ap", "input_cg_y_rel_cl",
                      "input_cg_z_rel_bl", "cmd"});
   }
-  integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+  declare_rejected();
   state("washout", low_pass_.data(), low_pass_.size());
 }
 
@@ -66,7 +89,7 @@ void TipSetPoint::on_step(time_ns, time_ns dt) {
       induced[i] -= low_pass_[i];
     }
   }
-  const double k = cmd_ ? gain_ : 0.0;
+  const double k = active_gain();
   tip_set_point_[0] = -k * induced.x();
   tip_set_point_[1] = -k * induced.y();
   tip_set_point_[2] = k * induced.z();  // body z down -> ship z up, negated
@@ -79,9 +102,8 @@ TipController::TipController() : NativeComponent("TipController", "actuator spee
                                            const char* description) {
     return real(name, member, Causality::parameter, unit, description);
   });
-  real("damping", &damping_, Causality::parameter, "", "damped least squares mu (weighted units)").range(0.0, 10.0);
-  real("stroke_margin", &stroke_margin_m_, Causality::parameter, "m", "distance from a stop treated as at the stop")
-      .min(0.0);
+  parameter("damping", &damping_, 0.05, "", "damped least squares mu (weighted units)").range(0.0, 10.0);
+  parameter("stroke_margin", &stroke_margin_m_, 0.002, "m", "distance from a stop treated as at the stop").min(0.0);
   real_array("tipSetPoint", tip_set_point_.data(), 3, Causality::input, "m/s", "desired tip velocity rel ship");
   real_array("state", state_.data(), 4, Causality::input, "", "crane state theta1 (rad), cl1, cl2, cl3 (m)");
   for (int i = 0; i < 4; ++i) {
@@ -151,23 +173,22 @@ void TipController::on_step(time_ns, time_ns) {
 
 // ---------------------------------------------------------------- AHCController
 
-AHCController::AHCController() : NativeComponent("AHCController", "winch speed cancelling the tip's heave") {
-  real("gain", &gain_, Causality::parameter, "", "compensation gain (1: full)").range(0.0, 2.0).variability(Variability::tunable);
-  real("winch_speed_max", &winch_speed_max_, Causality::parameter, "m/s", "output limit").min(1e-6);
-  boolean("use_tip_velocity", &use_tip_velocity_, Causality::parameter,
-          "true: tip heave from the tipVelocity input; false: from the ship speeds");
-  real_array("tipPositionShipFrame", tip_ship_m_.data(), 3, Causality::input, "m", "tip rel AP/BL (x fwd, y stbd, z up)");
+AHCController::AHCController() : TipCompensator("AHCController", "winch speed cancelling the tip's heave") {
+  parameter("winch_speed_max", &winch_speed_max_, 1.0, "m/s", "output limit").min(1e-6);
+  parameter("use_tip_velocity", &use_tip_velocity_, false,
+            "true: tip heave from the tipVelocity input; false: from the ship speeds");
+  declare_tip_position();
   real("shipMotionRollSpeed", &roll_rate_, Causality::input, "rad/s", "vessel roll rate p");
   real("shipMotionPitchSpeed", &pitch_rate_, Causality::input, "rad/s", "vessel pitch rate q");
   real("shipMotionHeaveSpeed", &heave_speed_, Causality::input, "m/s", "vessel heave speed (down)");
-  real_vector(cg_input_names(), cg_ship_m_.data(), Causality::input, {"m"}, cg_input_description);
+  declare_cg();
   real_array("tipVelocity", tip_velocity_ned_.data(), 3, Causality::input, "m/s", "tip NED velocity (from the crane)");
-  boolean("cmd", &cmd_, Causality::input, "enable heave compensation");
+  declare_cmd("enable heave compensation");
   real("loadSetPoint", &load_set_point_, Causality::output, "m/s", "winch payout speed")
       .depends_on({"tipPositionShipFrame[1]", "tipPositionShipFrame[2]", "tipPositionShipFrame[3]", "shipMotionRollSpeed",
                    "shipMotionPitchSpeed", "shipMotionHeaveSpeed", "input_cg_x_rel_ap", "input_cg_y_rel_cl",
                    "input_cg_z_rel_bl", "tipVelocity[1]", "tipVelocity[2]", "tipVelocity[3]", "cmd"});
-  integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
+  declare_rejected();
 }
 
 void AHCController::on_initialize() {
@@ -186,7 +207,7 @@ void AHCController::on_step(time_ns, time_ns) {
     const double q = checked(pitch_rate_, rejected_);
     tip_down_velocity = checked(heave_speed_, rejected_) + p * ry - q * rx;
   }
-  const double k = cmd_ ? gain_ : 0.0;
+  const double k = active_gain();
   load_set_point_ = std::clamp(-k * tip_down_velocity, -winch_speed_max_, winch_speed_max_);
 }
 

@@ -14,45 +14,45 @@ Crane::Crane()
                                            const char* description) {
     return real(name, member, Causality::parameter, unit, description);
   });
-  real_array("link_mass", link_mass_kg_.data(), 4, Causality::parameter, "kg",
-             "masses of column, main boom, outer boom, telescope", 0.0);
-  real("payload_mass", &payload_mass_kg_, Causality::parameter, "kg", "payload mass").range(1.0, 1.0e5);
-  real("payload_damping", &payload_damping_ns_per_m_, Causality::parameter, "N.s/m",
-       "linear drag of the payload against still air").min(0.0);
-  real("slew_time_constant", &slew_time_constant_s_, Causality::parameter, "s", "slew drive lag").min(1e-3);
-  real("slew_acceleration_max", &slew_acceleration_max_rad_per_s2_, Causality::parameter, "rad/s2",
-       "slew acceleration limit").min(1e-6);
-  real_array("cylinder_time_constant", cylinder_time_constant_s_.data(), 3, Causality::parameter, "s",
-             "lag of cylinders 1..3 (main, outer, telescope)", 1e-3);
-  real_array("cylinder_acceleration_max", cylinder_acceleration_max_m_per_s2_.data(), 3, Causality::parameter,
-             "m/s2", "acceleration limits of cylinders 1..3", 1e-6);
-  real("wire_initial_length", &wire_initial_length_m_, Causality::parameter, "m", "wire length tip to payload at start")
+  parameter_array("link_mass", link_mass_kg_.data(), {1524.0, 2236.0, 1264.0, 1000.0}, "kg",
+                  "masses of column, main boom, outer boom, telescope", 0.0);
+  parameter("payload_mass", &payload_mass_kg_, 700.0, "kg", "payload mass").range(1.0, 1.0e5);
+  parameter("payload_damping", &payload_damping_ns_per_m_, 0.0, "N.s/m",
+            "linear drag of the payload against still air").min(0.0);
+  parameter("slew_time_constant", &actuator_time_constant_s_[0], 0.2, "s", "slew drive lag").min(1e-3);
+  parameter("slew_acceleration_max", &actuator_acceleration_max_[0], 0.5, "rad/s2",
+            "slew acceleration limit").min(1e-6);
+  parameter_array("cylinder_time_constant", &actuator_time_constant_s_[1], {0.1, 0.1, 0.1}, "s",
+                  "lag of cylinders 1..3 (main, outer, telescope)", 1e-3);
+  parameter_array("cylinder_acceleration_max", &actuator_acceleration_max_[1], {1.0, 1.0, 2.0}, "m/s2",
+                  "acceleration limits of cylinders 1..3", 1e-6);
+  parameter("wire_initial_length", &wire_initial_length_m_, 5.0, "m", "wire length tip to payload at start")
       .min(0.1);
-  real("wire_length_min", &wire_length_min_m_, Causality::parameter, "m", "winch: shortest wire").min(0.1);
-  real("wire_length_max", &wire_length_max_m_, Causality::parameter, "m", "winch: longest wire").min(0.1);
-  real("winch_speed_max", &winch_speed_max_m_per_s_, Causality::parameter, "m/s", "winch speed limit").min(1e-6);
-  real("winch_time_constant", &winch_time_constant_s_, Causality::parameter, "s", "winch drive lag").min(1e-3);
-  real("winch_acceleration_max", &winch_acceleration_max_m_per_s2_, Causality::parameter, "m/s2",
-       "winch acceleration limit").min(1e-6);
-  real("constraint_frequency", &constraint_frequency_rad_per_s_, Causality::parameter, "rad/s",
-       "Baumgarte stabilization of the wire constraint (critically damped)").range(0.0, 1000.0);
-  real("g", &gravity_m_per_s2_, Causality::parameter, "m/s2", "acceleration of gravity").range(0.0, 20.0);
-  real("rated_moment_short_reach", &rated_moment_short_reach_nm_, Causality::parameter, "N.m",
-       "load chart: allowed load moment at the short reach").min(1.0);
-  real("rated_moment_full_reach", &rated_moment_full_reach_nm_, Causality::parameter, "N.m",
-       "load chart: allowed load moment at full reach").min(1.0);
-  real("outreach_short", &outreach_short_m_, Causality::parameter, "m", "load chart: short reach").min(0.1);
-  real("outreach_full", &outreach_full_m_, Causality::parameter, "m", "load chart: full reach").min(0.1);
-  integer("actuator_substeps", &actuator_substeps_, Causality::parameter, "actuator sub-steps per macro step")
+  parameter("wire_length_min", &wire_length_min_m_, 0.5, "m", "winch: shortest wire").min(0.1);
+  parameter("wire_length_max", &wire_length_max_m_, 100.0, "m", "winch: longest wire").min(0.1);
+  parameter("winch_speed_max", &winch_speed_max_m_per_s_, 1.0, "m/s", "winch speed limit").min(1e-6);
+  parameter("winch_time_constant", &actuator_time_constant_s_[4], 0.05, "s", "winch drive lag").min(1e-3);
+  parameter("winch_acceleration_max", &actuator_acceleration_max_[4], 5.0, "m/s2",
+            "winch acceleration limit").min(1e-6);
+  parameter("constraint_frequency", &constraint_frequency_rad_per_s_, 10.0, "rad/s",
+            "Baumgarte stabilization of the wire constraint (critically damped)").range(0.0, 1000.0);
+  parameter("g", &gravity_m_per_s2_, math::default_gravity_m_s2, "m/s2", "acceleration of gravity").range(0.0, 20.0);
+  parameter("rated_moment_short_reach", &rated_moment_short_reach_nm_, 600.0e3, "N.m",
+            "load chart: allowed load moment at the short reach").min(1.0);
+  parameter("rated_moment_full_reach", &rated_moment_full_reach_nm_, 415.9e3, "N.m",
+            "load chart: allowed load moment at full reach").min(1.0);
+  parameter("outreach_short", &outreach_short_m_, 4.0, "m", "load chart: short reach").min(0.1);
+  parameter("outreach_full", &outreach_full_m_, 20.3, "m", "load chart: full reach").min(0.1);
+  parameter("actuator_substeps", &actuator_substeps_, 10, "actuator sub-steps per macro step")
       .range(1, 1000);
-  integer("ship_motion_extrapolation", &ship_motion_extrapolation_, Causality::parameter,
-          "order of the ship-motion extrapolation over a macro step: 2 from position, velocity and acceleration; 3 "
-          "adds the jerk from the last two acceleration samples (docs/models/crane.md)")
+  parameter("ship_motion_extrapolation", &ship_motion_extrapolation_, 3,
+            "order of the ship-motion extrapolation over a macro step: 2 from position, velocity and acceleration; 3 "
+            "adds the jerk from the last two acceleration samples (docs/models/crane.md)")
       .range(2, 3);
-  real("idle_power", &idle_power_w_, Causality::parameter, "W", "hydraulic power pack at standby").min(0.0);
-  real("hydraulic_efficiency", &hydraulic_efficiency_, Causality::parameter, "", "mechanical / electrical power")
+  parameter("idle_power", &idle_power_w_, 5000.0, "W", "hydraulic power pack at standby").min(0.0);
+  parameter("hydraulic_efficiency", &hydraulic_efficiency_, 0.7, "", "mechanical / electrical power")
       .range(0.05, 1.0);
-  real("slew_friction_torque", &slew_friction_torque_nm_, Causality::parameter, "N.m", "slew bearing friction")
+  parameter("slew_friction_torque", &slew_friction_torque_nm_, 10000.0, "N.m", "slew bearing friction")
       .min(0.0);
 
   // Inputs.

@@ -25,11 +25,8 @@ void Crane::advance_actuators(double dt_s) {
   double reference[5];
   const double limit[5] = {geometry_.slew_speed_max, geometry_.cylinder_speed_max[0], geometry_.cylinder_speed_max[1],
                            geometry_.cylinder_speed_max[2], winch_speed_max_m_per_s_};
-  const double tau[5] = {slew_time_constant_s_, cylinder_time_constant_s_[0], cylinder_time_constant_s_[1],
-                         cylinder_time_constant_s_[2], winch_time_constant_s_};
-  const double acc_max[5] = {slew_acceleration_max_rad_per_s2_, cylinder_acceleration_max_m_per_s2_[0],
-                             cylinder_acceleration_max_m_per_s2_[1], cylinder_acceleration_max_m_per_s2_[2],
-                             winch_acceleration_max_m_per_s2_};
+  const auto& tau = actuator_time_constant_s_;
+  const auto& acc_max = actuator_acceleration_max_;
   const double lo[5] = {-1e300, geometry_.stroke_min_m[0], geometry_.stroke_min_m[1], geometry_.stroke_min_m[2], wire_length_min_m_};
   const double hi[5] = {1e300, geometry_.stroke_max_m[0], geometry_.stroke_max_m[1], geometry_.stroke_max_m[2], wire_length_max_m_};
   for (int i = 0; i < 4; ++i) reference[i] = sanitize_set_point(set_point1_[i]) + sanitize_set_point(set_point2_[i]);

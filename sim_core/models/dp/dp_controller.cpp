@@ -11,23 +11,32 @@ using math::wrap_to_pi;
 
 DPController::DPController()
     : NativeComponent("DPController", "nonlinear PID DP controller with a third-order reference model") {
-  const char* dof[3] = {"surge", "sway", "heading"};
+  // Per degree of freedom: name, gain units and default gains (kp, ki, kd).
+  struct Gains {
+    const char* dof;
+    const char* unit_p;
+    const char* unit_i;
+    const char* unit_d;
+    double kp, ki, kd;
+  };
+  const Gains gains[3] = {{"surge", "N/m", "N/(m.s)", "N.s/m", 6.15e3, 61.5, 1.11e5},
+                          {"sway", "N/m", "N/(m.s)", "N.s/m", 7.77e3, 77.7, 1.40e5},
+                          {"heading", "N.m/rad", "N.m/(rad.s)", "N.m.s/rad", 5.97e5, 5.97e3, 1.075e7}};
   for (std::size_t i = 0; i < 3; ++i) {
-    const std::string p = std::string("autopilot.") + dof[i];
-    const char* unit_p = i < 2 ? "N/m" : "N.m/rad";
-    const char* unit_i = i < 2 ? "N/(m.s)" : "N.m/(rad.s)";
-    const char* unit_d = i < 2 ? "N.s/m" : "N.m.s/rad";
-    real(p + ".kp", &kp_[i], Causality::parameter, unit_p, "proportional gain").min(0.0);
-    real(p + ".ki", &ki_[i], Causality::parameter, unit_i, "integral gain").min(0.0);
-    real(p + ".kd", &kd_[i], Causality::parameter, unit_d, "derivative gain").min(0.0);
+    const Gains& g = gains[i];
+    const std::string p = std::string("autopilot.") + g.dof;
+    parameter(p + ".kp", &kp_[i], g.kp, g.unit_p, "proportional gain").min(0.0);
+    parameter(p + ".ki", &ki_[i], g.ki, g.unit_i, "integral gain").min(0.0);
+    parameter(p + ".kd", &kd_[i], g.kd, g.unit_d, "derivative gain").min(0.0);
   }
-  real_vector({"max_force.surge", "max_force.sway", "max_torque.yaw"}, max_force_.data(), Causality::parameter,
-              {"N", "N", "N.m"}, "force limits in surge and sway, yaw moment limit").min(0.0);
-  real("integral_limit_fraction", &integral_limit_fraction_, Causality::parameter, "", "integral term limit / max force").range(0.0, 1.0);
-  real("ref.natural_frequency", &ref_natural_frequency_, Causality::parameter, "rad/s", "reference model w_r").min(1e-4);
-  real("ref.damping", &ref_damping_, Causality::parameter, "", "reference model zeta_r").min(1e-3);
-  real("ref.max_speed", &ref_max_speed_, Causality::parameter, "m/s", "desired-speed limit").min(1e-4);
-  real("ref.max_yaw_rate", &ref_max_yaw_rate_, Causality::parameter, "rad/s", "desired yaw-rate limit").min(1e-5);
+  parameter_vector({"max_force.surge", "max_force.sway", "max_torque.yaw"}, max_force_.data(), {150e3, 130e3, 1.5e6},
+                   {"N", "N", "N.m"}, "force limits in surge and sway, yaw moment limit")
+      .min(0.0);
+  parameter("integral_limit_fraction", &integral_limit_fraction_, 0.5, "", "integral term limit / max force").range(0.0, 1.0);
+  parameter("ref.natural_frequency", &ref_natural_frequency_, 0.1, "rad/s", "reference model w_r").min(1e-4);
+  parameter("ref.damping", &ref_damping_, 1.0, "", "reference model zeta_r").min(1e-3);
+  parameter("ref.max_speed", &ref_max_speed_, 0.5, "m/s", "desired-speed limit").min(1e-4);
+  parameter("ref.max_yaw_rate", &ref_max_yaw_rate_, 0.05, "rad/s", "desired yaw-rate limit").min(1e-5);
 
   boolean("enable", &enable_, Causality::input, "DP on");
   real_vector({"sensor.northPosition", "sensor.eastPosition", "sensor.headingAngle"}, eta_.data(), Causality::input,

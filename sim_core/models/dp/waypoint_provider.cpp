@@ -10,14 +10,14 @@ namespace marops::models {
 using math::wrap_to_pi;
 
 WaypointProvider::WaypointProvider() : NativeComponent("WaypointProvider", "DP set-point: station keeping or waypoints") {
-  integer("mode", &mode_, Causality::parameter, "0 station keeping at targetWP, 1 waypoint list").range(0, 1);
-  integer("waypoint_count", &waypoint_count_, Causality::parameter, "number of waypoints (mode 1)").range(0, max_waypoints);
+  parameter("mode", &mode_, 0, "0 station keeping at targetWP, 1 waypoint list").range(0, 1);
+  parameter("waypoint_count", &waypoint_count_, 0, "number of waypoints (mode 1)").range(0, max_waypoints);
   real_array("waypoint.north", wp_north_.data(), max_waypoints, Causality::parameter, "m", "waypoint north");
   real_array("waypoint.east", wp_east_.data(), max_waypoints, Causality::parameter, "m", "waypoint east");
   real_array("waypoint.yaw", wp_yaw_.data(), max_waypoints, Causality::parameter, "rad", "waypoint heading");
-  real("acceptance_radius", &acceptance_radius_m_, Causality::parameter, "m", "waypoint reached within").min(1e-3);
-  real("acceptance_heading", &acceptance_heading_rad_, Causality::parameter, "rad", "heading reached within").min(1e-6);
-  real("hold_time", &hold_time_s_, Causality::parameter, "s", "time inside before the next waypoint").min(0.0);
+  parameter("acceptance_radius", &acceptance_radius_m_, 1.0, "m", "waypoint reached within").min(1e-3);
+  parameter("acceptance_heading", &acceptance_heading_rad_, 0.035, "rad", "heading reached within").min(1e-6);
+  parameter("hold_time", &hold_time_s_, 10.0, "s", "time inside before the next waypoint").min(0.0);
 
   // Station keeping, not transit: a target within 100 km of the origin of the NED frame.
   real("targetWP.north", &target_[0], Causality::input, "m", "station-keeping target north").range(-1.0e5, 1.0e5);

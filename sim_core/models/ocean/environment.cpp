@@ -139,7 +139,7 @@ void Environment::build_components(const EnvironmentTarget& t, std::vector<WaveC
       add(2.0 * pi / t.tp_s, 0.5 * t.hs_m, regular_phase_, t.wave_direction_rad);
       return;
     case WaveKind::measured:
-      for (const auto& h : settings_.measured) add(h.omega_rad_s, h.amplitude_m, h.phase_rad, t.wave_direction_rad);
+      for (const auto& h : settings_.measured) add(h.omega, h.amplitude, h.phase, t.wave_direction_rad);
       return;
   }
 }

@@ -8,17 +8,17 @@ namespace marops::models {
 
 PowerPlant::PowerPlant()
     : NativeComponent("PowerPlant", "gensets on a common bus: swing equation, droop governors, power limitation") {
-  integer("genset_count", &genset_count_, Causality::parameter, "number of gensets (1..6)").range(1, max_gensets);
-  real("genset_rating", &genset_rating_w_, Causality::parameter, "W", "rated power of each genset").min(1.0);
-  real("inertia_constant", &inertia_constant_s_, Causality::parameter, "s", "H of each genset (on its rating)").min(1e-3);
-  real("nominal_frequency", &nominal_frequency_hz_, Causality::parameter, "Hz", "bus frequency f0").min(1.0);
-  real("droop", &droop_, Causality::parameter, "", "governor droop R (pu frequency per pu power)").range(1e-3, 0.5);
-  real("governor_time_constant", &governor_time_constant_s_, Causality::parameter, "s", "engine + governor lag T_g").min(1e-3);
-  real("governor_rate_limit", &governor_rate_limit_pu_s_, Causality::parameter, "1/s", "max dP_m/dt in pu/s").min(1e-6);
-  real("secondary_time_constant", &secondary_time_constant_s_, Causality::parameter, "s", "frequency restore T_s (0: off)").min(0.0);
-  real("max_load_fraction", &max_load_fraction_, Causality::parameter, "", "usable fraction of the online rating").range(0.1, 1.0);
-  real("load_shed_frequency", &load_shed_frequency_hz_, Causality::parameter, "Hz", "frequency where thrust reduction starts").min(0.0);
-  real("underfrequency_trip", &underfrequency_trip_hz_, Causality::parameter, "Hz", "blackout below this frequency").min(0.0);
+  parameter("genset_count", &genset_count_, 2, "number of gensets (1..6)").range(1, max_gensets);
+  parameter("genset_rating", &genset_rating_w_, 475e3, "W", "rated power of each genset").min(1.0);
+  parameter("inertia_constant", &inertia_constant_s_, 1.5, "s", "H of each genset (on its rating)").min(1e-3);
+  parameter("nominal_frequency", &nominal_frequency_hz_, 60.0, "Hz", "bus frequency f0").min(1.0);
+  parameter("droop", &droop_, 0.04, "", "governor droop R (pu frequency per pu power)").range(1e-3, 0.5);
+  parameter("governor_time_constant", &governor_time_constant_s_, 1.0, "s", "engine + governor lag T_g").min(1e-3);
+  parameter("governor_rate_limit", &governor_rate_limit_pu_s_, 0.5, "1/s", "max dP_m/dt in pu/s").min(1e-6);
+  parameter("secondary_time_constant", &secondary_time_constant_s_, 20.0, "s", "frequency restore T_s (0: off)").min(0.0);
+  parameter("max_load_fraction", &max_load_fraction_, 0.95, "", "usable fraction of the online rating").range(0.1, 1.0);
+  parameter("load_shed_frequency", &load_shed_frequency_hz_, 58.0, "Hz", "frequency where thrust reduction starts").min(0.0);
+  parameter("underfrequency_trip", &underfrequency_trip_hz_, 54.0, "Hz", "blackout below this frequency").min(0.0);
 
   real_array("drive_power", drive_power_w_.data(), max_drives, Causality::input, "W", "electrical power of drive i");
   real_array("drive_power_demand", drive_power_demand_w_.data(), max_drives, Causality::input, "W", "power demanded by drive i");

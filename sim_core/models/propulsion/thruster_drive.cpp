@@ -11,16 +11,16 @@ using math::two_pi;
 
 ThrusterDrive::ThrusterDrive()
     : NativeComponent("ThrusterDrive", "thruster drive: shaft-speed first order with rate limit, electrical power") {
-  integer("command_mode", &command_mode_, Causality::parameter, "0: ThrustCom is thrust (N); 1: shaft speed (rad/s)").range(0, 1);
-  real("prop_diam", &diameter_m_, Causality::parameter, "m", "propeller diameter of the driven thruster").min(1e-3);
-  real("thrust_coefficient", &thrust_coefficient_, Causality::parameter, "", "K_T for the inverse thrust law").min(1e-6);
-  real("torque_coefficient", &torque_coefficient_, Causality::parameter, "", "K_Q for the demanded power").min(0.0);
-  real("water_density", &water_density_, Causality::parameter, "kg/m3", "sea-water density").min(1.0);
-  real("time_constant", &time_constant_s_, Causality::parameter, "s", "shaft-speed time constant").min(1e-3);
-  real("max_shaft_speed", &max_shaft_speed_rad_s_, Causality::parameter, "rad/s", "shaft-speed limit").min(1e-6);
-  real("max_shaft_acceleration", &max_shaft_acceleration_rad_s2_, Causality::parameter, "rad/s2", "shaft-speed rate limit").min(1e-6);
-  real("efficiency", &efficiency_, Causality::parameter, "", "drive + motor efficiency").range(0.01, 1.0);
-  real("initial_shaft_speed", &initial_shaft_speed_rad_s_, Causality::parameter, "rad/s", "shaft speed at the start");
+  parameter("command_mode", &command_mode_, 0, "0: ThrustCom is thrust (N); 1: shaft speed (rad/s)").range(0, 1);
+  parameter("prop_diam", &diameter_m_, 1.9, "m", "propeller diameter of the driven thruster").min(1e-3);
+  parameter("thrust_coefficient", &thrust_coefficient_, 0.40, "", "K_T for the inverse thrust law").min(1e-6);
+  parameter("torque_coefficient", &torque_coefficient_, 0.060, "", "K_Q for the demanded power").min(0.0);
+  parameter("water_density", &water_density_, 1025.0, "kg/m3", "sea-water density").min(1.0);
+  parameter("time_constant", &time_constant_s_, 1.0, "s", "shaft-speed time constant").min(1e-3);
+  parameter("max_shaft_speed", &max_shaft_speed_rad_s_, 26.0, "rad/s", "shaft-speed limit").min(1e-6);
+  parameter("max_shaft_acceleration", &max_shaft_acceleration_rad_s2_, 5.0, "rad/s2", "shaft-speed rate limit").min(1e-6);
+  parameter("efficiency", &efficiency_, 0.95, "", "drive + motor efficiency").range(0.01, 1.0);
+  parameter("initial_shaft_speed", &initial_shaft_speed_rad_s_, 0.0, "rad/s", "shaft speed at the start");
 
   real("ThrustCom", &thrust_command_, Causality::input, "N", "demanded thrust (mode 0) or shaft speed in rad/s (mode 1)");
   real("Shaft.e", &shaft_torque_nm_, Causality::input, "N.m", "load torque from the thruster");

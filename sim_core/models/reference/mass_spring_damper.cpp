@@ -4,11 +4,11 @@ namespace marops::models {
 
 MassSpringDamper::MassSpringDamper()
     : ContinuousComponent("MassSpringDamper", "m x'' + c x' + k x = force", IntegratorOptions::Method::adams) {
-  real("m", &mass_kg_, Causality::parameter, "kg", "mass").min(1e-12);
-  real("k", &stiffness_n_per_m_, Causality::parameter, "N/m", "spring stiffness").min(0.0);
-  real("c", &damping_ns_per_m_, Causality::parameter, "N.s/m", "damping coefficient").min(0.0);
-  real("x0", &x0_m_, Causality::parameter, "m", "initial position");
-  real("v0", &v0_m_per_s_, Causality::parameter, "m/s", "initial velocity");
+  parameter("m", &mass_kg_, 1.0, "kg", "mass").min(1e-12);
+  parameter("k", &stiffness_n_per_m_, 1.0, "N/m", "spring stiffness").min(0.0);
+  parameter("c", &damping_ns_per_m_, 0.0, "N.s/m", "damping coefficient").min(0.0);
+  parameter("x0", &x0_m_, 0.0, "m", "initial position");
+  parameter("v0", &v0_m_per_s_, 0.0, "m/s", "initial velocity");
   real("force", &force_n_, Causality::input, "N", "external force (bounded: far beyond any use, far from overflow)")
       .range(-1.0e9, 1.0e9);
   real("x", &x_m_, Causality::output, "m", "position");

@@ -8,15 +8,15 @@
 namespace marops::models {
 
 SignalGenerator::SignalGenerator() : NativeComponent("SignalGenerator", "constant, step, ramp or sine source") {
-  integer("kind", &kind_, Causality::parameter, "0 constant, 1 step, 2 ramp, 3 sine").range(0, 3);
-  real("offset", &offset_, Causality::parameter, "", "value before the start time / mean")
+  parameter("kind", &kind_, constant, "0 constant, 1 step, 2 ramp, 3 sine").range(0, 3);
+  parameter("offset", &offset_, 0.0, "", "value before the start time / mean")
       .range(-1.0e9, 1.0e9)
       .variability(Variability::tunable);
-  real("amplitude", &amplitude_, Causality::parameter, "", "step height, ramp rise or sine amplitude").variability(Variability::tunable);
-  real("start_time", &start_time_s_, Causality::parameter, "s", "time the step, ramp or sine starts");
-  real("duration", &duration_s_, Causality::parameter, "s", "ramp duration").min(1e-9);
-  real("frequency", &frequency_hz_, Causality::parameter, "Hz", "sine frequency").min(0.0);
-  real("phase", &phase_rad_, Causality::parameter, "rad", "sine phase");
+  parameter("amplitude", &amplitude_, 1.0, "", "step height, ramp rise or sine amplitude").variability(Variability::tunable);
+  parameter("start_time", &start_time_s_, 0.0, "s", "time the step, ramp or sine starts");
+  parameter("duration", &duration_s_, 1.0, "s", "ramp duration").min(1e-9);
+  parameter("frequency", &frequency_hz_, 1.0, "Hz", "sine frequency").min(0.0);
+  parameter("phase", &phase_rad_, 0.0, "rad", "sine phase");
   real("y", &y_, Causality::output, "", "signal");
 }
 

@@ -41,14 +41,14 @@ void VesselModel::load_hydro_database(const std::string& path) {
   } catch (const Error& e) {
     fail_parameter("hydro_database", std::string("cannot be used: ") + e.what());
   }
-  if (std::fabs(raw.water_density_kg_m3 - water_density_) > 1e-9 * water_density_ ||
-      std::fabs(raw.gravity_m_s2 - gravity_) > 1e-9 * gravity_) {
+  if (std::fabs(raw.water_density_kg_m3 - hull_.water_density) > 1e-9 * hull_.water_density ||
+      std::fabs(raw.gravity_m_s2 - hull_.gravity) > 1e-9 * hull_.gravity) {
     fail_parameter("hydro_database", "was computed for another water density or gravity than the model's (" +
                                          std::to_string(raw.water_density_kg_m3) + " kg/m3, " +
                                          std::to_string(raw.gravity_m_s2) + " m/s2)");
   }
   seakeeping::HydroDatabase db = seakeeping::complete_headings_by_symmetry(
-      seakeeping::move_reference_point(raw, Eigen::Vector3d(lcg_rel_ap_, tcg_rel_cl_, vcg_rel_bl_)));
+      seakeeping::move_reference_point(raw, Eigen::Vector3d(hull_.lcg_rel_ap, tcg_rel_cl_, hull_.vcg_rel_bl)));
   // Strip theory leaves surge out (zero row and column): the manoeuvring added mass fills such diagonal entries.
   for (int d = 0; d < 6; ++d) {
     bool zero = db.added_mass_infinite ? (*db.added_mass_infinite)(d, d) == 0.0 : true;

@@ -99,22 +99,22 @@ VesselModel::VesselModel()
          std::string("quadratic damping |x| x, ") + quad[k])
         .min(0.0);
   }
-  real("water_density", &water_density_, Causality::parameter, "kg/m3", "sea water density").range(900.0, 1100.0);
+  real("water_density", &hull_.water_density, Causality::parameter, "kg/m3", "sea water density").range(900.0, 1100.0);
   real("air_density", &air_density_, Causality::parameter, "kg/m3", "air density").range(0.5, 2.0);
-  real("gravity", &gravity_, Causality::parameter, "m/s2", "acceleration of gravity").range(9.0, 10.5);
-  real("displaced_volume", &displaced_volume_, Causality::parameter, "m3", "displaced volume").min(1e-3);
-  real("waterplane_area", &waterplane_area_, Causality::parameter, "m2", "waterplane area").min(1e-3);
+  real("gravity", &hull_.gravity, Causality::parameter, "m/s2", "acceleration of gravity").range(9.0, 10.5);
+  real("displaced_volume", &hull_.displaced_volume, Causality::parameter, "m3", "displaced volume").min(1e-3);
+  real("waterplane_area", &hull_.waterplane_area, Causality::parameter, "m2", "waterplane area").min(1e-3);
   real("metacentric_height_transverse", &gm_transverse_, Causality::parameter, "m", "GM_T").min(1e-4);
   real("metacentric_height_longitudinal", &gm_longitudinal_, Causality::parameter, "m", "GM_L").min(1e-4);
   real("restoring_heave_pitch", &restoring_heave_pitch_, Causality::parameter, "N/rad",
        "heave-pitch restoring coupling C35 = C53");
-  real("length_between_perpendiculars", &lpp_, Causality::parameter, "m", "Lpp").min(0.1);
+  real("length_between_perpendiculars", &hull_.lpp, Causality::parameter, "m", "Lpp").min(0.1);
   real("length_overall", &loa_, Causality::parameter, "m", "Loa").min(0.1);
-  real("beam", &beam_, Causality::parameter, "m", "moulded beam").min(0.1);
-  real("draught", &draught_, Causality::parameter, "m", "draught at the CG's station").min(0.01);
-  real("lcg_rel_ap", &lcg_rel_ap_, Causality::parameter, "m", "CG forward of the aft perpendicular");
+  real("beam", &hull_.beam, Causality::parameter, "m", "moulded beam").min(0.1);
+  real("draught", &hull_.draught, Causality::parameter, "m", "draught at the CG's station").min(0.01);
+  real("lcg_rel_ap", &hull_.lcg_rel_ap, Causality::parameter, "m", "CG forward of the aft perpendicular");
   real("tcg_rel_cl", &tcg_rel_cl_, Causality::parameter, "m", "CG to starboard of the centreline");
-  real("vcg_rel_bl", &vcg_rel_bl_, Causality::parameter, "m", "CG above the baseline (KG)");
+  real("vcg_rel_bl", &hull_.vcg_rel_bl, Causality::parameter, "m", "CG above the baseline (KG)");
   real("frontal_projected_area", &frontal_area_, Causality::parameter, "m2", "wind: frontal projected area A_F").min(0.0);
   real("lateral_projected_area", &lateral_area_, Causality::parameter, "m2", "wind: lateral projected area A_L").min(1e-3);
   real("wind_lateral_centre_x", &wind_centre_x_, Causality::parameter, "m",

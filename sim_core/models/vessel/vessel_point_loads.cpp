@@ -12,7 +12,7 @@ using math::cross;
 void VesselModel::compute_external(const double* eta) {
   for (double& v : external_body_) v = 0.0;
   auto add = [&](const double* f_body, const double* point) {
-    const double lever[3] = {point[0] - lcg_rel_ap_, point[1] - tcg_rel_cl_, -(point[2] - vcg_rel_bl_)};
+    const double lever[3] = {point[0] - hull_.lcg_rel_ap, point[1] - tcg_rel_cl_, -(point[2] - hull_.vcg_rel_bl)};
     double m[3];
     cross(lever, f_body, m);
     for (int k = 0; k < 3; ++k) {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "marops/core/error.hpp"
+#include "marops/models/ocean/measured_waves.hpp"
 
 // Set-up of the vessel model: derived mass, inertia, restoring and damping; the data files; the ocean environment; the
 // checks of the environment inputs; the initial state.
@@ -25,20 +26,20 @@ void VesselModel::initialize_model() {
   if (!(wave_max_frequency_ > wave_min_frequency_)) {
     fail_parameter("wave_max_frequency", "must be greater than wave_min_frequency");
   }
-  if (lcg_rel_ap_ < -loa_ || lcg_rel_ap_ > loa_) fail_parameter("lcg_rel_ap", "must lie within the hull length");
-  if (vcg_rel_bl_ < 0.0) fail_parameter("vcg_rel_bl", "must be >= 0 (above the baseline)");
-  if (displaced_volume_ > waterplane_area_ * draught_ * 1.5) {
+  if (hull_.lcg_rel_ap < -loa_ || hull_.lcg_rel_ap > loa_) fail_parameter("lcg_rel_ap", "must lie within the hull length");
+  if (hull_.vcg_rel_bl < 0.0) fail_parameter("vcg_rel_bl", "must be >= 0 (above the baseline)");
+  if (hull_.displaced_volume > hull_.waterplane_area * hull_.draught * 1.5) {
     fail_parameter("displaced_volume", "is larger than 1.5 x waterplane_area x draught");
   }
 
   // Mass, inertia, restoring, damping.
   for (int k = 0; k < 3; ++k) inertia_[k] = mass_kg_ * radius_gyration_[k] * radius_gyration_[k];
   for (int d = 0; d < 6; ++d) mass_total_[static_cast<std::size_t>(d)] = (d < 3 ? mass_kg_ : inertia_[d - 3]) + added_mass_[d];
-  const double rg = water_density_ * gravity_;
+  const double rg = hull_.water_density * hull_.gravity;
   for (double& c : restoring_) c = 0.0;
-  restoring_[2] = rg * waterplane_area_;
-  restoring_[3] = rg * displaced_volume_ * gm_transverse_;
-  restoring_[4] = rg * displaced_volume_ * gm_longitudinal_;
+  restoring_[2] = rg * hull_.waterplane_area;
+  restoring_[3] = rg * hull_.displaced_volume * gm_transverse_;
+  restoring_[4] = rg * hull_.displaced_volume * gm_longitudinal_;
   // Data files, relative to the scenario's directory.
   auto resolve = [&](const std::string& file) {
     std::filesystem::path p(file);
@@ -73,16 +74,7 @@ void VesselModel::initialize_model() {
       fail_parameter("rao_file", std::string("cannot be used: ") + e.what());
     }
   } else {
-    BoxHull hull;
-    hull.lpp = lpp_;
-    hull.beam = beam_;
-    hull.draught = draught_;
-    hull.displaced_volume = displaced_volume_;
-    hull.waterplane_area = waterplane_area_;
-    hull.lcg_rel_ap = lcg_rel_ap_;
-    hull.vcg_rel_bl = vcg_rel_bl_;
-    hull.water_density = water_density_;
-    hull.gravity = gravity_;
+    BoxHull hull = hull_;
     hull.restoring_roll = restoring_[3];
     hull.restoring_pitch = restoring_[4];
     rao_ = box_froude_krylov_rao(hull, default_rao_omegas(), default_rao_headings());
@@ -95,7 +87,7 @@ void VesselModel::initialize_model() {
   settings.gamma = jonswap_gamma_;
   settings.spreading = static_cast<ocean::Spreading>(wave_spreading_);
   settings.spreading_s = wave_spreading_s_;
-  settings.gravity = gravity_;
+  settings.gravity = hull_.gravity;
   settings.ramp_time_s = environment_ramp_time_;
   settings.gust = static_cast<ocean::GustSpectrum>(wind_gust_spectrum_);
   settings.gust_components = static_cast<int>(wind_gust_components_);
@@ -145,9 +137,9 @@ void VesselModel::initialize_model() {
   for (auto& c : coefficients_) c.assign(capacity * 12, 0.0);
   xdot_scratch_.assign(state_size(), 0.0);
 
-  cg_x_rel_ap_ = lcg_rel_ap_;
+  cg_x_rel_ap_ = hull_.lcg_rel_ap;
   cg_y_rel_cl_ = tcg_rel_cl_;
-  cg_z_rel_bl_ = vcg_rel_bl_;
+  cg_z_rel_bl_ = hull_.vcg_rel_bl;
   const double eta0[6] = {initial_north_, initial_east_, initial_down_, initial_roll_, initial_pitch_, initial_heading_};
   compute_external(eta0);
   refresh_wave_coefficients(to_seconds(context().start_time), initial_heading_);

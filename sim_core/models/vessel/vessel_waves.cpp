@@ -43,9 +43,9 @@ void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
   double w_target, w_origin;
   environment_.wave_weights(t_mid, w_target, w_origin);
   const double weights[2] = {w_target, w_origin};
-  const double rg = water_density_ * gravity_;
-  const double length = waterplane_area_ / beam_;
-  const double depth = displaced_volume_ / waterplane_area_;
+  const double rg = hull_.water_density * hull_.gravity;
+  const double length = hull_.waterplane_area / hull_.beam;
+  const double depth = hull_.displaced_volume / hull_.waterplane_area;
   const bool coherent = environment_.coherent();
   drift_body_[0] = drift_body_[1] = 0.0;
   drift_yaw_ = 0.0;
@@ -68,7 +68,7 @@ void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
       }
       const double reflection = 1.0 - std::exp(-2.0 * comps[i].wavenumber * depth);
       const double cb = std::cos(beta), sb = std::sin(beta);
-      const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (beam_ * std::fabs(cb) + length * std::fabs(sb));
+      const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (hull_.beam * std::fabs(cb) + length * std::fabs(sb));
       drift_body_[0] += wave_drift_scale_ * magnitude * cb;
       drift_body_[1] += wave_drift_scale_ * magnitude * sb;
     }

@@ -31,9 +31,9 @@ void VesselModel::compute_wind(double t, const double* x, double* tau) const {
   tau[0] = -q * cx * frontal_area_;
   tau[1] = -q * cy * lateral_area_;
   // Roll: the side force acts kappa s_H above the waterline; the waterline is (draught - KG) below the CG.
-  tau[3] = (wind_kappa_ * wind_centre_height_ + draught_ - vcg_rel_bl_) * tau[1];
+  tau[3] = (wind_kappa_ * wind_centre_height_ + hull_.draught - hull_.vcg_rel_bl) * tau[1];
   // Yaw: centre of pressure at s_L - 0.18 (|gamma| - pi/2) Loa forward of midship (Blendermann), lever from the CG.
-  const double x_cp = wind_centre_x_ - 0.18 * (std::fabs(gamma) - 0.5 * pi) * loa_ + 0.5 * lpp_ - lcg_rel_ap_;
+  const double x_cp = wind_centre_x_ - 0.18 * (std::fabs(gamma) - 0.5 * pi) * loa_ + 0.5 * hull_.lpp - hull_.lcg_rel_ap;
   tau[5] = x_cp * tau[1];
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "marops/core/enum_names.hpp"
 #include "marops/core/time.hpp"
 #include "marops/core/variable.hpp"
 
@@ -44,6 +45,7 @@ struct SetupContext {
 //   text form of a random engine); opaque: opaque, one blob per entry (count 1): state the simulator cannot look
 //   into, e.g. an imported FMU's serialized FMU state.
 enum class StateKind { real, integer, text, opaque };
+extern const EnumNames<StateKind, 4> state_kind_names;  // enum_names.hpp
 const char* to_string(StateKind k);
 
 struct StateEntry {

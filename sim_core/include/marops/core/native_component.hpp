@@ -2,10 +2,13 @@
 // Base class for C++ models. A model declares each variable in one line in its constructor, bound to a member:
 //
 //   real("x", &x_m_, Causality::output, "m", "position");
-//   real("m", &mass_kg_, Causality::parameter, "kg", "mass").min(1e-9);
+//   parameter("m", &mass_kg_, 1.0, "kg", "mass").min(1e-9);          // a parameter with its default
 //   real_array("craneSetPoint1", set_point_.data(), 4, Causality::input, "", "operator speeds");  // [1]..[4]
 //   real_vector({"est.north", "est.east", "est.yaw"}, est_position_.data(), Causality::output, {"m", "m", "rad"},
 //               "estimated low-frequency position");                 // a vector whose elements have names of their own
+//
+// A parameter is declared in one row: member, name, default, unit, description and range; the member is declared in
+// the header without an initializer (the row sets it), so each fact about a parameter stands in one place.
 //
 // Internal state that is not a variable (filters, discrete integrators, flags, counters, random engines) is declared
 // the same way, once, bound to its member:
@@ -98,6 +101,20 @@ class NativeComponent : public Component {
   VariableBuilder boolean(const std::string& name, bool* member, Causality causality, const std::string& description);
   VariableBuilder string(const std::string& name, std::string* member, Causality causality,
                          const std::string& description);
+  // A parameter (Causality::parameter) with its default: sets *member = start, then declares it as real(),
+  // integer() or boolean() do. parameter_vector and parameter_array do so for real_vector and real_array (count:
+  // the number of defaults), with one default per element.
+  VariableBuilder parameter(const std::string& name, double* member, double start, const std::string& unit,
+                            const std::string& description);
+  VariableBuilder parameter(const std::string& name, std::int64_t* member, std::int64_t start,
+                            const std::string& description);
+  VariableBuilder parameter(const std::string& name, bool* member, bool start, const std::string& description);
+  VariableBuilder parameter_vector(const std::vector<std::string>& names, double* first,
+                                   const std::vector<double>& starts, const std::vector<std::string>& units,
+                                   const std::string& description);
+  void parameter_array(const std::string& name, double* first, const std::vector<double>& starts,
+                       const std::string& unit, const std::string& description, std::optional<double> min = {},
+                       std::optional<double> max = {});
   // The variable declared earlier under this name, to refine it (e.g. one element of an array); throws Error(usage)
   // when there is none.
   VariableBuilder refine(const std::string& name);

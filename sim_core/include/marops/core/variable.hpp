@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "marops/core/enum_names.hpp"
+
 namespace marops {
 
 using value_ref = std::uint32_t;
@@ -15,6 +17,10 @@ enum class VariableType { real, integer, boolean, string };
 enum class Causality { parameter, input, output, local };
 enum class Variability { constant, fixed, tunable, discrete, continuous };
 
+// The names of each enum's values (enum_names.hpp: name_of and value_named read them both ways), and to_string.
+extern const EnumNames<VariableType, 4> variable_type_names;
+extern const EnumNames<Causality, 4> causality_names;
+extern const EnumNames<Variability, 5> variability_names;
 const char* to_string(VariableType t);
 const char* to_string(Causality c);
 const char* to_string(Variability v);

@@ -10,7 +10,7 @@
 namespace marops::config {
 
 struct ColumnInfo {
-  std::string causality;  // "output", "parameter", ... (to_string(Causality))
+  Causality causality = Causality::output;  // written by its name (causality_names)
   std::string unit;       // as declared ("" or "1" for none)
 };
 using ColumnInfos = std::map<std::string, ColumnInfo>;
@@ -21,7 +21,7 @@ inline constexpr const char* column_infos_file = "variables.json";
 // Writes the causality and unit of each named variable of the system as JSON; throws Error(io) when it cannot.
 void write_column_infos(const System& system, const std::vector<std::string>& names, const std::string& path);
 // Reads a file written by write_column_infos; an absent file gives an empty map. Throws Error(config) naming the file
-// and JSON path for a malformed one.
+// and JSON path for a malformed one (also for a causality that is none of causality_names).
 ColumnInfos read_column_infos(const std::string& path);
 
 }  // namespace marops::config

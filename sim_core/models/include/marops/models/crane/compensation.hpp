@@ -25,7 +25,27 @@
 
 namespace marops::models::crane {
 
-class TipSetPoint : public NativeComponent {
+// What TipSetPoint and AHCController share: a gain applied while cmd is set, the tip's and the vessel CG's positions in
+// ship axes (the lever arm of the vessel's rotation at the tip) and the count of non-finite inputs. The constructor
+// declares the gain; the derived class declares the rest at its place in its own list.
+class TipCompensator : public NativeComponent {
+ protected:
+  TipCompensator(std::string type_name, std::string description);
+  void declare_tip_position();  // input tipPositionShipFrame[1..3]
+  void declare_cg();            // inputs input_cg_* (vessel_cg.hpp)
+  void declare_cmd(const std::string& description);
+  void declare_rejected();      // output rejectedInputs
+  // The gain while cmd is set, 0 otherwise.
+  double active_gain() const { return cmd_ ? gain_ : 0.0; }
+
+  double gain_;
+  std::array<double, 3> tip_ship_m_{};
+  std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
+  bool cmd_ = false;
+  std::int64_t rejected_ = 0;
+};
+
+class TipSetPoint : public TipCompensator {
  public:
   TipSetPoint();
 
@@ -34,16 +54,11 @@ class TipSetPoint : public NativeComponent {
   void on_step(time_ns t, time_ns dt) override;
 
  private:
-  double gain_ = 1.0;
-  double washout_time_constant_s_ = 0.0;
+  double washout_time_constant_s_;
   std::array<double, 3> low_pass_{};  // low-passed induced velocity (washout)
-  std::array<double, 3> tip_ship_m_{};
-  std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
   std::array<double, 3> ship_speed_body_{};  // surge, sway, heave
   std::array<double, 3> ship_rate_body_{};   // roll, pitch, yaw rates
-  bool cmd_ = false;
   std::array<double, 3> tip_set_point_{};
-  std::int64_t rejected_ = 0;
 };
 
 class TipController : public NativeComponent {
@@ -58,15 +73,15 @@ class TipController : public NativeComponent {
 
  private:
   CraneGeometryParameters geometry_;  // as the Crane's (crane_geometry.hpp)
-  double damping_ = 0.05;
-  double stroke_margin_m_ = 0.002;
+  double damping_;
+  double stroke_margin_m_;
   std::array<double, 3> tip_set_point_{};
   std::array<double, 4> state_{-1.57, 1.8, 1.2, 1.5};
   std::array<double, 4> crane_set_point_{};
   std::int64_t rejected_ = 0;
 };
 
-class AHCController : public NativeComponent {
+class AHCController : public TipCompensator {
  public:
   AHCController();
 
@@ -75,16 +90,11 @@ class AHCController : public NativeComponent {
   void on_step(time_ns t, time_ns dt) override;
 
  private:
-  double gain_ = 1.0;
-  double winch_speed_max_ = 1.0;
-  bool use_tip_velocity_ = false;
-  std::array<double, 3> tip_ship_m_{};
-  std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
+  double winch_speed_max_;
+  bool use_tip_velocity_;
   std::array<double, 3> tip_velocity_ned_{};
   double roll_rate_ = 0.0, pitch_rate_ = 0.0, heave_speed_ = 0.0;
-  bool cmd_ = false;
   double load_set_point_ = 0.0;
-  std::int64_t rejected_ = 0;
 };
 
 }  // namespace marops::models::crane

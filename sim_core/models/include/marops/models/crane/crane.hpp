@@ -84,32 +84,30 @@ class Crane : public ContinuousComponent {
   // Rated load moment and capacity at the current outreach, load moment, utilisation and overload for this tension.
   void update_load_chart(double tension);
 
-  // ---- parameters ----
+  // ---- parameters ----  (names, defaults, units and ranges: their declaration rows in crane.cpp)
   CraneGeometryParameters geometry_;  // links, strokes, slew and cylinder speed limits (crane_geometry.hpp)
-  std::array<double, 4> link_mass_kg_{1524.0, 2236.0, 1264.0, 1000.0};
-  double payload_mass_kg_ = 700.0;
-  double payload_damping_ns_per_m_ = 0.0;
-  double slew_time_constant_s_ = 0.2;
-  double slew_acceleration_max_rad_per_s2_ = 0.5;
-  std::array<double, 3> cylinder_time_constant_s_{0.1, 0.1, 0.1};
-  std::array<double, 3> cylinder_acceleration_max_m_per_s2_{1.0, 1.0, 2.0};
-  double wire_initial_length_m_ = 5.0;
-  double wire_length_min_m_ = 0.5;
-  double wire_length_max_m_ = 100.0;
-  double winch_speed_max_m_per_s_ = 1.0;
-  double winch_time_constant_s_ = 0.05;
-  double winch_acceleration_max_m_per_s2_ = 5.0;
-  double constraint_frequency_rad_per_s_ = 10.0;
-  double gravity_m_per_s2_ = math::default_gravity_m_s2;
-  double rated_moment_short_reach_nm_ = 600.0e3;
-  double rated_moment_full_reach_nm_ = 415.9e3;
-  double outreach_short_m_ = 4.0;
-  double outreach_full_m_ = 20.3;
-  std::int64_t actuator_substeps_ = 10;
-  std::int64_t ship_motion_extrapolation_ = 3;
-  double idle_power_w_ = 5000.0;
-  double hydraulic_efficiency_ = 0.7;
-  double slew_friction_torque_nm_ = 10000.0;
+  std::array<double, 4> link_mass_kg_;
+  double payload_mass_kg_;
+  double payload_damping_ns_per_m_;
+  // Per actuator, in the order advance_actuators steps them (slew, cylinders 1..3, winch): the drive lag (s) and the
+  // acceleration limit (rad/s2 for the slew, m/s2 for the others).
+  std::array<double, 5> actuator_time_constant_s_;
+  std::array<double, 5> actuator_acceleration_max_;
+  double wire_initial_length_m_;
+  double wire_length_min_m_;
+  double wire_length_max_m_;
+  double winch_speed_max_m_per_s_;
+  double constraint_frequency_rad_per_s_;
+  double gravity_m_per_s2_;
+  double rated_moment_short_reach_nm_;
+  double rated_moment_full_reach_nm_;
+  double outreach_short_m_;
+  double outreach_full_m_;
+  std::int64_t actuator_substeps_;
+  std::int64_t ship_motion_extrapolation_;
+  double idle_power_w_;
+  double hydraulic_efficiency_;
+  double slew_friction_torque_nm_;
 
   // ---- inputs ----
   std::array<double, 4> set_point1_{};

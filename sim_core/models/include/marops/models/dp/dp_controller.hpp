@@ -35,15 +35,16 @@ class DPController : public NativeComponent {
  private:
   void reset_to_measurement();
 
-  std::array<double, 3> kp_{6.15e3, 7.77e3, 5.97e5};
-  std::array<double, 3> ki_{61.5, 77.7, 5.97e3};
-  std::array<double, 3> kd_{1.11e5, 1.40e5, 1.075e7};
-  std::array<double, 3> max_force_{150e3, 130e3, 1.5e6};
-  double integral_limit_fraction_ = 0.5;
-  double ref_natural_frequency_ = 0.1;
-  double ref_damping_ = 1.0;
-  double ref_max_speed_ = 0.5;
-  double ref_max_yaw_rate_ = 0.05;
+  // Parameters: each one's name, default, unit and range stand in its declaration row in dp_controller.cpp.
+  std::array<double, 3> kp_;
+  std::array<double, 3> ki_;
+  std::array<double, 3> kd_;
+  std::array<double, 3> max_force_;
+  double integral_limit_fraction_;
+  double ref_natural_frequency_;
+  double ref_damping_;
+  double ref_max_speed_;
+  double ref_max_yaw_rate_;
 
   bool enable_ = false;
   std::array<double, 3> eta_{};  // sensor north, east, heading

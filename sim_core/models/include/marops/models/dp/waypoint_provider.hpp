@@ -23,12 +23,13 @@ class WaypointProvider : public NativeComponent {
  private:
   void update_outputs();
 
-  std::int64_t mode_ = 0;
-  std::int64_t waypoint_count_ = 0;
+  // Parameters: each one's name, default, unit and range stand in its declaration row in waypoint_provider.cpp.
+  std::int64_t mode_;
+  std::int64_t waypoint_count_;
   std::array<double, max_waypoints> wp_north_{}, wp_east_{}, wp_yaw_{};
-  double acceptance_radius_m_ = 1.0;
-  double acceptance_heading_rad_ = 0.035;
-  double hold_time_s_ = 10.0;
+  double acceptance_radius_m_;
+  double acceptance_heading_rad_;
+  double hold_time_s_;
 
   std::array<double, 3> target_{};  // north, east, heading
   std::array<double, 3> vessel_{};

@@ -22,7 +22,6 @@
 #include <string>
 #include <vector>
 
-#include "marops/models/ocean/measured_waves.hpp"
 #include "marops/models/ocean/spectrum.hpp"
 
 namespace marops::models::ocean {
@@ -49,7 +48,7 @@ struct EnvironmentSettings {
   double gravity = 9.81;
   double ramp_time_s = 10.0;
   SpectrumTable custom_table;                 // for WaveKind::custom_table
-  std::vector<HarmonicComponent> measured;    // for WaveKind::measured
+  std::vector<WaveComponent> measured;        // for WaveKind::measured: omega, amplitude, phase (measured_waves.hpp)
   GustSpectrum gust = GustSpectrum::none;
   int gust_components = 50;
   double gust_height_m = 10.0;  // reference height of the mean wind speed

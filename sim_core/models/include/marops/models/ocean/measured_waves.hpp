@@ -3,20 +3,17 @@
 #include <cstddef>
 #include <vector>
 
+#include "marops/models/ocean/environment.hpp"
+
 namespace marops::models::ocean {
 
-// One harmonic component of a wave-elevation record: eta(t) = sum a cos(omega t + phase), t = 0 at the first sample.
-struct HarmonicComponent {
-  double omega_rad_s = 0.0;
-  double amplitude_m = 0.0;
-  double phase_rad = 0.0;
-};
-
 // Decomposes an evenly sampled record (step dt_s, N samples) into harmonics by its DFT X_k (marops/core/math/dft.hpp,
-// O(N log N) for every N): a_k = 2 |X_k| / N, phase = arg X_k, omega_k = 2 pi k / (N dt). The mean (k = 0) and the
-// Nyquist bin are dropped; only bins with omega in [omega_min, omega_max] are kept, and of those the max_count largest
-// (ties by frequency), sorted by frequency.
-std::vector<HarmonicComponent> harmonics_from_series(const std::vector<double>& elevation_m, double dt_s,
-                                                     double omega_min, double omega_max, std::size_t max_count);
+// O(N log N) for every N): wave components with omega_k = 2 pi k / (N dt), amplitude 2 |X_k| / N and phase arg X_k,
+// so that eta(t) = sum a cos(omega t + phase), t = 0 at the first sample; their direction and wavenumbers are left 0
+// (the environment places the record: Environment::build_components). The mean (k = 0) and the Nyquist bin are
+// dropped; only bins with omega in [omega_min, omega_max] are kept, and of those the max_count largest (ties by
+// frequency), sorted by frequency.
+std::vector<WaveComponent> harmonics_from_series(const std::vector<double>& elevation_m, double dt_s,
+                                                 double omega_min, double omega_max, std::size_t max_count);
 
 }  // namespace marops::models::ocean

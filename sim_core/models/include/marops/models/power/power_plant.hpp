@@ -38,17 +38,18 @@ class PowerPlant : public NativeComponent {
   void derivatives(const State& x, double load_w, State& dx) const;
   void update_outputs();
 
-  std::int64_t genset_count_ = 2;
-  double genset_rating_w_ = 475e3;
-  double inertia_constant_s_ = 1.5;
-  double nominal_frequency_hz_ = 60.0;
-  double droop_ = 0.04;
-  double governor_time_constant_s_ = 1.0;
-  double governor_rate_limit_pu_s_ = 0.5;
-  double secondary_time_constant_s_ = 20.0;
-  double max_load_fraction_ = 0.95;
-  double load_shed_frequency_hz_ = 58.0;
-  double underfrequency_trip_hz_ = 54.0;
+  // Parameters: each one's name, default, unit and range stand in its declaration row in power_plant.cpp.
+  std::int64_t genset_count_;
+  double genset_rating_w_;
+  double inertia_constant_s_;
+  double nominal_frequency_hz_;
+  double droop_;
+  double governor_time_constant_s_;
+  double governor_rate_limit_pu_s_;
+  double secondary_time_constant_s_;
+  double max_load_fraction_;
+  double load_shed_frequency_hz_;
+  double underfrequency_trip_hz_;
 
   std::array<double, max_drives> drive_power_w_{};
   std::array<double, max_drives> drive_power_demand_w_{};

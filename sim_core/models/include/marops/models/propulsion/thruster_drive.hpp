@@ -19,24 +19,26 @@ namespace marops::models {
 class ThrusterDrive : public NativeComponent {
  public:
   ThrusterDrive();
-  // The unlimited shaft-speed reference (rad/s) for a command (public for tests).
-  double speed_reference(double command) const;
 
  protected:
   void on_initialize() override;
   void on_step(time_ns t, time_ns dt) override;
 
  private:
-  std::int64_t command_mode_ = 0;
-  double diameter_m_ = 1.9;
-  double thrust_coefficient_ = 0.40;
-  double torque_coefficient_ = 0.060;
-  double water_density_ = 1025.0;
-  double time_constant_s_ = 1.0;
-  double max_shaft_speed_rad_s_ = 26.0;
-  double max_shaft_acceleration_rad_s2_ = 5.0;
-  double efficiency_ = 0.95;
-  double initial_shaft_speed_rad_s_ = 0.0;
+  // The unlimited shaft-speed reference (rad/s) for a command.
+  double speed_reference(double command) const;
+
+  // Parameters: each one's name, default, unit and range stand in its declaration row in thruster_drive.cpp.
+  std::int64_t command_mode_;
+  double diameter_m_;
+  double thrust_coefficient_;
+  double torque_coefficient_;
+  double water_density_;
+  double time_constant_s_;
+  double max_shaft_speed_rad_s_;
+  double max_shaft_acceleration_rad_s2_;
+  double efficiency_;
+  double initial_shaft_speed_rad_s_;
 
   double thrust_command_ = 0.0;
   double shaft_torque_nm_ = 0.0;

@@ -17,11 +17,12 @@ class MassSpringDamper : public ContinuousComponent {
   void update_outputs(double t, const double* x) override;
 
  private:
-  double mass_kg_ = 1.0;
-  double stiffness_n_per_m_ = 1.0;
-  double damping_ns_per_m_ = 0.0;
-  double x0_m_ = 0.0;
-  double v0_m_per_s_ = 0.0;
+  // Parameters: each one's name, default, unit and range stand in its declaration row in mass_spring_damper.cpp.
+  double mass_kg_;
+  double stiffness_n_per_m_;
+  double damping_ns_per_m_;
+  double x0_m_;
+  double v0_m_per_s_;
   double force_n_ = 0.0;
   double x_m_ = 0.0;
   double v_m_per_s_ = 0.0;

@@ -13,21 +13,23 @@ class SignalGenerator : public NativeComponent {
  public:
   enum Kind : std::int64_t { constant = 0, step = 1, ramp = 2, sine = 3 };
   SignalGenerator();
-  // The signal at time t_s (public for tests).
-  double value_at(double t_s) const;
 
  protected:
   void on_initialize() override;
   void on_step(time_ns t, time_ns dt) override;
 
  private:
-  std::int64_t kind_ = constant;
-  double offset_ = 0.0;
-  double amplitude_ = 1.0;
-  double start_time_s_ = 0.0;
-  double duration_s_ = 1.0;
-  double frequency_hz_ = 1.0;
-  double phase_rad_ = 0.0;
+  // The signal at time t_s.
+  double value_at(double t_s) const;
+
+  // Parameters: each one's name, default, unit and range stand in its declaration row in signal_generator.cpp.
+  std::int64_t kind_;
+  double offset_;
+  double amplitude_;
+  double start_time_s_;
+  double duration_s_;
+  double frequency_hz_;
+  double phase_rad_;
   double y_ = 0.0;
 };
 

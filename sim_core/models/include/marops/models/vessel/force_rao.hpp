@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "marops/core/math/constants.hpp"
+#include "marops/models/gunnerus_defaults.hpp"
 
 namespace marops::models {
 
@@ -46,10 +47,11 @@ void save_force_rao_csv(const ForceRaoTable& table, const std::string& path, con
 // waterplane_area / beam, the given beam, depth displaced_volume / waterplane_area below the actual waterline,
 // centred at midship; deep water; pressure of the incident wave integrated over bottom, sides and ends. Roll and
 // pitch rows are scaled so that their long-wave limits equal C44 k a and C55 k a of the model's own restoring.
+// Defaults: R/V Gunnerus after 2019 (the vessel model's defaults).
 struct BoxHull {
   double lpp = 33.90, beam = 9.60, draught = 2.786;
   double displaced_volume = 560.12, waterplane_area = 282.05;
-  double lcg_rel_ap = 15.56, vcg_rel_bl = 2.79;
+  double lcg_rel_ap = gunnerus_defaults::cg_m[0], vcg_rel_bl = gunnerus_defaults::cg_m[2];
   double water_density = 1025.0, gravity = math::default_gravity_m_s2;
   double restoring_roll = 0.0, restoring_pitch = 0.0;  // N m/rad; 0: no long-wave scaling
 };

@@ -141,11 +141,13 @@ class VesselModel : public ContinuousComponent {
   std::array<double, 6> linear_damping_ = gunnerus_defaults::linear_damping;
   double damping_ratio_[3] = {0.2, 0.0, 0.2};  // heave, roll, pitch
   double quadratic_damping_[4] = {6.8e3, 4.84e4, 0.0, 5.9e7};  // surge, sway, roll, yaw
-  double water_density_ = 1025.0, air_density_ = 1.224, gravity_ = math::default_gravity_m_s2;
-  double displaced_volume_ = 560.12, waterplane_area_ = 282.05;
+  // The hull particulars (Lpp, beam, draught, volume, waterplane area, CG), water density and gravity: parameters bound
+  // to the fields of the box hull that also gives the default Froude-Krylov forces (force_rao.hpp has the defaults).
+  BoxHull hull_;
+  double air_density_ = 1.224;
   double gm_transverse_ = 2.304, gm_longitudinal_ = 39.015, restoring_heave_pitch_ = 4.217e6;
-  double lpp_ = 33.90, loa_ = 36.25, beam_ = 9.60, draught_ = 2.786;
-  double lcg_rel_ap_ = gunnerus_defaults::cg_m[0], tcg_rel_cl_ = gunnerus_defaults::cg_m[1], vcg_rel_bl_ = gunnerus_defaults::cg_m[2];
+  double loa_ = 36.25;
+  double tcg_rel_cl_ = gunnerus_defaults::cg_m[1];
   double frontal_area_ = 115.2, lateral_area_ = 375.0, wind_centre_x_ = 0.0, wind_centre_height_ = 3.0;
   double wind_cd_transverse_ = 0.85, wind_cd_head_ = 0.55, wind_cd_stern_ = 0.65, wind_delta_ = 0.60,
          wind_kappa_ = 1.4;
