@@ -92,6 +92,18 @@ TEST(CliErrors, SeedsOutsideTheUnsignedRangeAreRefused) {
   fs::remove_all(out);
 }
 
+TEST(CliErrors, PlotRefusesAnUnknownCausalityInVariablesJson) {
+  // variables.json names each column's causality by the core's names (enum_names.hpp); a misspelt one is refused.
+  const fs::path dir = temp_dir("plot_causality");
+  write_text(dir / "results.csv", "time,v.x\n0,0\n1,2\n");
+  write_text(dir / "variables.json", R"({"columns": [{"name": "v.x", "causality": "outptu", "unit": "m"}]})");
+  const Result r = run("plot " + (dir / "results.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, (dir / "variables.json").string() + ": /columns/0/causality")) << r.output;
+  EXPECT_TRUE(contains(r.output, "expected one of parameter, input, output, local, got 'outptu'")) << r.output;
+  fs::remove_all(dir);
+}
+
 TEST(CliErrors, EventAtOrAfterTheEndIsRefused) {
   const fs::path dir = temp_dir("late_event");
   const fs::path file = dir / "late.json";

@@ -73,15 +73,3 @@ TEST(CliPlot, DegreesForAngles) {
   EXPECT_TRUE(contains(bare.output, "no variables.json next to the CSV")) << bare.output;
   fs::remove_all(dir);
 }
-
-TEST(CliPlot, RefusesAnUnknownCausalityInVariablesJson) {
-  const fs::path dir = temp_dir("plot_bad_causality");
-  write_text(dir / "results.csv", "time,v.x\n0,0\n1,2\n");
-  write_text(dir / "variables.json", R"({"columns": [{"name": "v.x", "causality": "outptu", "unit": "m"}]})");
-  const Result r = run("plot " + (dir / "results.csv").string());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "variables.json")) << r.output;
-  EXPECT_TRUE(contains(r.output, "/columns/0/causality")) << r.output;
-  EXPECT_TRUE(contains(r.output, "expected one of parameter, input, output, local, got 'outptu'")) << r.output;
-  fs::remove_all(dir);
-}

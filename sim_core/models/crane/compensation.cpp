@@ -40,6 +40,12 @@ void TipCompensator::declare_rejected() {
   integer("rejectedInputs", &rejected_, Causality::output, "non-finite inputs treated as 0");
 }
 
+double TipCompensator::tip_from_cg(std::size_t i) {
+  const double tip = checked(tip_ship_m_[i], rejected_);
+  const double cg = checked(cg_ship_m_[i], rejected_);
+  return tip - cg;
+}
+
 // ---------------------------------------------------------------- TipSetPoint
 
 TipSetPoint::TipSetPoint() : TipCompensator("TipSetPoint", "tip velocity that cancels the vessel-induced tip motion") {
@@ -73,9 +79,7 @@ void TipSetPoint::on_initialize() {
 void TipSetPoint::on_step(time_ns, time_ns dt) {
   Eigen::Vector3d r, v, w;
   for (int i = 0; i < 3; ++i) {
-    const double tip = checked(tip_ship_m_[i], rejected_);
-    const double cg = checked(cg_ship_m_[i], rejected_);
-    r[i] = tip - cg;
+    r[i] = tip_from_cg(static_cast<std::size_t>(i));
     v[i] = checked(ship_speed_body_[i], rejected_);
     w[i] = checked(ship_rate_body_[i], rejected_);
   }
@@ -201,8 +205,8 @@ void AHCController::on_step(time_ns, time_ns) {
     tip_down_velocity = checked(tip_velocity_ned_[2], rejected_);
   } else {
     // Body vector CG -> tip (x forward, y starboard, z down); down velocity w + (omega x r)_z for small angles.
-    const double rx = checked(tip_ship_m_[0], rejected_) - checked(cg_ship_m_[0], rejected_);
-    const double ry = checked(tip_ship_m_[1], rejected_) - checked(cg_ship_m_[1], rejected_);
+    const double rx = tip_from_cg(0);
+    const double ry = tip_from_cg(1);
     const double p = checked(roll_rate_, rejected_);
     const double q = checked(pitch_rate_, rejected_);
     tip_down_velocity = checked(heave_speed_, rejected_) + p * ry - q * rx;

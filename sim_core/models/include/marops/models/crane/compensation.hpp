@@ -16,6 +16,7 @@
 //                 (w + p r_y - q r_x, small angles). Clamped to winch_speed_max; zero when cmd is false.
 // Non-finite inputs are treated as 0 and counted in rejectedInputs; outputs stay finite.
 #include <array>
+#include <cstddef>
 #include <string>
 
 #include "marops/core/native_component.hpp"
@@ -37,6 +38,9 @@ class TipCompensator : public NativeComponent {
   void declare_rejected();      // output rejectedInputs
   // The gain while cmd is set, 0 otherwise.
   double active_gain() const { return cmd_ ? gain_ : 0.0; }
+  // Component i of the tip's position relative to the CG in ship axes (x forward, y starboard, z up); a non-finite
+  // input counts as 0 (rejected_).
+  double tip_from_cg(std::size_t i);
 
   double gain_;
   std::array<double, 3> tip_ship_m_{};
