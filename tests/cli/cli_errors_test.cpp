@@ -11,14 +11,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using marops::cli_test::read_text;
-using marops::cli_test::Result;
-using marops::cli_test::run;
-using marops::cli_test::source;
-using marops::cli_test::temp_dir;
-using marops::cli_test::write_text;
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using namespace marops::cli_test;  // cli_support.hpp
 
 // A one-component scenario: a mass-spring-damper with the given parameters and events, 1 s at 10 ms.
 std::string msd_scenario(const std::string& parameters, const std::string& events = "[]") {
@@ -97,6 +90,18 @@ TEST(CliErrors, SeedsOutsideTheUnsignedRangeAreRefused) {
   EXPECT_EQ(largest.exit_code, 0) << largest.output;
   EXPECT_TRUE(contains(read_text(out / "scenario.json"), "\"seed\": 18446744073709551615"));
   fs::remove_all(out);
+}
+
+TEST(CliErrors, PlotRefusesAnUnknownCausalityInVariablesJson) {
+  // variables.json names each column's causality by the core's names (enum_names.hpp); a misspelt one is refused.
+  const fs::path dir = temp_dir("plot_causality");
+  write_text(dir / "results.csv", "time,v.x\n0,0\n1,2\n");
+  write_text(dir / "variables.json", R"({"columns": [{"name": "v.x", "causality": "outptu", "unit": "m"}]})");
+  const Result r = run("plot " + (dir / "results.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, (dir / "variables.json").string() + ": /columns/0/causality")) << r.output;
+  EXPECT_TRUE(contains(r.output, "expected one of parameter, input, output, local, got 'outptu'")) << r.output;
+  fs::remove_all(dir);
 }
 
 TEST(CliErrors, EventAtOrAfterTheEndIsRefused) {
