@@ -71,7 +71,7 @@ void CvodeMassSpringDamper(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "adams" : "bdf");
   state.counters["macro_steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cvode_steps_per_macro"] =
-      static_cast<double>(msd.integrator_statistics().steps) / static_cast<double>(state.iterations());
+      static_cast<double>(marops::statistic(msd.statistics(), "steps")) / static_cast<double>(state.iterations());
 }
 BENCHMARK(CvodeMassSpringDamper)->Arg(0)->Arg(1);
 

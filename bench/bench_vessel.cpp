@@ -63,7 +63,7 @@ void BM_VesselRealTime(benchmark::State& state) {
     marops::time_ns t = 0;
     for (long i = 0; i < steps; ++i, t += dt) m->do_step(t, dt);
     simulated += 60.0;
-    rhs += m->integrator_statistics().rhs_evaluations;
+    rhs += marops::statistic(m->statistics(), "rhs_evaluations");
   }
   // rtf: simulated seconds per wall-clock second.
   state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);

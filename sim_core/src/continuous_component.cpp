@@ -66,19 +66,8 @@ void ContinuousComponent::set_state(const double* x) {
   integrator_->reinitialize();
 }
 
-IntegratorStatistics ContinuousComponent::integrator_statistics() const {
-  return integrator_ ? integrator_->statistics() : IntegratorStatistics{};
-}
-
-std::vector<std::pair<std::string, double>> ContinuousComponent::statistics() const {
-  const auto s = integrator_statistics();
-  return {{"steps", double(s.steps)},
-          {"rhs_evaluations", double(s.rhs_evaluations)},
-          {"jacobian_evaluations", double(s.jacobian_evaluations)},
-          {"error_test_failures", double(s.error_test_failures)},
-          {"nonlinear_convergence_failures", double(s.nonlinear_convergence_failures)},
-          {"last_step_s", s.last_step_s},
-          {"last_order", double(s.last_order)}};
+SolverStatistics ContinuousComponent::statistics() const {
+  return integrator_ ? integrator_->statistics() : SolverStatistics{};
 }
 
 }  // namespace marops

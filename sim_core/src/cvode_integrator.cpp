@@ -135,20 +135,32 @@ void CvodeIntegrator::advance_to(double t_end) {
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
 double* CvodeIntegrator::mutable_state() { return N_VGetArrayPointer(impl_->y); }
 
-IntegratorStatistics CvodeIntegrator::statistics() const {
-  IntegratorStatistics s;
-  long v = 0;
-  if (CVodeGetNumSteps(impl_->memory, &v) == CV_SUCCESS) s.steps = v;
-  if (CVodeGetNumRhsEvals(impl_->memory, &v) == CV_SUCCESS) s.rhs_evaluations = v;
-  if (CVodeGetNumLinSolvSetups(impl_->memory, &v) == CV_SUCCESS) s.linear_solver_setups = v;
-  if (CVodeGetNumErrTestFails(impl_->memory, &v) == CV_SUCCESS) s.error_test_failures = v;
-  if (CVodeGetNumNonlinSolvIters(impl_->memory, &v) == CV_SUCCESS) s.nonlinear_iterations = v;
-  if (CVodeGetNumNonlinSolvConvFails(impl_->memory, &v) == CV_SUCCESS) s.nonlinear_convergence_failures = v;
-  if (impl_->linear_solver && CVodeGetNumJacEvals(impl_->memory, &v) == CV_SUCCESS) s.jacobian_evaluations = v;
+SolverStatistics CvodeIntegrator::statistics() const {
+  // One row per counter: its name and the CVODE getter (a failed getter reports 0).
+  struct Counter {
+    const char* name;
+    int (*get)(void*, long*);
+  };
+  static constexpr Counter counters[] = {
+      {"steps", CVodeGetNumSteps},
+      {"rhs_evaluations", CVodeGetNumRhsEvals},
+      {"linear_solver_setups", CVodeGetNumLinSolvSetups},
+      {"error_test_failures", CVodeGetNumErrTestFails},
+      {"nonlinear_iterations", CVodeGetNumNonlinSolvIters},
+      {"nonlinear_convergence_failures", CVodeGetNumNonlinSolvConvFails},
+  };
+  SolverStatistics s;
+  for (const Counter& c : counters) {
+    long v = 0;
+    s.emplace_back(c.name, c.get(impl_->memory, &v) == CV_SUCCESS ? static_cast<double>(v) : 0.0);
+  }
+  long jacobians = 0;  // the Jacobian exists only with the dense linear solver (BDF)
+  if (!impl_->linear_solver || CVodeGetNumJacEvals(impl_->memory, &jacobians) != CV_SUCCESS) jacobians = 0;
+  s.emplace_back("jacobian_evaluations", static_cast<double>(jacobians));
   realtype h = 0;
-  if (CVodeGetLastStep(impl_->memory, &h) == CV_SUCCESS) s.last_step_s = h;
+  s.emplace_back("last_step_s", CVodeGetLastStep(impl_->memory, &h) == CV_SUCCESS ? static_cast<double>(h) : 0.0);
   int q = 0;
-  if (CVodeGetLastOrder(impl_->memory, &q) == CV_SUCCESS) s.last_order = q;
+  s.emplace_back("last_order", CVodeGetLastOrder(impl_->memory, &q) == CV_SUCCESS ? static_cast<double>(q) : 0.0);
   return s;
 }
 

@@ -51,7 +51,7 @@ double run_msd(IntegratorOptions::Method method, double* max_error) {
     msd.get_real(&x_ref, 1, &x);
     *max_error = std::max(*max_error, std::fabs(x - msd_exact(2.0, 8.0, 0.4, 1.0, 0.5, to_seconds((i + 1) * dt))));
   }
-  return msd.integrator_statistics().steps;
+  return statistic(msd.statistics(), "steps");
 }
 
 }  // namespace
@@ -86,8 +86,9 @@ TEST(CvodeIntegrator, StopsExactlyAtEachMacroStep) {
   EXPECT_NEAR(integrator.state()[0], -1.0, 1e-8);  // cos(pi)
   EXPECT_NEAR(integrator.state()[1], 0.0, 1e-8);   // -sin(pi)
   const auto s = integrator.statistics();
-  EXPECT_GT(s.steps, 0);
-  EXPECT_GE(s.rhs_evaluations, s.steps);
+  EXPECT_GT(statistic(s, "steps"), 0);
+  EXPECT_GE(statistic(s, "rhs_evaluations"), statistic(s, "steps"));
+  EXPECT_EQ(s.size(), 9u);  // every counter reported, once
 }
 
 TEST(CvodeIntegrator, FailureNamesComponentTimeAndFlag) {

@@ -1,8 +1,8 @@
 // The ship motion over a macro step as the crane sees it: the third-order extrapolation (ship_motion_extrapolation)
 // against the second-order one, the fitted tip motion against the exact derivative, and what either does to the
 // payload's CVODE (docs/models/crane.md, "Motion transfer").
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 #include <string>
@@ -18,11 +18,10 @@ using crane_test::make_crane;
 namespace {
 
 double statistic(Harness& h, const std::string& name) {
-  for (const auto& [k, v] : h.component().statistics()) {
-    if (k == name) return v;
-  }
-  ADD_FAILURE() << "no statistic " << name;
-  return 0.0;
+  const auto statistics = h.component().statistics();
+  EXPECT_TRUE(std::any_of(statistics.begin(), statistics.end(), [&](const auto& s) { return s.first == name; }))
+      << "no statistic " << name;
+  return marops::statistic(statistics, name);
 }
 
 // A roll that is a cubic in time: phi = r0 + r1 t + r2 t^2 + r3 t^3 (0.05 rad after 2 s).

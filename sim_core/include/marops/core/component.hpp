@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "marops/core/enum_names.hpp"
@@ -17,6 +18,16 @@
 #include "marops/core/variable.hpp"
 
 namespace marops {
+
+// Solver statistics as (name, value) pairs in a fixed order (CvodeIntegrator::statistics names them).
+using SolverStatistics = std::vector<std::pair<std::string, double>>;
+// The value named `name`; 0 when the statistics have no such entry (a component without an integrator).
+inline double statistic(const SolverStatistics& statistics, const std::string& name) {
+  for (const auto& [key, value] : statistics) {
+    if (key == name) return value;
+  }
+  return 0.0;
+}
 
 struct IntegratorOptions {
   enum class Method { adams, bdf };
@@ -96,7 +107,7 @@ class Component {
   virtual void restore_state(const ComponentState& state) = 0;
 
   // Solver statistics as (name, value) pairs for summaries; empty for components without an integrator.
-  virtual std::vector<std::pair<std::string, double>> statistics() const { return {}; }
+  virtual SolverStatistics statistics() const { return {}; }
 };
 
 }  // namespace marops

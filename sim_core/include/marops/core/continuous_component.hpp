@@ -19,8 +19,7 @@ namespace marops {
 
 class ContinuousComponent : public NativeComponent, private OdeSystem {
  public:
-  std::vector<std::pair<std::string, double>> statistics() const override;
-  IntegratorStatistics integrator_statistics() const;
+  SolverStatistics statistics() const override;  // the integrator's (CvodeIntegrator::statistics); empty before initialize
 
  protected:
   ContinuousComponent(std::string type_name, std::string description, IntegratorOptions::Method default_method);

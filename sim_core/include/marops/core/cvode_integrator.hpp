@@ -21,18 +21,6 @@ class OdeSystem {
   virtual void derivatives(double t, const double* x, double* xdot) = 0;
 };
 
-struct IntegratorStatistics {
-  long steps = 0;
-  long rhs_evaluations = 0;
-  long linear_solver_setups = 0;
-  long error_test_failures = 0;
-  long nonlinear_iterations = 0;
-  long nonlinear_convergence_failures = 0;
-  long jacobian_evaluations = 0;
-  double last_step_s = 0.0;
-  int last_order = 0;
-};
-
 class CvodeIntegrator {
  public:
   // name: the component instance name, used in error messages.
@@ -51,7 +39,10 @@ class CvodeIntegrator {
   void reinitialize();      // restart from the current (modified) state at the current time
   double time() const { return t_; }
   std::size_t size() const { return size_; }
-  IntegratorStatistics statistics() const;
+  // CVODE's counters since the start: steps, rhs_evaluations, linear_solver_setups, error_test_failures,
+  // nonlinear_iterations, nonlinear_convergence_failures, jacobian_evaluations (0 for Adams), then last_step_s and
+  // last_order. Allocates: for summaries, not for the step path.
+  SolverStatistics statistics() const;
   const IntegratorOptions& options() const { return options_; }
 
   struct Impl;  // SUNDIALS objects; defined in the .cpp
