@@ -16,6 +16,7 @@ option(MAROPS_TSAN "Build with ThreadSanitizer" OFF)
 option(MAROPS_BUILD_TESTS "Build the tests" ON)
 option(MAROPS_BUILD_BENCH "Build the benchmarks" ON)
 option(MAROPS_BUILD_SERVER "Build protocol/ and server/ (the marops executable)" ON)
+option(MAROPS_WITH_MPI "Build `marops sweep --mpi` when CMake finds an MPI (built without it otherwise)" ON)
 option(MAROPS_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; build the target marops_fuzzers)" OFF)
 set(MAROPS_TEST_AREAS "" CACHE STRING "Test folders to build (empty: every folder under tests/)")
 

@@ -17,8 +17,9 @@ jobs="${JOBS:-$(nproc)}"
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libsundials-dev libboost-dev libboost-system-dev nlohmann-json3-dev libwebsocketpp-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema chromium)
-# Only for the tests: clang and libFuzzer build the fuzz harnesses of tests/fuzz (.ci/fuzz).
-test_packages=(clang-14 libfuzzer-14-dev)
+# Only for the tests: clang and libFuzzer build the fuzz harnesses of tests/fuzz (.ci/fuzz); Open MPI builds and tests
+# `marops sweep --mpi` (optional: without it marops builds without MPI and the MPI test is skipped).
+test_packages=(clang-14 libfuzzer-14-dev openmpi-bin libopenmpi-dev)
 
 install_missing() {
   local missing=()

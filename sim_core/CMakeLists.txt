@@ -16,6 +16,7 @@ add_library(marops_core
   src/registry.cpp
   src/math/dft.cpp
   src/math/percentile.cpp
+  src/math/distributions.cpp
   src/numeric_table.cpp
   src/number_text.cpp
 )

@@ -1,6 +1,8 @@
 #include "sweep_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <filesystem>
 #include <sstream>
 
@@ -48,9 +50,156 @@ Factor read_factor(const config::OrderedJsonReader& f) {
   return factor;
 }
 
+// The statistics entries: a name, or an object with quantiles, limits and the duration of the most probable maximum.
+StatisticSpec read_statistic(const config::OrderedJsonReader& e) {
+  StatisticSpec spec;
+  if (e.json().is_string()) {
+    spec.variable = e.string("a variable name");
+    return spec;
+  }
+  if (!e.json().is_object()) e.expected("a variable name or an object {\"variable\", \"quantiles\", \"limits\", \"duration_s\"}");
+  e.allow_keys({"variable", "quantiles", "limits", "duration_s"});
+  spec.extended = true;
+  spec.variable = e.at("variable").string("a variable name");
+  if (const auto q = e.find("quantiles")) {
+    q->require_array();
+    for (const auto& x : q->elements()) {
+      const double p = x.number("a fraction from 0 to 1");
+      if (p < 0 || p > 1) x.expected("a fraction from 0 to 1", config::JsonProblem::out_of_range);
+      std::ostringstream label;
+      label << "p" << std::setprecision(6) << p * 100.0;
+      spec.quantiles.push_back(p);
+      spec.quantile_labels.push_back(label.str());
+    }
+  }
+  if (const auto l = e.find("limits")) {
+    l->require_array();
+    for (const auto& x : l->elements()) {
+      spec.limits.push_back(x.number("a limit (a number, in the variable's SI unit)"));
+      spec.limit_labels.push_back(x.json().dump());
+    }
+  }
+  if (const auto d = e.find("duration_s")) {
+    const std::string seconds = seconds_expectation();
+    spec.duration_s = d->positive(seconds);
+    if (*spec.duration_s > max_seconds) d->expected(seconds, config::JsonProblem::out_of_range);
+  }
+  return spec;
+}
+
+double finite_bound(const config::OrderedJsonReader& r, const char* key, const std::string& what) {
+  return r.at(key).number(what);
+}
+
+Distribution read_distribution(const config::OrderedJsonReader& v) {
+  Distribution d;
+  const auto kind = v.at("distribution");
+  const std::string name = kind.string("uniform, normal, lognormal or discrete");
+  const auto truncation = [&](Distribution& dist, bool positive) {
+    if (const auto lo = v.find("min")) dist.lower = lo->number("a lower truncation bound (a number)");
+    if (const auto hi = v.find("max")) dist.upper = hi->number("an upper truncation bound (a number)");
+    if (positive && dist.lower && *dist.lower < 0) {
+      v.at("min").expected("a lower bound >= 0 (a log-normal value is positive)", config::JsonProblem::out_of_range);
+    }
+    if (dist.lower && dist.upper && !(*dist.lower < *dist.upper)) {
+      v.at("max").expected("a number above min (" + v.at("min").json().dump() + ")", config::JsonProblem::out_of_range);
+    }
+  };
+  if (name == "uniform") {
+    v.allow_keys({"name", "set", "scale", "distribution", "min", "max"});
+    d.kind = Distribution::Kind::uniform;
+    d.a = finite_bound(v, "min", "the lower end (a number)");
+    d.b = finite_bound(v, "max", "the upper end (a number)");
+    if (!(d.a < d.b)) v.at("max").expected("a number above min (" + v.at("min").json().dump() + ")", config::JsonProblem::out_of_range);
+  } else if (name == "normal") {
+    v.allow_keys({"name", "set", "scale", "distribution", "mean", "std", "min", "max"});
+    d.kind = Distribution::Kind::normal;
+    d.a = v.at("mean").number("the mean (a number)");
+    d.b = v.at("std").positive("a positive standard deviation");
+    truncation(d, false);
+  } else if (name == "lognormal") {
+    v.allow_keys({"name", "set", "scale", "distribution", "mu", "sigma", "min", "max"});
+    d.kind = Distribution::Kind::lognormal;
+    d.a = v.at("mu").number("mu, the mean of ln x (a number)");
+    d.b = v.at("sigma").positive("sigma, the positive standard deviation of ln x");
+    truncation(d, true);
+  } else if (name == "discrete") {
+    v.allow_keys({"name", "set", "scale", "distribution", "values", "weights"});
+    d.kind = Distribution::Kind::discrete;
+    const auto values = v.at("values");
+    values.require_array();
+    for (const auto& x : values.elements()) d.values.push_back(x.number("a value (a number)"));
+    if (d.values.empty()) values.expected("a non-empty array of numbers", config::JsonProblem::out_of_range);
+    if (const auto w = v.find("weights")) {
+      w->require_array();
+      if (w->size() != d.values.size()) {
+        w->expected("an array of " + std::to_string(d.values.size()) + " weights (one per value)", config::JsonProblem::out_of_range);
+      }
+      double total = 0;
+      for (const auto& x : w->elements()) total += d.weights.emplace_back(x.positive("a positive weight"));
+      if (!std::isfinite(total)) w->expected("weights with a finite sum", config::JsonProblem::out_of_range);
+      for (double& x : d.weights) x /= total;
+    } else {
+      d.weights.assign(d.values.size(), 1.0 / double(d.values.size()));
+    }
+  } else {
+    kind.expected("uniform, normal, lognormal or discrete", config::JsonProblem::out_of_range);
+  }
+  return d;
+}
+
+Sampling read_sampling(const config::OrderedJsonReader& r) {
+  r.allow_keys({"method", "samples", "variables"});
+  Sampling s;
+  const auto method = r.at("method");
+  const std::string m = method.string("monte_carlo or latin_hypercube");
+  if (m == "monte_carlo") s.method = Sampling::Method::monte_carlo;
+  else if (m == "latin_hypercube") s.method = Sampling::Method::latin_hypercube;
+  else method.expected("monte_carlo or latin_hypercube", config::JsonProblem::out_of_range);
+  const auto samples = r.at("samples");
+  const std::string count = "a number of samples from 1 to " + std::to_string(max_sweep_samples);
+  s.samples = samples.unsigned_integer(count);
+  if (s.samples < 1 || s.samples > max_sweep_samples) samples.expected(count, config::JsonProblem::out_of_range);
+  const auto variables = r.at("variables");
+  variables.require_array();
+  for (const auto& v : variables.elements()) {
+    SampledVariable sv;
+    sv.name = v.at("name").string("a name for the sampled variable");
+    const auto set = v.at("set");
+    sv.variables = set.strings("a variable name");
+    if (sv.variables.empty()) set.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
+    for (std::size_t k = 0; k < sv.variables.size(); ++k) sv.origins.push_back(set.at(k).where());
+    if (const auto scale = v.find("scale")) sv.scale = scale->number();
+    sv.distribution = read_distribution(v);
+    s.variables.push_back(std::move(sv));
+  }
+  if (s.variables.empty()) variables.expected("a non-empty array of sampled variables", config::JsonProblem::out_of_range);
+  return s;
+}
+
+std::vector<std::uint64_t> read_seeds(const config::OrderedJsonReader& r) {
+  std::vector<std::uint64_t> seeds;
+  const std::string what = "a number of replications from 1 to " + std::to_string(max_sweep_seeds) +
+                           " (seeds 0 to N-1) or a non-empty array of distinct seeds (integers >= 0)";
+  if (r.json().is_array()) {
+    if (r.size() == 0 || r.size() > max_sweep_seeds) r.expected(what, config::JsonProblem::out_of_range);
+    for (const auto& x : r.elements()) {
+      const std::uint64_t seed = x.unsigned_integer("a seed (an integer from 0 to 2^64 - 1)");
+      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) x.expected("a seed not given before", config::JsonProblem::out_of_range);
+      seeds.push_back(seed);
+    }
+    return seeds;
+  }
+  const std::uint64_t n = r.unsigned_integer(what);
+  if (n < 1 || n > max_sweep_seeds) r.expected(what, config::JsonProblem::out_of_range);
+  for (std::uint64_t k = 0; k < n; ++k) seeds.push_back(k);
+  return seeds;
+}
+
 Sweep read_document(const nlohmann::ordered_json& document, const std::string& path) {
   const config::OrderedJsonReader root(document, path);
-  root.allow_keys({"scenario", "duration_s", "statistics_from_s", "statistics", "factors", "set", "description"});
+  root.allow_keys({"scenario", "duration_s", "statistics_from_s", "statistics", "factors", "sampling", "seeds", "seed",
+                   "confidence", "set", "description"});
   Sweep s;
   s.file = path;
   s.scenario = (fs::path(path).parent_path() / root.at("scenario").string("the scenario file (a string, relative to this file)")).string();
@@ -65,7 +214,8 @@ Sweep read_document(const nlohmann::ordered_json& document, const std::string& p
     s.statistics_from_where = from->where();
   }
   const auto statistics = root.at("statistics");
-  s.statistics = statistics.strings("a variable name");
+  statistics.require_array();
+  for (const auto& e : statistics.elements()) s.statistics.push_back(read_statistic(e));
   if (s.statistics.empty()) statistics.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
   if (const auto set = root.find("set")) {
     for (const auto& [name, v] : set->members()) {
@@ -79,9 +229,20 @@ Sweep read_document(const nlohmann::ordered_json& document, const std::string& p
       s.fixed_sets.emplace_back(name, text, v.where());
     }
   }
-  const auto factors = root.at("factors");
-  for (const auto& f : factors.elements()) s.factors.push_back(read_factor(f));
-  if (s.factors.empty()) factors.expected("a non-empty array of factors", config::JsonProblem::out_of_range);
+  if (const auto sampling = root.find("sampling")) s.sampling = read_sampling(*sampling);
+  if (const auto seeds = root.find("seeds")) s.seeds = read_seeds(*seeds);
+  if (const auto seed = root.find("seed")) s.seed = seed->unsigned_integer("the sweep's seed (an integer from 0 to 2^64 - 1)");
+  if (const auto c = root.find("confidence")) {
+    s.confidence = c->number("a confidence level between 0 and 1 (e.g. 0.95)");
+    if (!(s.confidence > 0 && s.confidence < 1)) c->expected("a confidence level between 0 and 1 (e.g. 0.95)", config::JsonProblem::out_of_range);
+  }
+  // Factors are required unless the runs come from sampling or seeds alone.
+  const auto factors = (s.sampling || !s.seeds.empty()) ? root.find("factors") : std::optional(root.at("factors"));
+  if (factors) {
+    factors->require_array();
+    for (const auto& f : factors->elements()) s.factors.push_back(read_factor(f));
+    if (s.factors.empty()) factors->expected("a non-empty array of factors", config::JsonProblem::out_of_range);
+  }
   return s;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// Sweep files (`marops sweep SWEEP.json`, docs/scenarios.md): the scenario to run, the factors and their levels, the
-// fixed values, the statistics and their time window. Errors name the file, the JSON path and what was expected.
+// Sweep files (`marops sweep SWEEP.json`, docs/scenarios.md and docs/campaigns.md): the scenario to run, the factors and
+// their levels, random samples, replications over seeds, the fixed values, the statistics and their time window.
+// Errors name the file, the JSON path, the value and what was expected.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +22,42 @@ struct Factor {
   std::vector<std::pair<std::string, std::vector<double>>> levels;
 };
 
+// A distribution to sample from, in the unit the sweep file writes (the variable gets the value times the scale).
+struct Distribution {
+  enum class Kind { uniform, normal, lognormal, discrete };
+  Kind kind = Kind::uniform;
+  double a = 0, b = 1;  // uniform: min, max; normal: mean, std; lognormal: mu, sigma of ln x
+  std::optional<double> lower, upper;  // truncation of normal and lognormal (min, max)
+  std::vector<double> values, weights;  // discrete (weights normalized to sum 1)
+};
+
+struct SampledVariable {
+  std::string name;
+  std::vector<std::string> variables;
+  std::vector<std::string> origins;
+  double scale = 1.0;
+  Distribution distribution;
+};
+
+struct Sampling {
+  enum class Method { monte_carlo, latin_hypercube };
+  Method method = Method::monte_carlo;
+  std::size_t samples = 0;
+  std::vector<SampledVariable> variables;
+};
+
+// One entry of `statistics`: a variable name (or pattern); given as an object it adds quantiles, the extremes
+// (zero up-crossing rate, significant value, most probable maximum) and per limit the exceedance and up-crossing rate.
+struct StatisticSpec {
+  std::string variable;
+  bool extended = false;
+  std::vector<double> quantiles;
+  std::vector<std::string> quantile_labels;  // "p95", "p99.9"
+  std::vector<double> limits;
+  std::vector<std::string> limit_labels;     // the limit as written
+  std::optional<double> duration_s;          // the duration of the most probable maximum (default: the window)
+};
+
 // A sweep file as read: every level scaled, every field checked for shape (the variables are checked when the scenario
 // is loaded).
 struct Sweep {
@@ -28,8 +66,12 @@ struct Sweep {
   std::optional<double> duration_s;
   double statistics_from_s = 0.0;
   std::string statistics_from_where;  // file and JSON path of statistics_from_s, for its errors
-  std::vector<std::string> statistics;
+  std::vector<StatisticSpec> statistics;
   std::vector<Factor> factors;
+  std::optional<Sampling> sampling;
+  std::vector<std::uint64_t> seeds;  // replications: one run per seed (empty: the scenario's seed, no seed column)
+  std::uint64_t seed = 0;            // the sweep's own seed: draws the samples
+  double confidence = 0.95;          // of the interval over seeds
   std::vector<ValueOverride> fixed_sets;
 };
 
@@ -38,5 +80,9 @@ struct Sweep {
 Sweep read_sweep(const std::string& path);
 // The same from the text of a sweep file, path naming it in messages and anchoring the scenario path.
 Sweep parse_sweep(std::string_view text, const std::string& path);
+
+// The largest numbers of samples and of seeds a sweep file may ask for.
+constexpr std::size_t max_sweep_samples = 1000000;
+constexpr std::size_t max_sweep_seeds = 1000000;
 
 }  // namespace marops::app

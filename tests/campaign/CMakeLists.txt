@@ -1,0 +1,12 @@
+# Campaigns (docs/campaigns.md): the sweep's sampling, statistics over a window and over seeds (unit tests), and the
+# sweep's modes end to end (seeds, shards and merge, MPI), running the real binary.
+marops_add_test(test_campaign SOURCES distributions_test.cpp sampling_test.cpp statistics_test.cpp sweep_fields_test.cpp
+                LIBS marops_app LABELS campaign)
+
+if(TARGET marops)
+  marops_add_test(test_campaign_cli SOURCES sweep_modes_test.cpp LIBS marops_core LABELS campaign)
+  target_compile_definitions(test_campaign_cli PRIVATE MAROPS_BIN="$<TARGET_FILE:marops>"
+                             MAROPS_MPIEXEC="${MPIEXEC_EXECUTABLE}" MAROPS_HAVE_MPI=$<BOOL:${MAROPS_HAVE_MPI}>)
+  target_include_directories(test_campaign_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+  add_dependencies(test_campaign_cli marops)
+endif()
