@@ -31,8 +31,9 @@ TEST(Distributions, StudentTQuantilesMatchTheTable) {
   for (const auto& [nu, t] : table) EXPECT_NEAR(student_t_two_sided_quantile(0.95, nu), t, 0.0006) << nu;
   EXPECT_NEAR(student_t_two_sided_quantile(0.99, 4), 4.604, 0.0006);
   EXPECT_NEAR(student_t_two_sided_quantile(0.90, 7), 1.895, 0.0006);
-  // Many degrees of freedom: the normal's 1.959964.
-  EXPECT_NEAR(student_t_two_sided_quantile(0.95, 100000), 1.959964, 2e-5);
+  // Many degrees of freedom: the normal's z = 1.959964 plus the first term of the expansion in 1/nu (Cornish-Fisher,
+  // A&S 26.7.5), (z^3 + z) / (4 nu) = 2.37e-5 at nu = 100000; the next term is of order 1e-10.
+  EXPECT_NEAR(student_t_two_sided_quantile(0.95, 100000), 1.959964 + 2.3726e-5, 2e-6);
   // nu = 1 is Cauchy: P(|T| <= t) = 2 atan(t) / pi exactly.
   EXPECT_NEAR(student_t_two_sided(1.0, 1), 0.5, 1e-15);
   EXPECT_THROW(student_t_two_sided_quantile(1.0, 3), Error);

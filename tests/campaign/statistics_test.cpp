@@ -66,16 +66,16 @@ std::size_t column(const StatisticSpec& spec, const std::string& name) {
 TEST(SweepStatistics, MostProbableMaximumOfANarrowBandProcessMatchesRayleigh) {
   const double dt = 0.1;
   NarrowBand process(dt, 11);
-  // One long window (20000 s, about 3200 cycles): longer than 2 pi / 0.002 rad/s, the typical beat period of
-  // neighbouring components, so the window's standard deviation is the process's within a fraction of a percent, and the count of
-  // zero up-crossings (about 3200) has a relative spread of about 1 / sqrt(3200) = 2 %, which moves sqrt(2 ln N) by
-  // 0.1 %: 1 % on the three-hour most probable maximum is several times the estimator's spread.
-  const auto x = process.samples(200001);
+  // One long window, T = 80000 s (about 12700 cycles). The window's variance of a Gaussian process with a flat band
+  // B = 0.4 rad/s has a relative standard error sqrt(2 pi / (T B)) = 1.4 %, so its standard deviation 0.7 %; the count
+  // of zero up-crossings (about 12700) spreads by about 1 %, which moves sqrt(2 ln N) by 0.05 %. 2.5 % on the
+  // three-hour most probable maximum is three and a half standard errors.
+  const auto x = process.samples(800001);
   const auto spec = extended(10800.0);
   const auto v = statistics_of(x, dt, spec);
   const double closed = std::sqrt(2.0 * std::log(process.nu0 * 10800.0));  // sigma = 1, mean 0
   EXPECT_NEAR(v[column(spec, "up_rate")], process.nu0, 0.02 * process.nu0);
-  EXPECT_NEAR(v[column(spec, "mpm")], closed, 0.01 * closed);
+  EXPECT_NEAR(v[column(spec, "mpm")], closed, 0.025 * closed);
   EXPECT_NEAR(v[column(spec, "significant")], v[0] + 2 * v[1], 1e-12);
 
   // Against the maxima themselves: 400 windows of 300 s (about 48 cycles each). With N independent Rayleigh peaks,
@@ -114,7 +114,8 @@ TEST(SweepStatistics, ExceedanceAndUpCrossingsOfALimit) {
   spec.quantile_labels = {"p90"};
   const auto v = statistics_of(x, 0.01, spec);
   ASSERT_EQ(v.size(), statistic_columns(spec).size());
-  EXPECT_NEAR(v[column(spec, "exceed_0.5")], 1.0 / 3.0, 2e-4);  // one sample of 10001 either way
+  // 1000 samples a period resolve the fraction to 1 / 1000 (333 of them are above 0.5).
+  EXPECT_NEAR(v[column(spec, "exceed_0.5")], 1.0 / 3.0, 1e-3);
   EXPECT_NEAR(v[column(spec, "up_rate_0.5")], 10.0 / 100.0, 1e-12);
   // p90 of a sine: sin(pi/2 (1 - 0.2)) ... the value below which 90 % of the time is spent, cos(0.1 pi).
   EXPECT_NEAR(v[column(spec, "p90")], std::cos(0.1 * math::pi), 1e-3);

@@ -53,11 +53,11 @@ void write_msd_sweep(const fs::path& file) {
 }
 
 TEST(SweepModes, ReplicationsChangeOnlyWhatTheSeedChanges) {
-  // Gunnerus in a random beam sea: two seeds, kept runs. The two cases' resolved scenarios differ in the seed alone,
+  // Gunnerus in a random beam sea (62 s: the scenario turns the waves at 60 s): two seeds, kept runs. The two cases' resolved scenarios differ in the seed alone,
   // their seas differ, and each kept time series is the one `marops run --seed S` writes.
   const fs::path dir = temp_dir("sweep_seeds");
   write_text(dir / "s.json", R"({"scenario": ")" + source("scenarios/examples/vessel_beam_sea.json") + R"(",
-    "duration_s": 5, "seeds": [3, 4], "statistics": ["vesselModel.wave_elevation"]})");
+    "duration_s": 62, "seeds": [3, 4], "statistics": ["vesselModel.wave_elevation"]})");
   const Result r = run("sweep " + (dir / "s.json").string() + " --keep-runs --jobs 2 --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto a = nlohmann::json::parse(read_text(dir / "out/runs/case_0/scenario.json"));
@@ -67,7 +67,7 @@ TEST(SweepModes, ReplicationsChangeOnlyWhatTheSeedChanges) {
   b["seed"] = 3;
   EXPECT_EQ(a, b);
   EXPECT_NE(read_text(dir / "out/runs/case_0/results.csv"), read_text(dir / "out/runs/case_1/results.csv"));
-  const Result single = run("run " + source("scenarios/examples/vessel_beam_sea.json") + " --seed 4 --duration 5 --out " +
+  const Result single = run("run " + source("scenarios/examples/vessel_beam_sea.json") + " --seed 4 --duration 62 --out " +
                             (dir / "single").string());
   ASSERT_EQ(single.exit_code, 0) << single.output;
   EXPECT_EQ(read_text(dir / "single/results.csv"), read_text(dir / "out/runs/case_1/results.csv"));
@@ -104,7 +104,7 @@ TEST(SweepModes, ShardsMergeIntoTheUnshardedOutput) {
   // A shard left out is named.
   const Result partial = run("sweep merge " + (dir / "shard0").string() + " --out " + (dir / "partial").string());
   EXPECT_EQ(partial.exit_code, 2) << partial.output;
-  EXPECT_NE(partial.output.find("9 of 12 cases are in none of the folders given (1, 2, 4, 6, 7, 9, 11, ...)"),
+  EXPECT_NE(partial.output.find("9 of 12 cases are in none of the folders given (1, 2, 3, 4, 6, 7, 8, 9, 11)"),
             std::string::npos)
       << partial.output;
   const Result bad = run(sweep + "--shard 5/5 --out " + (dir / "bad").string());
