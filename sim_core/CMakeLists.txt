@@ -26,4 +26,5 @@ target_link_libraries(marops_core PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE SUNDIALS::cvode)
 
 add_subdirectory(models)
+add_subdirectory(fmi)
 add_subdirectory(config)

@@ -13,4 +13,6 @@ add_library(marops_config
 )
 target_include_directories(marops_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The scene's hull is read, scaled and meshed with the seakeeping library (always built: see models/CMakeLists.txt).
-target_link_libraries(marops_config PUBLIC marops_core marops_models_seakeeping nlohmann_json::nlohmann_json)
+target_link_libraries(marops_config PUBLIC marops_core marops_models_seakeeping nlohmann_json::nlohmann_json
+  PRIVATE marops_fmi)
+# A component of type "fmu" is imported by marops_fmi (sim_core/fmi).

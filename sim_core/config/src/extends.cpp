@@ -83,7 +83,7 @@ FileParameterTest file_parameter_test(const ComponentRegistry& registry) {
 
 // Top-level scalars (name, description, steps, duration, seed, tolerance), recording and operator_inputs replace the
 // base's; connections and events are appended; components, environment and alarms merge as above; scene replaces the
-// base's. The base's parameter_set paths, file-valued parameters and its scene hull's offsets file are rewritten
+// base's. The base's parameter_set paths, FMU files, file-valued parameters and its scene hull's offsets file are rewritten
 // relative to the extending file. Chains are allowed, cycles are errors.
 json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain,
                      const FileParameterTest& is_file_parameter) {
@@ -122,6 +122,7 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
           rebase(sets);
         }
       }
+      if (c.contains("fmu")) rebase(c["fmu"]);  // an imported FMU's file
       if (!c.contains("parameters") || !c["parameters"].is_object() || !c.contains("type") || !c["type"].is_string()) continue;
       for (auto& [key, value] : c["parameters"].items()) {
         if (is_file_parameter(c["type"].get<std::string>(), key)) rebase(value);

@@ -8,6 +8,7 @@
 #include "marops/config/json_reader.hpp"
 #include "marops/config/scene.hpp"
 #include "marops/core/error.hpp"
+#include "marops/fmi/fmu.hpp"
 #include "paths.hpp"
 #include "sections.hpp"
 #include "values.hpp"
@@ -19,6 +20,9 @@ using nlohmann::json;
 using config::JsonReader;
 
 namespace {
+
+// The component type of an imported FMU (its file in the component's "fmu" key); every other type is the registry's.
+constexpr const char* fmu_type = "fmu";
 
 std::uint64_t mix_seed(std::uint64_t seed, const std::string& name) {
   // FNV-1a of the name, then splitmix64: a stable, platform-independent seed per instance.
@@ -83,17 +87,29 @@ void read_integrator(const JsonReader& in, double tolerance, SetupContext& conte
 json add_component(const JsonReader& c, Scenario& s, const fs::path& directory, const ComponentRegistry& registry,
                    System& system) {
   // parameter_set_resolved_from: informational, in resolved scenarios (written next to the results of a run).
-  c.allow_keys({"name", "type", "parameter_set", "parameters", "step_s", "integrator", "description",
+  c.allow_keys({"name", "type", "fmu", "parameter_set", "parameters", "step_s", "integrator", "description",
                 "parameter_set_resolved_from"});
   const std::string name = c.at("name").string("an instance name");
   if (system.has_instance(name)) c.at("name").fail("instance '" + name + "' is defined twice");
   s.instance_origins[name] = c.where();
   const std::string type = c.at("type").string("a component type");
   std::unique_ptr<Component> component;
-  try {
-    component = registry.create(type);
-  } catch (const Error& e) {
-    c.at("type").fail(e.what());
+  if (type == fmu_type) {
+    // An imported FMU: "fmu" names its file, relative to the scenario's folder (docs/fmi.md).
+    const JsonReader file = c.at("fmu");
+    const fs::path fmu_path = directory / file.string("an FMU file (relative to the scenario)");
+    try {
+      component = fmi::import_fmu(fmu_path.string());
+    } catch (const Error& e) {
+      file.fail(e.what());
+    }
+  } else {
+    if (c.has("fmu")) c.at("fmu").fail("\"fmu\" names the file of a component of type \"fmu\"; this one is '" + type + "'");
+    try {
+      component = registry.create(type);
+    } catch (const Error& e) {
+      c.at("type").fail(e.what());
+    }
   }
 
   int multiple = 1;

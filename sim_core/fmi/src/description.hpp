@@ -1,0 +1,60 @@
+#pragma once
+// An FMU's modelDescription.xml as marops reads it (FMI 2.0 and 3.0 Co-Simulation), and its checks. Parsed with
+// pugixml; every error names the file and the line ("<fmu>: modelDescription.xml:<line>: ...").
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "marops/core/variable.hpp"
+
+namespace marops::fmi {
+
+// The FMI variable types. FMI 2 uses float64 (Real), int32 (Integer), boolean, string and enumeration.
+enum class FmiType {
+  float64, float32, int8, uint8, int16, uint16, int32, uint32, int64, uint64, boolean, string, binary, enumeration
+};
+const char* to_string(FmiType t);
+// The core type a value of t passes as: floats as real, integers and enumerations as integer, binary as string (hex).
+VariableType core_type(FmiType t);
+
+struct FmiVariable {
+  std::string name;
+  std::uint32_t reference = 0;
+  FmiType type = FmiType::float64;
+  std::string causality = "local";  // as written: parameter calculatedParameter structuralParameter input output
+                                    // local independent
+  std::string variability;          // as written, or the standard's default
+  std::string initial;              // as written ("" when absent)
+  std::string unit;
+  std::string description;
+  std::vector<std::string> start;   // one text per element; empty when there is no start value
+  std::optional<double> min, max;
+  std::size_t count = 1;            // FMI 3 arrays: the number of elements (a fixed Dimension)
+  std::vector<VariableDescription::Choice> choices;  // enumerations
+  std::vector<std::size_t> dependencies;             // outputs: the variables they depend on (positions)
+  bool dependencies_given = false;
+  int line = 0;
+};
+
+struct FmuDescription {
+  std::string file;        // the FMU, for messages
+  int version = 2;         // 2 or 3
+  std::string model_name;
+  std::string description;
+  std::string model_identifier;
+  std::string token;       // FMI 2 guid, FMI 3 instantiationToken
+  bool can_get_set_state = false;
+  bool can_serialize_state = false;
+  std::vector<FmiVariable> variables;
+};
+
+// Parses and checks modelDescription.xml (its text). Throws Error(config) naming file, line and what was expected:
+// malformed XML, another fmiVersion, no CoSimulation element, duplicate names, value references clashing, causality /
+// variability / initial combinations the standard forbids, start values out of their own min/max, FMI 3 clocks.
+FmuDescription parse_description(const std::string& xml, const std::string& fmu_file);
+
+// The standard's rules on one variable (description_rules.cpp). Returns "" when the variable is valid.
+std::string check_variable(const FmiVariable& v, int version);
+
+}  // namespace marops::fmi

@@ -1,0 +1,188 @@
+// An FMI 2.0 Co-Simulation FMU behind the core's Component interface.
+#include <climits>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fmi2_api.hpp"
+#include "fmi_components.hpp"
+
+namespace marops::fmi {
+
+const char* v2::status_name(int status) {
+  static const char* names[] = {"fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending"};
+  return status >= 0 && status <= 5 ? names[status] : "an unknown fmi2Status";
+}
+
+namespace {
+
+// The FMU's logger: the message is a printf format with the rest of the arguments (FMI 2.0.4 section 2.1.5).
+void logger(v2::Environment env, v2::String, int status, v2::String category, v2::String message, ...) {
+  char text[2048];
+  va_list args;
+  va_start(args, message);
+  std::vsnprintf(text, sizeof text, message ? message : "", args);
+  va_end(args);
+  static_cast<FmuComponent*>(env)->log(status, category, text);
+}
+
+void* allocate(std::size_t count, std::size_t size) { return std::calloc(count, size); }
+
+// A file URI for a folder: "file://" and the absolute path, with bytes outside the unreserved set percent-encoded.
+std::string file_uri(const std::string& path) {
+  std::string out = "file://";
+  for (const unsigned char c : path) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
+class Fmi2Component final : public FmuComponent {
+ public:
+  Fmi2Component(FmuDescription fmu, std::string folder, LogSink log, const std::string& binary)
+      : FmuComponent(std::move(fmu), std::move(folder), std::move(log)), library_(binary, this->fmu().file) {
+    library_.bind(instantiate_, "fmi2Instantiate");
+    library_.bind(free_instance_, "fmi2FreeInstance");
+    library_.bind(setup_experiment_, "fmi2SetupExperiment");
+    library_.bind(enter_initialization_, "fmi2EnterInitializationMode");
+    library_.bind(exit_initialization_, "fmi2ExitInitializationMode");
+    library_.bind(terminate_, "fmi2Terminate");
+    library_.bind(get_real_, "fmi2GetReal");
+    library_.bind(get_integer_, "fmi2GetInteger");
+    library_.bind(get_boolean_, "fmi2GetBoolean");
+    library_.bind(get_string_, "fmi2GetString");
+    library_.bind(set_real_, "fmi2SetReal");
+    library_.bind(set_integer_, "fmi2SetInteger");
+    library_.bind(set_boolean_, "fmi2SetBoolean");
+    library_.bind(set_string_, "fmi2SetString");
+    library_.bind(do_step_, "fmi2DoStep");
+    if (this->fmu().can_serialize_state) {
+      library_.bind(get_state_, "fmi2GetFMUstate");
+      library_.bind(set_state_, "fmi2SetFMUstate");
+      library_.bind(free_state_, "fmi2FreeFMUstate");
+      library_.bind(state_size_, "fmi2SerializedFMUstateSize");
+      library_.bind(serialize_, "fmi2SerializeFMUstate");
+      library_.bind(deserialize_, "fmi2DeSerializeFMUstate");
+    }
+    library_.require_all();
+    ints_.resize(scratch_size());
+    texts_.resize(scratch_size());
+  }
+
+  ~Fmi2Component() override {
+    if (!instance_) return;
+    if (state_) free_state_(instance_, &state_);
+    free_instance_(instance_);
+  }
+
+ protected:
+  void fmu_instantiate(const std::string& resources) override {
+    callbacks_ = {&logger, &allocate, &std::free, nullptr, static_cast<FmuComponent*>(this)};
+    instance_ = instantiate_(instance().c_str(), v2::co_simulation, fmu().token.c_str(), file_uri(resources).c_str(),
+                             &callbacks_, 0, 0);
+    if (!instance_) fail("fmi2Instantiate returned no instance");
+  }
+  void fmu_initialize(double start, double stop, bool stop_defined, double tolerance) override {
+    check(setup_experiment_(instance_, 1, tolerance, start, stop_defined ? 1 : 0, stop), "fmi2SetupExperiment");
+    check(enter_initialization_(instance_), "fmi2EnterInitializationMode");
+    check(exit_initialization_(instance_), "fmi2ExitInitializationMode");
+  }
+  void fmu_step(double t, double dt) override { check(do_step_(instance_, t, dt, 1), "fmi2DoStep"); }
+  void fmu_terminate() override { check(terminate_(instance_), "fmi2Terminate"); }
+
+  void read(FmiType, const std::uint32_t* refs, std::size_t n, double* values, std::size_t) override {
+    check(get_real_(instance_, refs, n, values), "fmi2GetReal");
+  }
+  void read(FmiType, const std::uint32_t* refs, std::size_t n, std::int64_t* values, std::size_t) override {
+    check(get_integer_(instance_, refs, n, ints_.data()), "fmi2GetInteger");
+    for (std::size_t i = 0; i < n; ++i) values[i] = ints_[i];
+  }
+  void read(FmiType, const std::uint32_t* refs, std::size_t n, bool* values, std::size_t) override {
+    check(get_boolean_(instance_, refs, n, ints_.data()), "fmi2GetBoolean");
+    for (std::size_t i = 0; i < n; ++i) values[i] = ints_[i] != 0;
+  }
+  void read(FmiType, const std::uint32_t* refs, std::size_t n, std::string* values, std::size_t) override {
+    check(get_string_(instance_, refs, n, texts_.data()), "fmi2GetString");
+    for (std::size_t i = 0; i < n; ++i) values[i] = texts_[i] ? texts_[i] : "";
+  }
+  void write(FmiType, const std::uint32_t* refs, std::size_t n, const double* values, std::size_t) override {
+    check(set_real_(instance_, refs, n, values), "fmi2SetReal");
+  }
+  void write(FmiType, const std::uint32_t* refs, std::size_t n, const std::int64_t* values, std::size_t) override {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (values[i] < INT_MIN || values[i] > INT_MAX) {
+        fail("fmi2SetInteger: " + std::to_string(values[i]) + " does not fit an fmi2Integer (32 bits)");
+      }
+      ints_[i] = static_cast<int>(values[i]);
+    }
+    check(set_integer_(instance_, refs, n, ints_.data()), "fmi2SetInteger");
+  }
+  void write(FmiType, const std::uint32_t* refs, std::size_t n, const bool* values, std::size_t) override {
+    for (std::size_t i = 0; i < n; ++i) ints_[i] = values[i] ? 1 : 0;
+    check(set_boolean_(instance_, refs, n, ints_.data()), "fmi2SetBoolean");
+  }
+  void write(FmiType, const std::uint32_t* refs, std::size_t n, const std::string* values, std::size_t) override {
+    for (std::size_t i = 0; i < n; ++i) texts_[i] = values[i].c_str();
+    check(set_string_(instance_, refs, n, texts_.data()), "fmi2SetString");
+  }
+
+  std::vector<std::uint8_t> fmu_save() override {
+    check(get_state_(instance_, &state_), "fmi2GetFMUstate");
+    std::size_t size = 0;
+    check(state_size_(instance_, state_, &size), "fmi2SerializedFMUstateSize");
+    std::vector<std::uint8_t> bytes(size);
+    check(serialize_(instance_, state_, reinterpret_cast<char*>(bytes.data()), size), "fmi2SerializeFMUstate");
+    return bytes;
+  }
+  void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
+    v2::State restored = nullptr;
+    check(deserialize_(instance_, reinterpret_cast<const char*>(bytes.data()), bytes.size(), &restored),
+          "fmi2DeSerializeFMUstate");
+    const int status = set_state_(instance_, restored);
+    free_state_(instance_, &restored);
+    check(status, "fmi2SetFMUstate");
+  }
+  const char* status_name(int status) const override { return v2::status_name(status); }
+
+ private:
+  Library library_;
+  v2::InstantiateFn instantiate_ = nullptr;
+  v2::FreeInstanceFn free_instance_ = nullptr;
+  v2::SetupExperimentFn setup_experiment_ = nullptr;
+  v2::InstanceFn enter_initialization_ = nullptr, exit_initialization_ = nullptr, terminate_ = nullptr;
+  v2::GetRealFn get_real_ = nullptr;
+  v2::GetIntegerFn get_integer_ = nullptr;
+  v2::GetBooleanFn get_boolean_ = nullptr;
+  v2::GetStringFn get_string_ = nullptr;
+  v2::SetRealFn set_real_ = nullptr;
+  v2::SetIntegerFn set_integer_ = nullptr;
+  v2::SetBooleanFn set_boolean_ = nullptr;
+  v2::SetStringFn set_string_ = nullptr;
+  v2::DoStepFn do_step_ = nullptr;
+  v2::GetStateFn get_state_ = nullptr;
+  v2::SetStateFn set_state_ = nullptr;
+  v2::FreeStateFn free_state_ = nullptr;
+  v2::StateSizeFn state_size_ = nullptr;
+  v2::SerializeFn serialize_ = nullptr;
+  v2::DeserializeFn deserialize_ = nullptr;
+  v2::Callbacks callbacks_{};
+  v2::Instance instance_ = nullptr;
+  v2::State state_ = nullptr;
+  std::vector<int> ints_;
+  std::vector<v2::String> texts_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> make_fmi2_component(FmuDescription fmu, const std::string& folder, LogSink log) {
+  const std::string binary = binary_path(folder, "linux64", fmu.model_identifier, fmu.file);
+  return std::make_unique<Fmi2Component>(std::move(fmu), folder, std::move(log), binary);
+}
+
+}  // namespace marops::fmi
