@@ -98,9 +98,26 @@ TEST_P(ReferenceFmus, BouncingBallMatchesItsReferenceResult) {
   compare_with_reference(GetParam(), "BouncingBall", 10 * ms, {"h", "v"}, 1e-12);
 }
 
-TEST_P(ReferenceFmus, StairMatchesItsReferenceResult) {
-  FMU_OR_SKIP(reference_fmu(GetParam(), "Stair"));
-  compare_with_reference(GetParam(), "Stair", 200 * ms, {"counter"}, 0.0);
+// Stair counts up every second and asks to end the simulation when the counter reaches 10 (at t = 9 s): the run
+// fails there naming the request, after matching every row before it.
+TEST_P(ReferenceFmus, StairMatchesItsReferenceResultUntilItEnds) {
+  const std::string path = reference_fmu(GetParam(), "Stair");
+  FMU_OR_SKIP(path);
+  Fmu fmu(path);
+  const auto ref = fmu_test::reference_result(path, "Stair");
+  fmu.initialize();
+  for (std::size_t i = 0; i + 1 < ref.rows.size(); ++i) {
+    EXPECT_EQ(static_cast<double>(fmu.integer("counter")), ref.rows[i][1]) << "t = " << ref.rows[i][0];
+    if (i + 2 < ref.rows.size()) fmu.step(200 * ms);
+  }
+  try {
+    fmu.step(200 * ms);
+    FAIL() << "Stair did not end at 9 s";
+  } catch (const marops::Error& e) {
+    const std::string expected = GetParam() == 2 ? "fmi2DoStep at t = 8.8 s returned fmi2Discard"
+                                                 : "fmi3DoStep from t = 8.8 s asked to terminate the simulation";
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
 }
 
 TEST_P(ReferenceFmus, ResourceReadsItsResourceFile) {
@@ -134,6 +151,8 @@ TEST_P(ReferenceFmus, SavedStateRestoresTheTrajectory) {
 INSTANTIATE_TEST_SUITE_P(Fmi, ReferenceFmus, ::testing::Values(2, 3),
                          [](const ::testing::TestParamInfo<int>& p) { return "fmi" + std::to_string(p.param); });
 
+// The Clocks FMU is a Scheduled Execution FMU (no CoSimulation element): refused, saying clocks are not supported
+// (a Co-Simulation FMU with clocked variables is refused at the variable: fmu_validation_test.cpp).
 TEST(ReferenceFmu3, ClocksAreRefusedWithAClearMessage) {
   const std::string path = reference_fmu(3, "Clocks");
   FMU_OR_SKIP(path);
@@ -142,7 +161,7 @@ TEST(ReferenceFmu3, ClocksAreRefusedWithAClearMessage) {
     FAIL() << "the Clocks FMU was accepted";
   } catch (const marops::Error& e) {
     EXPECT_EQ(e.category(), marops::ErrorCategory::config);
-    EXPECT_NE(std::string(e.what()).find("clocks are not supported"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("modelDescription.xml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("clocks, which are not supported"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("modelDescription.xml:2: no CoSimulation element"), std::string::npos) << e.what();
   }
 }

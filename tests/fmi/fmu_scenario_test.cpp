@@ -105,15 +105,14 @@ TEST_F(FmuScenario, AnFmuDrivesANativeComponentAndBack) {
     ]
   })");
   marops::initialize_scenario(s);
-  double previous_x = value(s, "msd.x");
   for (int n = 1; n <= 20; ++n) {
     s.execution->step();
     // The FMU integrates x' = -k x with forward Euler of step 0.1 s: x_n = (1 - 0.05)^n.
     EXPECT_NEAR(value(s, "decay.x"), std::pow(0.95, n), 1e-12);
     EXPECT_EQ(value(s, "msd.force"), value(s, "decay.x"));
     EXPECT_EQ(value(s, "ft.Float64_continuous_input"), value(s, "msd.x"));
-    EXPECT_EQ(value(s, "ft.Float64_continuous_output"), previous_x);  // Jacobi: the input of the step just taken
-    previous_x = value(s, "msd.x");
+    // Direct feedthrough: the FMU computes the output from the input as it is when read.
+    EXPECT_EQ(value(s, "ft.Float64_continuous_output"), value(s, "msd.x"));
   }
   EXPECT_GT(value(s, "msd.x"), 0.0);  // pushed by a positive force from rest
 }

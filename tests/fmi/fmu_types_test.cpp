@@ -88,16 +88,23 @@ TEST(StateSpaceFmu3, ArraysAreNamedElementByElement) {
   FMU_OR_SKIP(path);
   Fmu fmu(path, 1.0);
   const auto& d = fmu.component().description();
-  std::size_t elements = 0;
-  for (const auto& v : d.variables) elements += v.name.rfind("u[", 0) == 0 ? 1 : 0;
-  EXPECT_GT(elements, 1u);
-  ASSERT_NE(d.find("u[1]"), nullptr);
+  // The sizes m = n = r = 3 are structural parameters: the arrays are sized by their start values, which stay fixed.
+  EXPECT_EQ(fmu.var("n").causality, Causality::local);
+  ASSERT_NE(d.find("A[9]"), nullptr);  // a 3 x 3 matrix, row by row
+  EXPECT_EQ(d.find("A[10]"), nullptr);
+  EXPECT_EQ(fmu.var("u[3]").start_real, 3.0);
+  EXPECT_EQ(fmu.var("u[2]").causality, Causality::input);
   fmu.initialize();
-  // y = C x + D u with the FMU's start matrices; setting one element of u changes y (read back element by element).
-  const double y_before = fmu.real("y[1]");
-  fmu.set("u[1]", fmu.real("u[1]") + 1.0);
+  // y = C x + D u with C = D = I and x(0) = 0: y = u = (1, 2, 3); then one element of u set alone.
+  EXPECT_EQ(fmu.real("y[1]"), 1.0);
+  EXPECT_EQ(fmu.real("y[2]"), 2.0);
+  EXPECT_EQ(fmu.real("y[3]"), 3.0);
+  fmu.set("u[2]", 5.0);
+  EXPECT_EQ(fmu.real("u[1]"), 1.0);
+  EXPECT_EQ(fmu.real("u[2]"), 5.0);
+  EXPECT_EQ(fmu.real("u[3]"), 3.0);
   fmu.step(step);
-  EXPECT_NE(fmu.real("y[1]"), y_before);
+  EXPECT_GT(fmu.real("y[2]"), 5.0);  // x grows with x' = A x + B u = x + u > 0
 }
 
 TEST(FeedthroughFmu2, EveryTypePassesThrough) {

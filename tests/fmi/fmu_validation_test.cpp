@@ -130,7 +130,7 @@ TEST(FmuValidation, ValueReferencesClashingWithinAType) {
   EXPECT_MESSAGE(import_error(write_zip("vr3.fmu", {{"modelDescription.xml", md3(
       "    <Float64 name=\"a\" valueReference=\"1\" causality=\"output\"/>\n"
       "    <Int32 name=\"b\" valueReference=\"1\" causality=\"output\"/>\n")}})),
-      "value reference 1 of 'b' is also that of 'a' (line 4)");
+      "modelDescription.xml:6: value reference 1 of 'b' is also that of 'a' (line 5)");
   // FMI 2: variables of one type sharing a reference are aliases, and at most one of them has a start value.
   EXPECT_MESSAGE(import_error(write_zip("vr2.fmu", {{"modelDescription.xml", md2(
       "    <ScalarVariable name=\"a\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\"><Real start=\"1\"/></ScalarVariable>\n"
@@ -163,7 +163,7 @@ TEST(FmuValidation, StartOutsideItsOwnRange) {
 TEST(FmuValidation, ClocksAreRefused) {
   const std::string m = import_error(write_zip("clock.fmu", {{"modelDescription.xml", md3(
       "    <Clock name=\"tick\" valueReference=\"1\" causality=\"input\" intervalVariability=\"constant\"/>\n")}}));
-  EXPECT_MESSAGE(m, "modelDescription.xml:4: variable 'tick': FMI 3 clocks are not supported");
+  EXPECT_MESSAGE(m, "modelDescription.xml:5: variable 'tick': FMI 3 clocks are not supported");
 }
 
 TEST(FmuValidation, EntriesLeavingTheFolderAreRefused) {

@@ -139,6 +139,15 @@ void read_fmi2_variables(const Parser& p, const pugi::xml_node& root) {
 void read_fmi3_variables(const Parser& p, const pugi::xml_node& root) {
   std::map<std::string, pugi::xml_node> type_definitions;
   for (const auto& t : root.child("TypeDefinitions").children()) type_definitions[t.attribute("name").value()] = t;
+  // Structural parameters (and constants) that may size arrays: value reference -> element.
+  std::map<std::uint32_t, pugi::xml_node> sizes;
+  for (const auto& n : root.child("ModelVariables").children()) {
+    const std::string c = n.attribute("causality").value(), v = n.attribute("variability").value();
+    if ((c == "structuralParameter" || v == "constant") && n.attribute("start") && n.attribute("valueReference")) {
+      sizes[p.reference(n)] = n;
+    }
+  }
+  std::set<std::uint32_t> dimension_refs;
   for (const auto& n : root.child("ModelVariables").children()) {
     const std::string kind = n.name();
     FmiVariable v;
@@ -166,11 +175,17 @@ void read_fmi3_variables(const Parser& p, const pugi::xml_node& root) {
     }
     p.ranges(n, v);
     for (const auto& dim : n.children("Dimension")) {
+      pugi::xml_node sized_by = dim;
       if (!dim.attribute("start")) {
-        p.fail(dim, "variable '" + v.name + "': a Dimension set by a structural parameter is not supported; expected a "
-                    "fixed size (start=\"n\")");
+        const auto found = dim.attribute("valueReference") ? sizes.find(p.reference(dim)) : sizes.end();
+        if (found == sizes.end()) {
+          p.fail(dim, "variable '" + v.name + "': expected a Dimension with a start or the valueReference of a "
+                      "structural parameter or constant with a start value");
+        }
+        sized_by = found->second;
+        dimension_refs.insert(found->first);
       }
-      const double size = p.number(dim, "start");
+      const double size = p.number(sized_by, "start");
       if (size < 1 || size != static_cast<double>(static_cast<std::size_t>(size))) p.fail(dim, "a Dimension's start must be a positive integer");
       v.count *= static_cast<std::size_t>(size);
     }
@@ -187,7 +202,10 @@ void read_fmi3_variables(const Parser& p, const pugi::xml_node& root) {
     p.d.variables.push_back(v);
   }
   std::map<std::uint32_t, std::size_t> by_reference;
-  for (std::size_t i = 0; i < p.d.variables.size(); ++i) by_reference.emplace(p.d.variables[i].reference, i);
+  for (std::size_t i = 0; i < p.d.variables.size(); ++i) {
+    by_reference.emplace(p.d.variables[i].reference, i);
+    if (dimension_refs.count(p.d.variables[i].reference)) p.d.variables[i].sets_dimension = true;
+  }
   for (const auto& o : root.child("ModelStructure").children("Output")) {
     const auto found = by_reference.find(p.reference(o));
     if (found == by_reference.end()) p.fail(o, "Output valueReference " + std::string(o.attribute("valueReference").value()) + " is not a variable");
@@ -257,7 +275,9 @@ FmuDescription parse_description(const std::string& xml, const std::string& fmu_
       if (std::string(c.name()) == "ModelExchange" || std::string(c.name()) == "ScheduledExecution") has += std::string(has.empty() ? "" : ", ") + c.name();
     }
     p.fail(root, "no CoSimulation element: marops imports Co-Simulation FMUs only (this FMU has: " +
-                     (has.empty() ? std::string("no interface") : has) + ")");
+                     (has.empty() ? std::string("no interface") : has) + ")" +
+                     (has.find("ScheduledExecution") != std::string::npos
+                          ? "; Scheduled Execution activates the model by clocks, which are not supported" : ""));
   }
   d.model_identifier = cs.attribute("modelIdentifier").value();
   if (d.model_identifier.empty()) p.fail(cs, "CoSimulation: expected a modelIdentifier (the binary's name)");

@@ -34,6 +34,7 @@ struct FmiVariable {
   std::vector<VariableDescription::Choice> choices;  // enumerations
   std::vector<std::size_t> dependencies;             // outputs: the variables they depend on (positions)
   bool dependencies_given = false;
+  bool sets_dimension = false;  // FMI 3: a structural parameter that sizes an array (kept at its start value)
   int line = 0;
 };
 

@@ -87,8 +87,8 @@ class Fmi3Component final : public FmuComponent {
     bool event_needed = false, terminate = false, early_return = false;
     double last = t;
     check(do_step_(instance_, t, dt, true, &event_needed, &terminate, &early_return, &last), "fmi3DoStep");
-    if (terminate) fail("fmi3DoStep from t = " + std::to_string(t) + " s asked to terminate the simulation");
-    if (early_return) fail("fmi3DoStep returned early at t = " + std::to_string(last) + " s (not requested)");
+    if (terminate) fail("fmi3DoStep from t = " + seconds_text(t) + " s asked to terminate the simulation (the model has ended)");
+    if (early_return) fail("fmi3DoStep returned early at t = " + seconds_text(last) + " s (not requested)");
   }
   void fmu_terminate() override { check(terminate_(instance_), "fmi3Terminate"); }
 

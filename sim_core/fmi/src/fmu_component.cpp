@@ -30,14 +30,14 @@ std::string element_name(const FmiVariable& v, std::size_t e) {
   return v.count > 1 ? v.name + "[" + std::to_string(e + 1) + "]" : v.name;
 }
 
-std::string seconds_text(time_ns t) {
+}  // namespace
+
+std::string FmuComponent::seconds_text(double t) {
   std::ostringstream out;
   out.precision(12);
-  out << to_seconds(t);
+  out << t;
   return out.str();
 }
-
-}  // namespace
 
 FmuComponent::FmuComponent(FmuDescription fmu, std::string folder, LogSink log)
     : fmu_(std::move(fmu)), folder_(std::move(folder)), log_(std::move(log)),
@@ -64,7 +64,7 @@ void FmuComponent::build_description() {
       d.name = element_name(v, e);
       d.reference = static_cast<value_ref>(table.size());
       d.type = type;
-      d.causality = causality_of(v.causality);
+      d.causality = v.sets_dimension ? Causality::local : causality_of(v.causality);
       d.variability = variability_of(v.variability);
       d.unit = v.unit;
       d.min = v.min;
@@ -159,7 +159,7 @@ void FmuComponent::check(int status, const char* function) {
     log(1, "marops", (std::string(function) + " returned " + status_name(1)).c_str());
     return;
   }
-  fail(std::string(function) + " at t = " + seconds_text(now_) + " s returned " + status_name(status) +
+  fail(std::string(function) + " at t = " + seconds_text(to_seconds(now_)) + " s returned " + status_name(status) +
        (last_error_.empty() ? "" : " (the FMU logged: " + last_error_ + ")"));
 }
 

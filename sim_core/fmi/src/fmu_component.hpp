@@ -67,6 +67,7 @@ class FmuComponent : public Component {
   // the FMU's last error message) for discard, error and fatal, and marks the component failed.
   void check(int status, const char* function);
   [[noreturn]] void fail(const std::string& what);
+  static std::string seconds_text(double t);  // 12 significant digits
   const FmuDescription& fmu() const { return fmu_; }
   const std::string& instance() const { return instance_; }
   const std::string& folder() const { return folder_; }
