@@ -8,3 +8,9 @@ marops_add_test(test_fmi
   LIBS marops_fmi marops_config marops_models libzip::zip
   LABELS fmi)
 target_compile_definitions(test_fmi PRIVATE MAROPS_FMU_DIR="${MAROPS_SHARED_DIR}/fmus")
+# The allocation count replaces the global operator new: an executable of its own.
+marops_add_test(test_fmi_allocation
+  SOURCES fmu_allocation_test.cpp
+  LIBS marops_fmi marops_allocation_counter
+  LABELS fmi)
+target_compile_definitions(test_fmi_allocation PRIVATE MAROPS_FMU_DIR="${MAROPS_SHARED_DIR}/fmus")
