@@ -16,7 +16,9 @@ jobs="${JOBS:-$(nproc)}"
 # Debian 12 packages the project needs (build, tests, browser tests).
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libsundials-dev libboost-dev libboost-system-dev nlohmann-json3-dev libwebsocketpp-dev
-          libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema chromium)
+          libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema chromium
+          libpugixml-dev libzip-dev zipcmp zipmerge ziptool)
+# (FMU import: pugixml reads modelDescription.xml, libzip unzips; libzip's CMake config needs its three tools.)
 # Only for the tests: clang and libFuzzer build the fuzz harnesses of tests/fuzz (.ci/fuzz).
 test_packages=(clang-14 libfuzzer-14-dev)
 
