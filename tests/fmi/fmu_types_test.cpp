@@ -94,13 +94,14 @@ TEST(StateSpaceFmu3, ArraysAreNamedElementByElement) {
   EXPECT_EQ(d.find("A[10]"), nullptr);
   EXPECT_EQ(fmu.var("u[3]").start_real, 3.0);
   EXPECT_EQ(fmu.var("u[2]").causality, Causality::input);
+  fmu.set("u[1]", 4.0);  // before initialization, in initialization mode, as a scenario's start values are
   fmu.initialize();
-  // y = C x + D u with C = D = I and x(0) = 0: y = u = (1, 2, 3); then one element of u set alone.
-  EXPECT_EQ(fmu.real("y[1]"), 1.0);
+  // y = C x + D u with C = D = I and x(0) = 0: y = u = (4, 2, 3); then one element of u set alone.
+  EXPECT_EQ(fmu.real("y[1]"), 4.0);
   EXPECT_EQ(fmu.real("y[2]"), 2.0);
   EXPECT_EQ(fmu.real("y[3]"), 3.0);
   fmu.set("u[2]", 5.0);
-  EXPECT_EQ(fmu.real("u[1]"), 1.0);
+  EXPECT_EQ(fmu.real("u[1]"), 4.0);
   EXPECT_EQ(fmu.real("u[2]"), 5.0);
   EXPECT_EQ(fmu.real("u[3]"), 3.0);
   fmu.step(step);

@@ -82,17 +82,16 @@ class Fmi2Component final : public FmuComponent {
   }
 
  protected:
-  void fmu_instantiate(const std::string& resources) override {
+  void fmu_instantiate(const std::string& resources, double start, double stop, bool stop_defined,
+                       double tolerance) override {
     callbacks_ = {&logger, &allocate, &std::free, nullptr, static_cast<FmuComponent*>(this)};
     instance_ = instantiate_(instance().c_str(), v2::co_simulation, fmu().token.c_str(), file_uri(resources).c_str(),
                              &callbacks_, 0, 0);
     if (!instance_) fail("fmi2Instantiate returned no instance");
-  }
-  void fmu_initialize(double start, double stop, bool stop_defined, double tolerance) override {
     check(setup_experiment_(instance_, 1, tolerance, start, stop_defined ? 1 : 0, stop), "fmi2SetupExperiment");
     check(enter_initialization_(instance_), "fmi2EnterInitializationMode");
-    check(exit_initialization_(instance_), "fmi2ExitInitializationMode");
   }
+  void fmu_exit_initialization() override { check(exit_initialization_(instance_), "fmi2ExitInitializationMode"); }
   void fmu_step(double t, double dt) override { check(do_step_(instance_, t, dt, 1), "fmi2DoStep"); }
   void fmu_terminate() override { check(terminate_(instance_), "fmi2Terminate"); }
 

@@ -73,16 +73,15 @@ class Fmi3Component final : public FmuComponent {
   }
 
  protected:
-  void fmu_instantiate(const std::string& resources) override {
+  void fmu_instantiate(const std::string& resources, double start, double stop, bool stop_defined,
+                       double tolerance) override {
     resource_path_ = resources + "/";
     instance_ = instantiate_(instance().c_str(), fmu().token.c_str(), resource_path_.c_str(), false, false, false, false,
                              nullptr, 0, static_cast<FmuComponent*>(this), &log_message, nullptr);
     if (!instance_) fail("fmi3InstantiateCoSimulation returned no instance");
-  }
-  void fmu_initialize(double start, double stop, bool stop_defined, double tolerance) override {
     check(enter_initialization_(instance_, true, tolerance, start, stop_defined, stop), "fmi3EnterInitializationMode");
-    check(exit_initialization_(instance_), "fmi3ExitInitializationMode");
   }
+  void fmu_exit_initialization() override { check(exit_initialization_(instance_), "fmi3ExitInitializationMode"); }
   void fmu_step(double t, double dt) override {
     bool event_needed = false, terminate = false, early_return = false;
     double last = t;

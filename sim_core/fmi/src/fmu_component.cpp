@@ -123,14 +123,14 @@ void FmuComponent::setup(const SetupContext& context) {
   context_ = context;
   instance_ = context.instance_name;
   now_ = context.start_time;
-  fmu_instantiate(folder_ + "/resources");
+  fmu_instantiate(folder_ + "/resources", to_seconds(context.start_time), to_seconds(context.stop_time),
+                  context.stop_time > 0, context.tolerance);
   state_ = LifecycleState::setup_done;
 }
 
 void FmuComponent::initialize() {
   require(state_ == LifecycleState::setup_done, "initialize");
-  fmu_initialize(to_seconds(context_.start_time), to_seconds(context_.stop_time), context_.stop_time > 0,
-                 context_.tolerance);
+  fmu_exit_initialization();
   state_ = LifecycleState::initialized;
 }
 

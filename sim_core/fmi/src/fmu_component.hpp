@@ -45,8 +45,11 @@ class FmuComponent : public Component {
 
  protected:
   // The standard's calls. Each throws through check() on a status of discard, error or fatal.
-  virtual void fmu_instantiate(const std::string& resources) = 0;
-  virtual void fmu_initialize(double start, double stop, bool stop_defined, double tolerance) = 0;
+  // Instantiates and enters initialization mode (at setup: parameters and start values are then set, and values
+  // read, in initialization mode); fmu_exit_initialization leaves it (at initialize).
+  virtual void fmu_instantiate(const std::string& resources, double start, double stop, bool stop_defined,
+                               double tolerance) = 0;
+  virtual void fmu_exit_initialization() = 0;
   virtual void fmu_step(double t, double dt) = 0;
   virtual void fmu_terminate() = 0;
   virtual void read(FmiType t, const std::uint32_t* refs, std::size_t n_refs, double* values, std::size_t n) = 0;
