@@ -4,7 +4,7 @@
 set(MAROPS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder of the third-party test files (fmus/)")
 find_package(libzip REQUIRED)
 marops_add_test(test_fmi
-  SOURCES fmu_reference_test.cpp fmu_types_test.cpp fmu_scenario_test.cpp fmu_validation_test.cpp
+  SOURCES fmu_reference_test.cpp fmu_types_test.cpp fmu_scenario_test.cpp fmu_validation_test.cpp fmu_cache_test.cpp
   LIBS marops_fmi marops_config marops_models libzip::zip
   LABELS fmi)
 target_compile_definitions(test_fmi PRIVATE MAROPS_FMU_DIR="${MAROPS_SHARED_DIR}/fmus")

@@ -35,11 +35,16 @@ inline std::string reference_fmu(int version, const std::string& model) {
     }                                                                                                              \
   } while (0)
 
-// A cache folder of this test process (removed at exit would race with other tests: it lives in the temp folder).
+// The FMU cache folder of this test process (in the temp folder), removed when the process exits.
 inline std::string test_cache() {
-  static const std::string dir = (fs::temp_directory_path() / ("marops-fmu-test-" + std::to_string(::getpid()))).string();
-  return dir;
+  return (fs::temp_directory_path() / ("marops-fmu-test-" + std::to_string(::getpid()))).string();
 }
+inline const struct CacheRemover {
+  ~CacheRemover() {
+    std::error_code ignore;
+    fs::remove_all(test_cache(), ignore);
+  }
+} cache_remover;
 
 struct Captured {
   std::vector<marops::fmi::LogRecord> records;

@@ -15,7 +15,7 @@ using Entries = std::vector<std::pair<std::string, std::string>>;
 
 // Writes a zip archive of the given entries (name, content) and returns its path.
 std::string write_zip(const std::string& name, const Entries& entries) {
-  const fs::path dir = fs::temp_directory_path() / ("marops-fmu-validation-" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(fmu_test::test_cache()) / "inputs";  // removed with the test's cache
   fs::create_directories(dir);
   const std::string path = (dir / name).string();
   fs::remove(path);
@@ -64,7 +64,8 @@ std::string import_error(const std::string& path) {
 }  // namespace
 
 TEST(FmuValidation, NotAZip) {
-  const fs::path path = fs::temp_directory_path() / ("marops-not-a-zip-" + std::to_string(::getpid()) + ".fmu");
+  const fs::path path = fs::path(fmu_test::test_cache()) / "inputs" / "text.fmu";
+  fs::create_directories(path.parent_path());
   std::ofstream(path) << "this is text, not an archive";
   const std::string m = import_error(path.string());
   EXPECT_MESSAGE(m, path.string() + ": not a zip archive");
