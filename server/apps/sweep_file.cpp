@@ -16,14 +16,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// name, set (a non-empty array of variable names) and the optional scale of a factor or a sampled variable.
+void read_target(const config::OrderedJsonReader& r, SweepTarget& target, const std::string& name_expected) {
+  target.name = r.at("name").string(name_expected);
+  const auto set = r.at("set");
+  target.variables = set.strings("a variable name");
+  if (target.variables.empty()) set.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
+  for (std::size_t k = 0; k < target.variables.size(); ++k) target.origins.push_back(set.at(k).where());
+  if (const auto scale = r.find("scale")) target.scale = scale->number();
+}
+
 Factor read_factor(const config::OrderedJsonReader& f) {
   Factor factor;
-  factor.name = f.at("name").string("a factor name");
-  const auto set = f.at("set");
-  factor.variables = set.strings("a variable name");
-  if (factor.variables.empty()) set.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
-  for (std::size_t k = 0; k < factor.variables.size(); ++k) factor.origins.push_back(set.at(k).where());
-  if (const auto scale = f.find("scale")) factor.scale = scale->number();
+  read_target(f, factor, "a factor name");
   const auto levels = f.at("levels");
   if (levels.members().empty()) levels.expected("an object label -> values", config::JsonProblem::out_of_range);
   const std::string one_per_variable = "a number or an array of " + std::to_string(factor.variables.size()) + " numbers";
@@ -164,12 +169,7 @@ Sampling read_sampling(const config::OrderedJsonReader& r) {
   variables.require_array();
   for (const auto& v : variables.elements()) {
     SampledVariable sv;
-    sv.name = v.at("name").string("a name for the sampled variable");
-    const auto set = v.at("set");
-    sv.variables = set.strings("a variable name");
-    if (sv.variables.empty()) set.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
-    for (std::size_t k = 0; k < sv.variables.size(); ++k) sv.origins.push_back(set.at(k).where());
-    if (const auto scale = v.find("scale")) sv.scale = scale->number();
+    read_target(v, sv, "a name for the sampled variable");
     sv.distribution = read_distribution(v);
     s.variables.push_back(std::move(sv));
   }

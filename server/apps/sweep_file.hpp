@@ -14,11 +14,15 @@
 
 namespace marops::app {
 
-struct Factor {
+// What a factor or a sampled variable sets: a name, the scenario variables it sets and the scale of its values.
+struct SweepTarget {
   std::string name;
   std::vector<std::string> variables;
   std::vector<std::string> origins;  // where each variable is named in the sweep file, for error messages
-  double scale = 1.0;  // applied to every level value (e.g. degrees -> rad)
+  double scale = 1.0;  // applied to every value (e.g. degrees -> rad)
+};
+
+struct Factor : SweepTarget {
   std::vector<std::pair<std::string, std::vector<double>>> levels;
 };
 
@@ -31,11 +35,7 @@ struct Distribution {
   std::vector<double> values, weights;  // discrete (weights normalized to sum 1)
 };
 
-struct SampledVariable {
-  std::string name;
-  std::vector<std::string> variables;
-  std::vector<std::string> origins;
-  double scale = 1.0;
+struct SampledVariable : SweepTarget {
   Distribution distribution;
 };
 

@@ -6,6 +6,7 @@
 
 #include "fmi2_api.hpp"
 #include "fmi_components.hpp"
+#include "fmu_state_calls.hpp"
 
 namespace marops::fmi {
 
@@ -62,14 +63,7 @@ class Fmi2Component final : public FmuComponent {
     library_.bind(set_boolean_, "fmi2SetBoolean");
     library_.bind(set_string_, "fmi2SetString");
     library_.bind(do_step_, "fmi2DoStep");
-    if (this->fmu().can_serialize_state) {
-      library_.bind(get_state_, "fmi2GetFMUstate");
-      library_.bind(set_state_, "fmi2SetFMUstate");
-      library_.bind(free_state_, "fmi2FreeFMUstate");
-      library_.bind(state_size_, "fmi2SerializedFMUstateSize");
-      library_.bind(serialize_, "fmi2SerializeFMUstate");
-      library_.bind(deserialize_, "fmi2DeSerializeFMUstate");
-    }
+    if (this->fmu().can_serialize_state) state_calls_.bind(library_);
     library_.require_all();
     ints_.resize(scratch_size());
     texts_.resize(scratch_size());
@@ -77,7 +71,7 @@ class Fmi2Component final : public FmuComponent {
 
   ~Fmi2Component() override {
     if (!instance_) return;
-    if (state_) free_state_(instance_, &state_);
+    state_calls_.release(instance_);
     free_instance_(instance_);
   }
 
@@ -132,20 +126,10 @@ class Fmi2Component final : public FmuComponent {
   }
 
   std::vector<std::uint8_t> fmu_save() override {
-    check(get_state_(instance_, &state_), "fmi2GetFMUstate");
-    std::size_t size = 0;
-    check(state_size_(instance_, state_, &size), "fmi2SerializedFMUstateSize");
-    std::vector<std::uint8_t> bytes(size);
-    check(serialize_(instance_, state_, reinterpret_cast<char*>(bytes.data()), size), "fmi2SerializeFMUstate");
-    return bytes;
+    return state_calls_.save(instance_, [this](int status, const char* function) { check(status, function); });
   }
   void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
-    v2::State restored = nullptr;
-    check(deserialize_(instance_, reinterpret_cast<const char*>(bytes.data()), bytes.size(), &restored),
-          "fmi2DeSerializeFMUstate");
-    const int status = set_state_(instance_, restored);
-    free_state_(instance_, &restored);
-    check(status, "fmi2SetFMUstate");
+    state_calls_.restore(instance_, bytes, [this](int status, const char* function) { check(status, function); });
   }
   const char* status_name(int status) const override { return v2::status_name(status); }
 
@@ -164,15 +148,10 @@ class Fmi2Component final : public FmuComponent {
   v2::SetBooleanFn set_boolean_ = nullptr;
   v2::SetStringFn set_string_ = nullptr;
   v2::DoStepFn do_step_ = nullptr;
-  v2::GetStateFn get_state_ = nullptr;
-  v2::SetStateFn set_state_ = nullptr;
-  v2::FreeStateFn free_state_ = nullptr;
-  v2::StateSizeFn state_size_ = nullptr;
-  v2::SerializeFn serialize_ = nullptr;
-  v2::DeserializeFn deserialize_ = nullptr;
   v2::Callbacks callbacks_{};
   v2::Instance instance_ = nullptr;
-  v2::State state_ = nullptr;
+  FmuStateCalls<char> state_calls_{{"fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
+                                    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate"}};
   std::vector<int> ints_;
   std::vector<v2::String> texts_;
 };

@@ -7,6 +7,7 @@
 
 #include "fmi3_api.hpp"
 #include "fmi_components.hpp"
+#include "fmu_state_calls.hpp"
 
 namespace marops::fmi {
 
@@ -51,14 +52,7 @@ class Fmi3Component final : public FmuComponent {
     }
     library_.bind(get_binary_, "fmi3GetBinary");
     library_.bind(set_binary_, "fmi3SetBinary");
-    if (this->fmu().can_serialize_state) {
-      library_.bind(get_state_, "fmi3GetFMUState");
-      library_.bind(set_state_, "fmi3SetFMUState");
-      library_.bind(free_state_, "fmi3FreeFMUState");
-      library_.bind(state_size_, "fmi3SerializedFMUStateSize");
-      library_.bind(serialize_, "fmi3SerializeFMUState");
-      library_.bind(deserialize_, "fmi3DeserializeFMUState");
-    }
+    if (this->fmu().can_serialize_state) state_calls_.bind(library_);
     library_.require_all();
     raw_.resize(scratch_size());
     texts_.resize(scratch_size());
@@ -68,7 +62,7 @@ class Fmi3Component final : public FmuComponent {
 
   ~Fmi3Component() override {
     if (!instance_) return;
-    if (state_) free_state_(instance_, &state_);
+    state_calls_.release(instance_);
     free_instance_(instance_);
   }
 
@@ -161,19 +155,10 @@ class Fmi3Component final : public FmuComponent {
   }
 
   std::vector<std::uint8_t> fmu_save() override {
-    check(get_state_(instance_, &state_), "fmi3GetFMUState");
-    std::size_t size = 0;
-    check(state_size_(instance_, state_, &size), "fmi3SerializedFMUStateSize");
-    std::vector<std::uint8_t> bytes(size);
-    check(serialize_(instance_, state_, bytes.data(), size), "fmi3SerializeFMUState");
-    return bytes;
+    return state_calls_.save(instance_, [this](int status, const char* function) { check(status, function); });
   }
   void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
-    v3::State restored = nullptr;
-    check(deserialize_(instance_, bytes.data(), bytes.size(), &restored), "fmi3DeserializeFMUState");
-    const int status = set_state_(instance_, restored);
-    free_state_(instance_, &restored);
-    check(status, "fmi3SetFMUState");
+    state_calls_.restore(instance_, bytes, [this](int status, const char* function) { check(status, function); });
   }
   const char* status_name(int status) const override { return v3::status_name(status); }
 
@@ -226,14 +211,9 @@ class Fmi3Component final : public FmuComponent {
   void* setters_[type_count] = {};
   v3::GetBinaryFn get_binary_ = nullptr;
   v3::SetBinaryFn set_binary_ = nullptr;
-  v3::GetStateFn get_state_ = nullptr;
-  v3::SetStateFn set_state_ = nullptr;
-  v3::FreeStateFn free_state_ = nullptr;
-  v3::StateSizeFn state_size_ = nullptr;
-  v3::SerializeFn serialize_ = nullptr;
-  v3::DeserializeFn deserialize_ = nullptr;
   v3::Instance instance_ = nullptr;
-  v3::State state_ = nullptr;
+  FmuStateCalls<std::uint8_t> state_calls_{{"fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState",
+                                    "fmi3SerializedFMUStateSize", "fmi3SerializeFMUState", "fmi3DeserializeFMUState"}};
   std::string resource_path_;
   std::vector<std::uint64_t> raw_;  // 8 bytes per value: any numeric type's scratch
   std::vector<v3::String> texts_;

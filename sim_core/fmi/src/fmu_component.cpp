@@ -168,18 +168,23 @@ void FmuComponent::fail(const std::string& what) {
   throw_model(instance_ + " (FMU " + fmu_.model_name + ", " + fmu_.file + "): " + what);
 }
 
+std::size_t FmuComponent::gather_scalars(VariableType type, FmiType t, const value_ref* refs, std::size_t n) const {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Binding& b = binding(type, refs[i]);
+    if (b.count != 1 || b.type != t) continue;
+    refs_[k] = b.reference;
+    positions_[k++] = i;
+  }
+  return k;
+}
+
 template <class T>
 void FmuComponent::get_values(VariableType type, const value_ref* refs, std::size_t n, T* values,
                               T* tmp) const {
   auto* self = const_cast<FmuComponent*>(this);  // the FMU's get functions take a non-const instance
   for (const FmiType t : scalar_types_[static_cast<int>(type)]) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Binding& b = binding(type, refs[i]);
-      if (b.count != 1 || b.type != t) continue;
-      refs_[k] = b.reference;
-      positions_[k++] = i;
-    }
+    const std::size_t k = gather_scalars(type, t, refs, n);
     if (k == 0) continue;
     self->read(t, refs_.data(), k, tmp, k);
     for (std::size_t j = 0; j < k; ++j) values[positions_[j]] = tmp[j];
@@ -196,13 +201,8 @@ template <class T>
 void FmuComponent::set_values(VariableType type, const value_ref* refs, std::size_t n, const T* values,
                               T* tmp) {
   for (const FmiType t : scalar_types_[static_cast<int>(type)]) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Binding& b = binding(type, refs[i]);
-      if (b.count != 1 || b.type != t) continue;
-      refs_[k] = b.reference;
-      tmp[k++] = values[i];
-    }
+    const std::size_t k = gather_scalars(type, t, refs, n);
+    for (std::size_t j = 0; j < k; ++j) tmp[j] = values[positions_[j]];
     if (k > 0) write(t, refs_.data(), k, tmp, k);
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -22,23 +22,8 @@ class FmuComponent : public Component {
   ~FmuComponent() override = default;
 
   const ModelDescription& description() const final { return description_; }
-  void setup(const SetupContext& context) final;
-  void initialize() final;
-  void do_step(time_ns t, time_ns dt) final;
-  void terminate() final;
   LifecycleState lifecycle_state() const final { return state_; }
-
-  void get_real(const value_ref* refs, std::size_t n, double* values) const final;
-  void get_integer(const value_ref* refs, std::size_t n, std::int64_t* values) const final;
-  void get_boolean(const value_ref* refs, std::size_t n, bool* values) const final;
-  void get_string(const value_ref* refs, std::size_t n, std::string* values) const final;
-  void set_real(const value_ref* refs, std::size_t n, const double* values) final;
-  void set_integer(const value_ref* refs, std::size_t n, const std::int64_t* values) final;
-  void set_boolean(const value_ref* refs, std::size_t n, const bool* values) final;
-  void set_string(const value_ref* refs, std::size_t n, const std::string* values) final;
-
-  ComponentState save_state() const final;
-  void restore_state(const ComponentState& state) final;
+  MAROPS_COMPONENT_FINAL_OVERRIDES  // the lifecycle, batched get/set, save/restore (component.hpp)
 
   // The logger's entry point for both standards (status as the standard numbers it).
   void log(int status, const char* category, const char* message);
@@ -89,6 +74,9 @@ class FmuComponent : public Component {
   void require(bool ok, const char* operation) const;
   template <class T>
   void get_values(VariableType type, const value_ref* refs, std::size_t n, T* values, T* tmp) const;
+  // The scalar (non-array) variables among refs[0..n) whose FMU type is t: their FMU value references into refs_,
+  // their positions in refs into positions_; returns how many.
+  std::size_t gather_scalars(VariableType type, FmiType t, const value_ref* refs, std::size_t n) const;
   template <class T>
   void set_values(VariableType type, const value_ref* refs, std::size_t n, const T* values, T* tmp);
 

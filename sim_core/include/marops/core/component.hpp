@@ -111,3 +111,22 @@ class Component {
 };
 
 }  // namespace marops
+
+// The overrides every concrete component type declares final (NativeComponent, fmi::FmuComponent): the lifecycle
+// calls, batched get/set by value reference and whole-state save/restore, written once here so that the interface and
+// its implementations cannot drift apart. Used inside the class body, under an access specifier.
+#define MAROPS_COMPONENT_FINAL_OVERRIDES                                                        \
+  void setup(const SetupContext& context) final;                                                \
+  void initialize() final;                                                                      \
+  void do_step(time_ns t, time_ns dt) final;                                                    \
+  void terminate() final;                                                                       \
+  void get_real(const value_ref* refs, std::size_t n, double* values) const final;              \
+  void get_integer(const value_ref* refs, std::size_t n, std::int64_t* values) const final;     \
+  void get_boolean(const value_ref* refs, std::size_t n, bool* values) const final;             \
+  void get_string(const value_ref* refs, std::size_t n, std::string* values) const final;       \
+  void set_real(const value_ref* refs, std::size_t n, const double* values) final;              \
+  void set_integer(const value_ref* refs, std::size_t n, const std::int64_t* values) final;     \
+  void set_boolean(const value_ref* refs, std::size_t n, const bool* values) final;             \
+  void set_string(const value_ref* refs, std::size_t n, const std::string* values) final;       \
+  ComponentState save_state() const final;                                                      \
+  void restore_state(const ComponentState& state) final;

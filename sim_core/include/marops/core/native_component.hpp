@@ -36,27 +36,11 @@ class NativeComponent : public Component {
  public:
   const ModelDescription& description() const final { return description_; }
   const std::string& instance_name() const { return context_.instance_name; }
-
-  void setup(const SetupContext& context) final;
-  void initialize() final;
-  void do_step(time_ns t, time_ns dt) final;
-  void terminate() final;
   LifecycleState lifecycle_state() const final { return state_; }
-
-  void get_real(const value_ref* refs, std::size_t n, double* values) const final;
-  void get_integer(const value_ref* refs, std::size_t n, std::int64_t* values) const final;
-  void get_boolean(const value_ref* refs, std::size_t n, bool* values) const final;
-  void get_string(const value_ref* refs, std::size_t n, std::string* values) const final;
-  void set_real(const value_ref* refs, std::size_t n, const double* values) final;
-  void set_integer(const value_ref* refs, std::size_t n, const std::int64_t* values) final;
-  void set_boolean(const value_ref* refs, std::size_t n, const bool* values) final;
-  void set_string(const value_ref* refs, std::size_t n, const std::string* values) final;
-
-  // Every bound variable, the lifecycle state and every declared state, described by name (component.hpp).
-  ComponentState save_state() const final;
-  // Refuses (Error usage, naming the entry) a state of another type or whose entries differ in name, kind or size;
-  // then sets everything and calls on_restore().
-  void restore_state(const ComponentState& state) final;
+  // The lifecycle, get/set and save/restore (component.hpp). save_state: every bound variable, the lifecycle state and
+  // every declared state, described by name. restore_state refuses (Error usage, naming the entry) a state of another
+  // type or whose entries differ in name, kind or size; then sets everything and calls on_restore().
+  MAROPS_COMPONENT_FINAL_OVERRIDES
 
   NativeComponent(const NativeComponent&) = delete;
   NativeComponent& operator=(const NativeComponent&) = delete;
