@@ -6,7 +6,7 @@
 
 #include "fmi2_api.hpp"
 #include "fmi_components.hpp"
-#include "fmu_state_calls.hpp"
+#include "fmu_instance.hpp"
 
 namespace marops::fmi {
 
@@ -49,7 +49,7 @@ class Fmi2Component final : public FmuComponent {
   Fmi2Component(FmuDescription fmu, std::string folder, LogSink log, const std::string& binary)
       : FmuComponent(std::move(fmu), std::move(folder), std::move(log)), library_(binary, this->fmu().file) {
     library_.bind(instantiate_, "fmi2Instantiate");
-    library_.bind(free_instance_, "fmi2FreeInstance");
+    instance_.bind(library_);
     library_.bind(setup_experiment_, "fmi2SetupExperiment");
     library_.bind(enter_initialization_, "fmi2EnterInitializationMode");
     library_.bind(exit_initialization_, "fmi2ExitInitializationMode");
@@ -63,16 +63,10 @@ class Fmi2Component final : public FmuComponent {
     library_.bind(set_boolean_, "fmi2SetBoolean");
     library_.bind(set_string_, "fmi2SetString");
     library_.bind(do_step_, "fmi2DoStep");
-    if (this->fmu().can_serialize_state) state_calls_.bind(library_);
+    if (this->fmu().can_serialize_state) instance_.bind_state(library_);
     library_.require_all();
     ints_.resize(scratch_size());
     texts_.resize(scratch_size());
-  }
-
-  ~Fmi2Component() override {
-    if (!instance_) return;
-    state_calls_.release(instance_);
-    free_instance_(instance_);
   }
 
  protected:
@@ -126,17 +120,16 @@ class Fmi2Component final : public FmuComponent {
   }
 
   std::vector<std::uint8_t> fmu_save() override {
-    return state_calls_.save(instance_, [this](int status, const char* function) { check(status, function); });
+    return instance_.save([this](int status, const char* function) { check(status, function); });
   }
   void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
-    state_calls_.restore(instance_, bytes, [this](int status, const char* function) { check(status, function); });
+    instance_.restore(bytes, [this](int status, const char* function) { check(status, function); });
   }
   const char* status_name(int status) const override { return v2::status_name(status); }
 
  private:
   Library library_;
   v2::InstantiateFn instantiate_ = nullptr;
-  v2::FreeInstanceFn free_instance_ = nullptr;
   v2::SetupExperimentFn setup_experiment_ = nullptr;
   v2::InstanceFn enter_initialization_ = nullptr, exit_initialization_ = nullptr, terminate_ = nullptr;
   v2::GetRealFn get_real_ = nullptr;
@@ -149,8 +142,7 @@ class Fmi2Component final : public FmuComponent {
   v2::SetStringFn set_string_ = nullptr;
   v2::DoStepFn do_step_ = nullptr;
   v2::Callbacks callbacks_{};
-  v2::Instance instance_ = nullptr;
-  FmuStateCalls<char> state_calls_{{"fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
+  FmuInstance<char> instance_{{"fmi2FreeInstance", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
                                     "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate"}};
   std::vector<int> ints_;
   std::vector<v2::String> texts_;

@@ -7,7 +7,7 @@
 
 #include "fmi3_api.hpp"
 #include "fmi_components.hpp"
-#include "fmu_state_calls.hpp"
+#include "fmu_instance.hpp"
 
 namespace marops::fmi {
 
@@ -39,7 +39,7 @@ class Fmi3Component final : public FmuComponent {
   Fmi3Component(FmuDescription fmu, std::string folder, LogSink log, const std::string& binary)
       : FmuComponent(std::move(fmu), std::move(folder), std::move(log)), library_(binary, this->fmu().file) {
     library_.bind(instantiate_, "fmi3InstantiateCoSimulation");
-    library_.bind(free_instance_, "fmi3FreeInstance");
+    instance_.bind(library_);
     library_.bind(enter_initialization_, "fmi3EnterInitializationMode");
     library_.bind(exit_initialization_, "fmi3ExitInitializationMode");
     library_.bind(terminate_, "fmi3Terminate");
@@ -52,18 +52,12 @@ class Fmi3Component final : public FmuComponent {
     }
     library_.bind(get_binary_, "fmi3GetBinary");
     library_.bind(set_binary_, "fmi3SetBinary");
-    if (this->fmu().can_serialize_state) state_calls_.bind(library_);
+    if (this->fmu().can_serialize_state) instance_.bind_state(library_);
     library_.require_all();
     raw_.resize(scratch_size());
     texts_.resize(scratch_size());
     sizes_.resize(scratch_size());
     binaries_.resize(scratch_size());
-  }
-
-  ~Fmi3Component() override {
-    if (!instance_) return;
-    state_calls_.release(instance_);
-    free_instance_(instance_);
   }
 
  protected:
@@ -155,10 +149,10 @@ class Fmi3Component final : public FmuComponent {
   }
 
   std::vector<std::uint8_t> fmu_save() override {
-    return state_calls_.save(instance_, [this](int status, const char* function) { check(status, function); });
+    return instance_.save([this](int status, const char* function) { check(status, function); });
   }
   void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
-    state_calls_.restore(instance_, bytes, [this](int status, const char* function) { check(status, function); });
+    instance_.restore(bytes, [this](int status, const char* function) { check(status, function); });
   }
   const char* status_name(int status) const override { return v3::status_name(status); }
 
@@ -203,7 +197,6 @@ class Fmi3Component final : public FmuComponent {
 
   Library library_;
   v3::InstantiateFn instantiate_ = nullptr;
-  v3::FreeInstanceFn free_instance_ = nullptr;
   v3::EnterInitializationFn enter_initialization_ = nullptr;
   v3::InstanceFn exit_initialization_ = nullptr, terminate_ = nullptr;
   v3::DoStepFn do_step_ = nullptr;
@@ -211,8 +204,7 @@ class Fmi3Component final : public FmuComponent {
   void* setters_[type_count] = {};
   v3::GetBinaryFn get_binary_ = nullptr;
   v3::SetBinaryFn set_binary_ = nullptr;
-  v3::Instance instance_ = nullptr;
-  FmuStateCalls<std::uint8_t> state_calls_{{"fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState",
+  FmuInstance<std::uint8_t> instance_{{"fmi3FreeInstance", "fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState",
                                     "fmi3SerializedFMUStateSize", "fmi3SerializeFMUState", "fmi3DeserializeFMUState"}};
   std::string resource_path_;
   std::vector<std::uint64_t> raw_;  // 8 bytes per value: any numeric type's scratch

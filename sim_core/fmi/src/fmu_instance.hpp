@@ -1,8 +1,9 @@
 #pragma once
-// The FMU-state calls, alike in both standards but for the byte type of the serialized state (FMI 2.0 section 2.1.8:
-// char; FMI 3.0 section 2.3.7: fmi3Byte, unsigned char): get a state, set it, free it, its serialized size, serialize
-// and deserialize. One object binds the six functions, saves and restores the serialized state and frees the state it
-// holds.
+// An FMU instance and the calls that, in both standards, are alike but for the byte type of the serialized state
+// (FMI 2.0 section 2.1.8: char; FMI 3.0 section 2.3.7: fmi3Byte, unsigned char): free the instance; get a state, set
+// it, free it, its serialized size, serialize and deserialize. The object holds the instance handle (it converts to
+// it), saves and restores the serialized state, and at destruction frees the state it holds and then the instance.
+// Declare it after the Library that holds the functions, so that it is destroyed first.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -12,12 +13,13 @@
 namespace marops::fmi {
 
 template <class Byte>
-class FmuStateCalls {
+class FmuInstance {
  public:
   using Instance = void*;
   using State = void*;
-  // The six functions' names in the standard, in the order get, set, free, size, serialize, deserialize.
+  // The functions' names in the standard: free instance, then the six state functions.
   struct Names {
+    const char* free_instance;
     const char* get;
     const char* set;
     const char* free;
@@ -25,9 +27,25 @@ class FmuStateCalls {
     const char* serialize;
     const char* deserialize;
   };
-  explicit FmuStateCalls(const Names& names) : names_(names) {}
+  explicit FmuInstance(const Names& names) : names_(names) {}
+  ~FmuInstance() {
+    if (!handle_) return;
+    if (state_) free_(handle_, &state_);
+    free_instance_(handle_);
+  }
+  FmuInstance(const FmuInstance&) = delete;
+  FmuInstance& operator=(const FmuInstance&) = delete;
 
-  void bind(Library& library) {
+  // The instance the FMU's instantiate function returned (taken over: freed at destruction).
+  FmuInstance& operator=(Instance handle) {
+    handle_ = handle;
+    return *this;
+  }
+  operator Instance() const { return handle_; }
+
+  void bind(Library& library) { library.bind(free_instance_, names_.free_instance); }
+  // When the FMU can get, set and serialize its state (the six state functions must then exist).
+  void bind_state(Library& library) {
     library.bind(get_, names_.get);
     library.bind(set_, names_.set);
     library.bind(free_, names_.free);
@@ -38,7 +56,8 @@ class FmuStateCalls {
 
   // check(status, function name) throws on a status of discard, error or fatal.
   template <class Check>
-  std::vector<std::uint8_t> save(Instance instance, Check&& check) {
+  std::vector<std::uint8_t> save(Check&& check) {
+    const Instance instance = handle_;
     check(get_(instance, &state_), names_.get);
     std::size_t size = 0;
     check(size_(instance, state_, &size), names_.size);
@@ -47,7 +66,8 @@ class FmuStateCalls {
     return bytes;
   }
   template <class Check>
-  void restore(Instance instance, const std::vector<std::uint8_t>& bytes, Check&& check) {
+  void restore(const std::vector<std::uint8_t>& bytes, Check&& check) {
+    const Instance instance = handle_;
     State restored = nullptr;
     check(deserialize_(instance, reinterpret_cast<const Byte*>(bytes.data()), bytes.size(), &restored),
           names_.deserialize);
@@ -55,14 +75,10 @@ class FmuStateCalls {
     free_(instance, &restored);
     check(status, names_.set);
   }
-  // Frees the state a save left with the FMU (before the instance is freed).
-  void release(Instance instance) {
-    if (state_) free_(instance, &state_);
-    state_ = nullptr;
-  }
-
  private:
   Names names_;
+  Instance handle_ = nullptr;
+  void (*free_instance_)(Instance) = nullptr;
   int (*get_)(Instance, State*) = nullptr;
   int (*set_)(Instance, State) = nullptr;
   int (*free_)(Instance, State*) = nullptr;
