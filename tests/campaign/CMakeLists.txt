@@ -6,8 +6,7 @@ marops_add_test(test_campaign SOURCES distributions_test.cpp sampling_test.cpp s
 if(TARGET marops)
   marops_add_test(test_campaign_cli SOURCES sweep_modes_test.cpp LIBS marops_core LABELS campaign)
   target_compile_definitions(test_campaign_cli PRIVATE MAROPS_BIN="$<TARGET_FILE:marops>"
-                             MAROPS_MPIEXEC="${MPIEXEC_EXECUTABLE}" MAROPS_HAVE_MPI=$<BOOL:${MAROPS_HAVE_MPI}>
-                             MAROPS_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/lsan_openmpi.supp")
+                             MAROPS_MPIEXEC="${MPIEXEC_EXECUTABLE}" MAROPS_HAVE_MPI=$<BOOL:${MAROPS_HAVE_MPI}>)
   target_include_directories(test_campaign_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
   add_dependencies(test_campaign_cli marops)
 endif()

@@ -119,9 +119,11 @@ TEST(SweepModes, MpiOnLoopbackGivesTheLocalOutput) {
   write_msd_sweep(dir / "s.json");
   const std::string args = "sweep " + (dir / "s.json").string() + " --keep-runs --quiet ";
   ASSERT_EQ(run(args + "--jobs 2 --out " + (dir / "local").string()).exit_code, 0);
-  // Under AddressSanitizer, Open MPI's own allocations left at exit are suppressed (lsan_openmpi.supp says why).
-  const std::string mpirun = "OMPI_MCA_btl_vader_single_copy_mechanism=none LSAN_OPTIONS=suppressions=" +
-                             std::string(MAROPS_LSAN_SUPPRESSIONS) + " " + std::string(MAROPS_MPIEXEC) +
+  // Under AddressSanitizer (CI's sanitizer stage) the MPI ranks run without leak detection: Open MPI keeps its own
+  // allocations past MPI_Finalize by design, and their stacks cannot be unwound to suppress them by library. Memory
+  // errors are still caught; marops's own leaks are checked by every other test, the local sweep above included.
+  const std::string mpirun = "OMPI_MCA_btl_vader_single_copy_mechanism=none ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " +
+                             std::string(MAROPS_MPIEXEC) +
                              " --oversubscribe --allow-run-as-root -n 3 " + std::string(MAROPS_BIN) + " " + args +
                              "--mpi --out " + (dir / "mpi").string() + " 2>&1";
   const int status = std::system(mpirun.c_str());
