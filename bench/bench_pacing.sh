@@ -20,9 +20,9 @@
 #       SPIN_US (100), RT_PRIORITY (10), SAMPLE_S (40), SCENARIO (scenarios/gunnerus_crane.json), PORT (18090),
 #       PROBE_S (10), RECORD (1: the server writes its run record, results.csv every step, as by default; 0: --runs '', no record).
 set -euo pipefail
-here="$(cd "$(dirname "$0")/.." && pwd)"
-build="${1:-$here/build}"
-marops="$build/server/marops"
+default_port=18090
+# shellcheck source=bench/server_common.sh
+. "$(dirname "$0")/server_common.sh"
 duration="${DURATION_S:-60}"
 conditions="${CONDITIONS:-idle load}"
 configs="${CONFIGS:-normal spin rt rt+spin}"
@@ -30,25 +30,14 @@ load_n="${LOAD:-$(nproc)}"
 spin_us="${SPIN_US:-100}"
 rt_priority="${RT_PRIORITY:-10}"
 sample_s="${SAMPLE_S:-40}"
-scenario="${SCENARIO:-$here/scenarios/gunnerus_crane.json}"
-port="${PORT:-18090}"
 record="${RECORD:-1}"
-ticks=$(getconf CLK_TCK)
 work="$(mktemp -d)"
-pid=""
 load_pids=()
 
 stop_load() {
   for p in "${load_pids[@]}"; do kill "$p" 2>/dev/null || true; done
   for p in "${load_pids[@]}"; do wait "$p" 2>/dev/null || true; done
   load_pids=()
-}
-stop_server() {
-  if [ -n "$pid" ]; then
-    kill -TERM "$pid" 2>/dev/null || true
-    wait "$pid" 2>/dev/null || true
-    pid=""
-  fi
 }
 trap 'stop_server; stop_load; rm -rf "$work"' EXIT
 
@@ -59,7 +48,6 @@ start_load() {
   done
 }
 
-health() { curl -sf "http://127.0.0.1:$port/healthz"; }
 field() { jq -r "($1) // 0" <<<"$2"; }
 
 echo "marops: $marops"
@@ -95,25 +83,22 @@ for condition in $conditions; do
     mkdir -p "$work/runs"
     runs_dir="$work/runs"
     [ "$record" = 0 ] && runs_dir=""
-    "$marops" serve "$scenario" --port "$port" --runs "$runs_dir" --web /nonexistent "${flags[@]}" \
-      2>"$work/serve.log" &
-    pid=$!
-    for _ in $(seq 200); do health >/dev/null && break; sleep 0.1; done
-    c0=$(awk '{print $14 + $15}' "/proc/$pid/stat"); t0=$(date +%s.%N)
+    start_server "$work/serve.log" "$scenario" --runs "$runs_dir" "${flags[@]}"
+    c0=$(server_cpu_ticks); t0=$(date +%s.%N)
     worst_p99=0; worst_p50=0; left="$duration"
     while [ "$(echo "$left > 0" | bc)" = 1 ]; do
       chunk=$(echo "if ($left < $sample_s) $left else $sample_s" | bc)
       sleep "$chunk"
       left=$(echo "$left - $chunk" | bc)
-      h=$(health)
+      h=$(server_health)
       worst_p99=$(echo "$(field .lateness_s.p99 "$h")" "$worst_p99" | awk '{print ($1 > $2) ? $1 : $2}')
       worst_p50=$(echo "$(field .lateness_s.p50 "$h")" "$worst_p50" | awk '{print ($1 > $2) ? $1 : $2}')
     done
-    c1=$(awk '{print $14 + $15}' "/proc/$pid/stat"); t1=$(date +%s.%N)
-    h=$(health)
+    c1=$(server_cpu_ticks); t1=$(date +%s.%N)
+    h=$(server_health)
     # The threads' scheduling classes (TS: normal, FF: SCHED_FIFO) and real-time priorities.
-    sched=$(ps -L -o comm=,cls=,rtprio= -p "$pid" | awk '$1 ~ /marops-/ {printf "%s:%s/%s ", $1, $2, $3}')
-    cpu=$(echo "($c1 - $c0) / $ticks / ($t1 - $t0) * 100" | bc -l)
+    sched=$(ps -L -o comm=,cls=,rtprio= -p "$server_pid" | awk '$1 ~ /marops-/ {printf "%s:%s/%s ", $1, $2, $3}')
+    cpu=$(echo "($c1 - $c0) / $server_ticks / ($t1 - $t0) * 100" | bc -l)
     ms() { awk -v x="$1" 'BEGIN { printf "%.3f", x * 1000 }'; }
     printf '%-9s %-8s %7d %9s %9s %9s %6d %7.1f %7.3f %s\n' "$condition" "$config" "$(field .paced_steps "$h")" \
       "$(ms "$worst_p50")" "$(ms "$worst_p99")" "$(ms "$(field .lateness_s.max "$h")")" "$(field .overruns "$h")" "$cpu" \

@@ -92,43 +92,52 @@ StatisticSpec read_statistic(const config::OrderedJsonReader& e) {
   return spec;
 }
 
-double finite_bound(const config::OrderedJsonReader& r, const char* key, const std::string& what) {
-  return r.at(key).number(what);
-}
+// The continuous distributions: their two parameters (key, what is expected, whether it must be positive) and whether
+// min/max truncate them (uniform's min/max are its parameters; a log-normal's truncation must stay positive).
+struct ContinuousForm {
+  const char* name;
+  Distribution::Kind kind;
+  const char* a_key;
+  const char* a_expected;
+  const char* b_key;
+  const char* b_expected;
+  bool b_positive, truncated, positive_values;
+};
+constexpr ContinuousForm continuous_forms[] = {
+    {"uniform", Distribution::Kind::uniform, "min", "the lower end (a number)", "max", "the upper end (a number)", false,
+     false, false},
+    {"normal", Distribution::Kind::normal, "mean", "the mean (a number)", "std", "a positive standard deviation", true,
+     true, false},
+    {"lognormal", Distribution::Kind::lognormal, "mu", "mu, the mean of ln x (a number)", "sigma",
+     "sigma, the positive standard deviation of ln x", true, true, true},
+};
 
 Distribution read_distribution(const config::OrderedJsonReader& v) {
   Distribution d;
   const auto kind = v.at("distribution");
   const std::string name = kind.string("uniform, normal, lognormal or discrete");
-  const auto truncation = [&](Distribution& dist, bool positive) {
-    if (const auto lo = v.find("min")) dist.lower = lo->number("a lower truncation bound (a number)");
-    if (const auto hi = v.find("max")) dist.upper = hi->number("an upper truncation bound (a number)");
-    if (positive && dist.lower && *dist.lower < 0) {
+  const auto above_min = [&] {
+    v.at("max").expected("a number above min (" + v.at("min").json().dump() + ")", config::JsonProblem::out_of_range);
+  };
+  for (const ContinuousForm& f : continuous_forms) {
+    if (name != f.name) continue;
+    v.allow_keys({"name", "set", "scale", "distribution", f.a_key, f.b_key, "min", "max"});
+    d.kind = f.kind;
+    d.a = v.at(f.a_key).number(f.a_expected);
+    d.b = f.b_positive ? v.at(f.b_key).positive(f.b_expected) : v.at(f.b_key).number(f.b_expected);
+    if (!f.truncated) {
+      if (!(d.a < d.b)) above_min();
+      return d;
+    }
+    if (const auto lo = v.find("min")) d.lower = lo->number("a lower truncation bound (a number)");
+    if (const auto hi = v.find("max")) d.upper = hi->number("an upper truncation bound (a number)");
+    if (f.positive_values && d.lower && *d.lower < 0) {
       v.at("min").expected("a lower bound >= 0 (a log-normal value is positive)", config::JsonProblem::out_of_range);
     }
-    if (dist.lower && dist.upper && !(*dist.lower < *dist.upper)) {
-      v.at("max").expected("a number above min (" + v.at("min").json().dump() + ")", config::JsonProblem::out_of_range);
-    }
-  };
-  if (name == "uniform") {
-    v.allow_keys({"name", "set", "scale", "distribution", "min", "max"});
-    d.kind = Distribution::Kind::uniform;
-    d.a = finite_bound(v, "min", "the lower end (a number)");
-    d.b = finite_bound(v, "max", "the upper end (a number)");
-    if (!(d.a < d.b)) v.at("max").expected("a number above min (" + v.at("min").json().dump() + ")", config::JsonProblem::out_of_range);
-  } else if (name == "normal") {
-    v.allow_keys({"name", "set", "scale", "distribution", "mean", "std", "min", "max"});
-    d.kind = Distribution::Kind::normal;
-    d.a = v.at("mean").number("the mean (a number)");
-    d.b = v.at("std").positive("a positive standard deviation");
-    truncation(d, false);
-  } else if (name == "lognormal") {
-    v.allow_keys({"name", "set", "scale", "distribution", "mu", "sigma", "min", "max"});
-    d.kind = Distribution::Kind::lognormal;
-    d.a = v.at("mu").number("mu, the mean of ln x (a number)");
-    d.b = v.at("sigma").positive("sigma, the positive standard deviation of ln x");
-    truncation(d, true);
-  } else if (name == "discrete") {
+    if (d.lower && d.upper && !(*d.lower < *d.upper)) above_min();
+    return d;
+  }
+  if (name == "discrete") {
     v.allow_keys({"name", "set", "scale", "distribution", "values", "weights"});
     d.kind = Distribution::Kind::discrete;
     const auto values = v.at("values");

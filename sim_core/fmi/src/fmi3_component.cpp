@@ -34,6 +34,21 @@ std::string hex(const std::uint8_t* bytes, std::size_t n) {
   return out;
 }
 
+// Calls f with a value of the C++ type that carries the FMI 3 integer type t (Int64 and Enumeration: std::int64_t).
+template <class F>
+void with_integer_type(FmiType t, F&& f) {
+  switch (t) {
+    case FmiType::int8: return f(std::int8_t{});
+    case FmiType::uint8: return f(std::uint8_t{});
+    case FmiType::int16: return f(std::int16_t{});
+    case FmiType::uint16: return f(std::uint16_t{});
+    case FmiType::int32: return f(std::int32_t{});
+    case FmiType::uint32: return f(std::uint32_t{});
+    case FmiType::uint64: return f(std::uint64_t{});
+    default: return f(std::int64_t{});
+  }
+}
+
 class Fmi3Component final : public FmuComponent {
  public:
   Fmi3Component(FmuDescription fmu, std::string folder, LogSink log, const std::string& binary)
@@ -86,16 +101,7 @@ class Fmi3Component final : public FmuComponent {
     for (std::size_t i = 0; i < n; ++i) values[i] = buffer[i];
   }
   void read(FmiType t, const std::uint32_t* refs, std::size_t nr, std::int64_t* values, std::size_t n) override {
-    switch (t) {
-      case FmiType::int8: return get_integers<std::int8_t>(t, refs, nr, values, n);
-      case FmiType::uint8: return get_integers<std::uint8_t>(t, refs, nr, values, n);
-      case FmiType::int16: return get_integers<std::int16_t>(t, refs, nr, values, n);
-      case FmiType::uint16: return get_integers<std::uint16_t>(t, refs, nr, values, n);
-      case FmiType::int32: return get_integers<std::int32_t>(t, refs, nr, values, n);
-      case FmiType::uint32: return get_integers<std::uint32_t>(t, refs, nr, values, n);
-      case FmiType::uint64: return get_integers<std::uint64_t>(t, refs, nr, values, n);
-      default: return call_get<std::int64_t>(t, refs, nr, values, n);  // Int64, Enumeration
-    }
+    with_integer_type(t, [&](auto tag) { get_integers<decltype(tag)>(t, refs, nr, values, n); });
   }
   void read(FmiType t, const std::uint32_t* refs, std::size_t nr, bool* values, std::size_t n) override {
     call_get<bool>(t, refs, nr, values, n);
@@ -116,16 +122,7 @@ class Fmi3Component final : public FmuComponent {
     call_set<float>(t, refs, nr, buffer, n);
   }
   void write(FmiType t, const std::uint32_t* refs, std::size_t nr, const std::int64_t* values, std::size_t n) override {
-    switch (t) {
-      case FmiType::int8: return set_integers<std::int8_t>(t, refs, nr, values, n);
-      case FmiType::uint8: return set_integers<std::uint8_t>(t, refs, nr, values, n);
-      case FmiType::int16: return set_integers<std::int16_t>(t, refs, nr, values, n);
-      case FmiType::uint16: return set_integers<std::uint16_t>(t, refs, nr, values, n);
-      case FmiType::int32: return set_integers<std::int32_t>(t, refs, nr, values, n);
-      case FmiType::uint32: return set_integers<std::uint32_t>(t, refs, nr, values, n);
-      case FmiType::uint64: return set_integers<std::uint64_t>(t, refs, nr, values, n);
-      default: return call_set<std::int64_t>(t, refs, nr, values, n);
-    }
+    with_integer_type(t, [&](auto tag) { set_integers<decltype(tag)>(t, refs, nr, values, n); });
   }
   void write(FmiType t, const std::uint32_t* refs, std::size_t nr, const bool* values, std::size_t n) override {
     call_set<bool>(t, refs, nr, values, n);
@@ -169,6 +166,7 @@ class Fmi3Component final : public FmuComponent {
   }
   template <class T>
   void get_integers(FmiType t, const std::uint32_t* refs, std::size_t nr, std::int64_t* values, std::size_t n) {
+    if constexpr (std::is_same_v<T, std::int64_t>) return call_get<T>(t, refs, nr, values, n);
     T* buffer = reinterpret_cast<T*>(raw_.data());
     call_get<T>(t, refs, nr, buffer, n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -182,6 +180,7 @@ class Fmi3Component final : public FmuComponent {
   }
   template <class T>
   void set_integers(FmiType t, const std::uint32_t* refs, std::size_t nr, const std::int64_t* values, std::size_t n) {
+    if constexpr (std::is_same_v<T, std::int64_t>) return call_set<T>(t, refs, nr, values, n);
     T* buffer = reinterpret_cast<T*>(raw_.data());
     for (std::size_t i = 0; i < n; ++i) {
       const bool below = values[i] < 0 && !std::is_signed_v<T>;
