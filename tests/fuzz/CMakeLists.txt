@@ -2,11 +2,12 @@
 # only the library it exercises. Seed corpora are in corpus/<name>/; .ci/fuzz builds and runs them for a bounded time,
 # bench/fuzz_long.sh for 10^7 executions each. The harnesses run from the source folder (paths in the inputs, such as a
 # scenario's parameter sets, resolve against it).
-set(marops_fuzzers protocol scenario sweep numeric_table)
+set(marops_fuzzers protocol scenario sweep numeric_table directional_spectrum)
 set(protocol_libs marops_protocol)
 set(scenario_libs marops_config marops_models)
 set(sweep_libs marops_sweep_file)
 set(numeric_table_libs marops_core)
+set(directional_spectrum_libs marops_models_ocean)
 foreach(name IN LISTS marops_fuzzers)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE ${${name}_libs})
