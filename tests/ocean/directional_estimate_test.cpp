@@ -92,20 +92,21 @@ void check_spread_sea(Spreading kind, double s, double r1_theory, double r2_theo
               est.sigma1_rad / deg, r.n_eff, est.variance_m2);
   // (1) the estimator against what the sea holds: the cross terms of components sharing a Welch bin (random phases,
   // beat periods longer than a segment) and the slope's finite difference (k d <= 0.2 in the band: 0.7 % on a
-  // slope, common to both axes but for the (k d)^2 cos^2 chi / 6 anisotropy) leave about 1 deg and 0.01 in r1;
-  // asserted: 2 deg and 0.02.
-  EXPECT_LT(std::fabs(angle_difference(est.theta1_rad, theta_realised)), 2.0 * deg);
-  EXPECT_NEAR(est.r1, r1_realised, 0.02);
+  // slope, common to both axes but for the (k d)^2 cos^2 chi / 6 anisotropy). Measured over 7 seeds: at most
+  // 0.4 deg and 0.0034 in r1; asserted: 1 deg and 0.01.
+  EXPECT_LT(std::fabs(angle_difference(est.theta1_rad, theta_realised)), 1.0 * deg);
+  EXPECT_NEAR(est.r1, r1_realised, 0.01);
   // (2) against theory: the N components draw their offsets independently, so the realised mean of sin(offset) and
   // cos(offset) scatter by sqrt(E[sin^2] / n_eff) and sqrt(Var[cos] / n_eff), E[sin^2] = (1 - r2) / 2,
-  // Var[cos] = (1 + r2) / 2 - r1^2. Asserted: 3.5 of those (realised scatter) plus the estimator's allowance above.
+  // Var[cos] = (1 + r2) / 2 - r1^2 (n_eff about 320: 1.6 deg and 0.007 for cos-2s s = 10; over 7 seeds the largest
+  // deviation was 2.4 deg and 0.019). Asserted: 3.5 of those (realised scatter) plus the estimator's allowance above.
   const double sd_direction = std::sqrt((1.0 - r2_theory) / 2.0 / r.n_eff) / r1_theory;
   const double sd_r1 = std::sqrt(((1.0 + r2_theory) / 2.0 - r1_theory * r1_theory) / r.n_eff);
-  EXPECT_LT(std::fabs(angle_difference(est.theta1_rad, 40.0 * deg)), 3.5 * sd_direction + 2.0 * deg)
+  EXPECT_LT(std::fabs(angle_difference(est.theta1_rad, 40.0 * deg)), 3.5 * sd_direction + 1.0 * deg)
       << "sd " << sd_direction / deg << " deg";
-  EXPECT_NEAR(est.r1, r1_theory, 3.5 * sd_r1 + 0.02) << "sd " << sd_r1;
+  EXPECT_NEAR(est.r1, r1_theory, 3.5 * sd_r1 + 0.01) << "sd " << sd_r1;
   EXPECT_NEAR(est.sigma1_rad, std::sqrt(2.0 * (1.0 - r1_theory)),
-              (3.5 * sd_r1 + 0.02) / std::sqrt(2.0 * (1.0 - r1_theory)));  // d sigma1 = d r1 / sigma1
+              (3.5 * sd_r1 + 0.01) / std::sqrt(2.0 * (1.0 - r1_theory)));  // d sigma1 = d r1 / sigma1
   // the variance of the record against Hs^2/16 (JONSWAP normalization ~1 %, band 99 %, 3-hour record ~3 %): 6 %
   EXPECT_NEAR(est.variance_m2 / (2.5 * 2.5 / 16.0), 1.0, 0.06);
 }
@@ -177,7 +178,7 @@ TEST(DirectionalEstimate, TableSeaGivesBackItsMeanDirectionAndVariance) {
               est.theta1_rad / deg, mean / deg, std::atan2(r.b1, r.a1) / deg + 360.0, est.variance_m2,
               table.variance(0), est.r1);
   // Every cell has its component, so the components' mean direction differs from the table's only by the uniform
-  // draw inside the 10-deg cells (sd 10/sqrt(12) deg / sqrt(n_eff) / r1, well under 1 deg); the estimator adds about
+  // draw inside the 10-deg cells (sd 10/sqrt(12) deg / sqrt(n_eff) / r1, well under 1 deg); the estimator adds up to
   // 1 deg (as above). Asserted: 2 deg.
   EXPECT_LT(std::fabs(angle_difference(est.theta1_rad, mean)), 2.0 * deg);
   // variance of a 3-hour record of a sum with random phases: cross terms of components closer than 1/T average to a
