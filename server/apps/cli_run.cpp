@@ -1,5 +1,6 @@
 #include "cli_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +34,28 @@ struct RunOptions {
   bool quiet = false;
   bool plot = false;
   bool degrees = false;
+  bool profile = false;
 };
+
+// With --profile: the wall time of the stepping by part, largest first (Execution::profile, step_profile.hpp).
+void print_profile(const Execution& e) {
+  const StepProfile& p = e.profile();
+  std::vector<std::pair<std::string, double>> parts;
+  for (std::size_t i = 0; i < p.component_s.size(); ++i) parts.emplace_back(e.system().name(i), p.component_s[i]);
+  parts.emplace_back("(transfer)", p.transfer_s);
+  parts.emplace_back("(observers)", p.observers_s);
+  parts.emplace_back("(commands, events)", p.commands_and_events_s);
+  std::stable_sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  const double total = p.total_s();
+  std::cout << "  time by component (--profile: wall time of " << p.steps << " steps, " << std::setprecision(3)
+            << total << " s)\n";
+  for (const auto& [name, s] : parts) {
+    std::cout << "    " << std::left << std::setw(18) << name << std::right << std::setw(9) << std::setprecision(3) << s
+              << " s " << std::setw(6) << std::setprecision(1) << (total > 0 ? 100.0 * s / total : 0.0) << " %  "
+              << std::setprecision(2) << (p.steps > 0 ? 1e6 * s / static_cast<double>(p.steps) : 0.0)
+              << " us per step\n";
+  }
+}
 
 void print_summary(const Scenario& s, const Execution& e, double wall_s, const RealTimePacer* pacer, const fs::path& out,
                    std::int64_t rows, bool failed) {
@@ -69,6 +91,7 @@ void print_summary(const Scenario& s, const Execution& e, double wall_s, const R
     }
     std::cout << std::fixed << "\n";
   }
+  if (e.profiling()) print_profile(e);
 }
 
 int run_scenario(const RunOptions& o) {
@@ -133,6 +156,7 @@ int run_scenario(const RunOptions& o) {
 
   // A parameter refused at initialization is a configuration error (exit 2, named where the value was set); nothing
   // has been recorded yet.
+  if (o.profile) e.enable_profile();
   initialize_scenario(scenario);
   ProgressBar bar(!o.quiet && stderr_is_terminal());
   const auto wall0 = std::chrono::steady_clock::now();
@@ -193,6 +217,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_flag("--plot", options->plot,
                 "Also write DIR/plot.svg with the recorded variables (up to 16 panels; a glob in the recording list "
                 "plots outputs only)");
+  run->add_flag("--profile", options->profile,
+                "Also print the wall time of the stepping by component (and transfer, observers, commands and "
+                "events); the clock is read around each component's step, which costs a little");
   run->add_flag("--deg", options->degrees, "With --plot: show angles (rad, rad/s, rad/s2) in degrees");
   run->callback([options, rt, &exit_code] {
     options->realtime_given = rt->count() > 0;

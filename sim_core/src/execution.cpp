@@ -1,5 +1,6 @@
 #include "marops/core/execution.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -255,11 +256,27 @@ void Execution::apply_events() {
   }
 }
 
+void Execution::enable_profile() {
+  profiling_ = true;
+  profile_.component_s.resize(system_->size(), 0.0);
+}
+
 void Execution::step() {
   if (!initialized_) throw_usage("Execution::step before initialize()");
   if (failed_) throw_usage("Execution::step after a failure: " + failure_message_);
+  using clock = std::chrono::steady_clock;
+  const bool timing = profiling_;
+  clock::time_point mark;
+  // Adds the time since the last mark to `bucket` and moves the mark (only when profiling).
+  const auto lap = [&](double& bucket) {
+    const clock::time_point now = clock::now();
+    bucket += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  if (timing) mark = clock::now();
   apply_commands();
   apply_events();
+  if (timing) lap(profile_.commands_and_events_s);
   // Every due component steps from the inputs set by the last transfer (the same snapshot for all).
   for (std::size_t i = 0; i < system_->size(); ++i) {
     const int m = system_->step_multiple(i);
@@ -280,11 +297,17 @@ void Execution::step() {
       failure_message_ = "'" + system_->name(i) + "' failed at t = " + std::to_string(to_seconds(time_)) + " s: " + e.what();
       throw Error(ErrorCategory::model, failure_message_);
     }
+    if (timing) lap(profile_.component_s[i]);
   }
   transfer(false);
+  if (timing) lap(profile_.transfer_s);
   ++step_count_;
   time_ = start_time_ + step_count_ * base_step_;
   for (auto& o : observers_) o->on_step(*this);
+  if (timing) {
+    lap(profile_.observers_s);
+    ++profile_.steps;
+  }
 }
 
 void Execution::stop_observers() {

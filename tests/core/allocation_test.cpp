@@ -22,9 +22,16 @@ TEST(Allocation, StepLoopAllocatesNothingOnceInitialized) {
   for (int i = 0; i < 5000; ++i) s.execution->step();
   const long after = testing::heap_allocations();
   EXPECT_EQ(after - before, 0) << "allocations in 5000 steps";
+  // `marops run --profile` reads the clock around each part of the step and still allocates nothing.
+  s.execution->enable_profile();
+  const long before_profiled = testing::heap_allocations();
+  for (int i = 0; i < 5000; ++i) s.execution->step();
+  const long after_profiled = testing::heap_allocations();
+  EXPECT_EQ(after_profiled - before_profiled, 0) << "allocations in 5000 profiled steps";
+  EXPECT_EQ(s.execution->profile().steps, 5000);
   // The counter itself works: a heap allocation is seen.
   auto probe = std::make_unique<double>(1.0);
-  EXPECT_GT(testing::heap_allocations(), after);
+  EXPECT_GT(testing::heap_allocations(), after_profiled);
 }
 
 }  // namespace marops

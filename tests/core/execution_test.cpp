@@ -272,3 +272,38 @@ TEST(CommandInbox, TryDrainUnderAConcurrentPusherLosesNothing) {
 }
 
 }  // namespace marops
+
+namespace marops {
+
+// --profile's split (step_profile.hpp): one bucket per instance in system order, only due components' steps timed,
+// only the steps after enable_profile counted, and the results the same with the clock read or not.
+TEST(Execution, ProfileTimesOnlyDueStepsAndLeavesResultsUnchanged) {
+  auto run = [](bool profile) {
+    auto s = std::make_unique<System>();
+    add(*s, "clock", std::make_unique<Clock>());
+    auto& gain = add(*s, "gain", std::make_unique<Gain>());
+    add(*s, "slow", std::make_unique<Gain>(), 5);
+    s->connect({"clock.t", "gain.u", 2.0, 1.0, ""});
+    auto e = std::make_unique<Execution>(std::move(s), from_seconds(0.1));
+    e->initialize();
+    e->step();  // step 0: every component is due
+    if (profile) e->enable_profile();
+    for (int k = 1; k < 5; ++k) e->step();  // steps 1..4: "slow" (multiple 5) is not due
+    return std::make_pair(std::move(e), gain.y);
+  };
+  auto [plain, plain_y] = run(false);
+  auto [profiled, profiled_y] = run(true);
+  EXPECT_EQ(plain_y, profiled_y);
+  EXPECT_FALSE(plain->profiling());
+  EXPECT_EQ(plain->profile().steps, 0);
+  ASSERT_TRUE(profiled->profiling());
+  const StepProfile& p = profiled->profile();
+  EXPECT_EQ(p.steps, 4);
+  ASSERT_EQ(p.component_s.size(), 3u);
+  EXPECT_EQ(p.component_s[2], 0.0) << "a component that was not due was timed";
+  for (double c : p.component_s) EXPECT_GE(c, 0.0);
+  EXPECT_GE(p.transfer_s, 0.0);
+  EXPECT_GE(p.observers_s, 0.0);
+}
+
+}  // namespace marops

@@ -54,3 +54,47 @@ TEST(CraneScenario, HeaveCompensationExampleCancelsThePayloadHeave) {
   // AHC on: the 80 % reduction asked for by the issue (the winch lag leaves ~5 %).
   EXPECT_LT(on, 0.2 * off) << "off " << off << " on " << on;
 }
+
+namespace {
+
+struct CraneSolverLoad {
+  double steps_per_macro = 0.0;
+  double failures_per_macro = 0.0;
+};
+
+// The crane's CVODE in the full ship chain of gunnerus_crane.json (vessel in 100 wave components, DP on at 50 s, the
+// crane taking the ship's motion and loading it): internal steps and error-test failures per macro step over the
+// first `duration_s` (the counters are deterministic, so this is not a timing test).
+CraneSolverLoad coupled_crane_solver_load(double duration_s, const std::string& extrapolation_order) {
+  marops::ScenarioOverrides overrides;
+  overrides.duration_s = duration_s;
+  overrides.sets.emplace_back("crane.ship_motion_extrapolation", extrapolation_order, "test");
+  auto s = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_crane.json",
+                                 marops::models::builtin_registry(), overrides);
+  auto& e = *s.execution;
+  e.initialize();
+  e.run_until(s.start_time + s.duration);
+  EXPECT_FALSE(e.failed()) << e.failure_message();
+  const auto& crane = e.system().component(e.system().resolve("crane.wireTension").instance);
+  const auto statistics = crane.statistics();
+  const double macro = static_cast<double>(e.step_count());
+  return {marops::statistic(statistics, "steps") / macro, marops::statistic(statistics, "error_test_failures") / macro};
+}
+
+}  // namespace
+
+// Issue 12's bound: in the coupled system the crane's CVODE takes under 1.5 internal steps and under 0.1 error-test
+// failures per macro step. A discontinuous payload right-hand side (the tip acceleration jumping at each macro-step
+// boundary) makes Adams fail its error test at about every second boundary: 2.2 steps and 0.58 failures per macro
+// step were measured with the second-order ship-motion extrapolation, whose acceleration jumps by h times the hull's
+// jerk; the third-order one (the default) jumps by O(h^2) (docs/models/crane.md "Motion transfer"). 120 s take in
+// DP switching on at 50 s and the payload's start transient.
+TEST(CraneScenario, CoupledCraneSolverStaysUnderIssue12StepAndFailureBounds) {
+  const CraneSolverLoad third = coupled_crane_solver_load(120.0, "3");
+  EXPECT_LT(third.steps_per_macro, 1.5);
+  EXPECT_LT(third.failures_per_macro, 0.1);
+  // The same bound is not met with the boundary jump of the second-order extrapolation: the test sees the jump.
+  const CraneSolverLoad second = coupled_crane_solver_load(120.0, "2");
+  EXPECT_GT(second.failures_per_macro, 0.1) << "steps " << second.steps_per_macro;
+  EXPECT_GT(second.failures_per_macro, 5.0 * third.failures_per_macro);
+}

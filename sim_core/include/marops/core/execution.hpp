@@ -17,6 +17,7 @@
 #include "marops/core/event.hpp"
 #include "marops/core/observer.hpp"
 #include "marops/core/pacer.hpp"
+#include "marops/core/step_profile.hpp"
 #include "marops/core/system.hpp"
 
 namespace marops {
@@ -62,6 +63,11 @@ class Execution {
   // True when the variable is an input that a connection drives.
   bool is_connected_input(const VariableHandle& h) const;
 
+  // Time each step's parts from now on (step_profile.hpp; `marops run --profile`). Any time, also before initialize.
+  void enable_profile();
+  bool profiling() const { return profiling_; }
+  const StepProfile& profile() const { return profile_; }
+
  private:
   void apply_commands();
   void apply_events();
@@ -78,6 +84,8 @@ class Execution {
   bool failed_ = false;
   bool observers_stopped_ = false;
   bool terminated_ = false;
+  bool profiling_ = false;
+  StepProfile profile_;
   std::string failure_message_;
 
   std::shared_ptr<CommandInbox> inbox_;
