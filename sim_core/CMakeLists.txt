@@ -6,6 +6,7 @@ add_library(marops_core
   src/declared_state.cpp
   src/native_component.cpp
   src/cvode_integrator.cpp
+  src/serial_vector_ops.cpp
   src/continuous_component.cpp
   src/system.cpp
   src/suggest.cpp

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/serial_vector_ops.hpp"
 
 namespace marops {
 
@@ -76,6 +77,8 @@ CvodeIntegrator::CvodeIntegrator(std::string name, std::size_t state_size, const
   impl_->system = &system_;
   if (SUNContext_Create(nullptr, &impl_->context) != 0) throw Error(ErrorCategory::solver, name_ + ": SUNContext_Create failed");
   impl_->y = N_VNew_Serial(static_cast<sunindextype>(state_size), impl_->context);
+  // Before CVodeInit: CVODE's own vectors are clones of this one and take its operations (serial_vector_ops.hpp).
+  detail::use_compiled_serial_vector_ops(impl_->y);
   N_VConst(0.0, impl_->y);
   const bool bdf = options.method == IntegratorOptions::Method::bdf;
   impl_->memory = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, impl_->context);

@@ -5,6 +5,7 @@ marops_add_test(test_core
     enum_names_test.cpp
     declared_state_test.cpp
     cvode_integrator_test.cpp
+    serial_vector_ops_test.cpp
     system_test.cpp
     execution_test.cpp
     observer_test.cpp
