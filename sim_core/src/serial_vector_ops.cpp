@@ -113,23 +113,31 @@ realtype max_norm(N_Vector x) {
   return largest;
 }
 
-// z = c0 X0 + c1 X1 + ...: per element, the library's fallback (N_VScale, then N_VLinearSum(c_i, X_i, 1, z, z)).
+// z = c0 X0 + c1 X1 + ...: the library's fallback, N_VScale(c0, X0, z) then N_VLinearSum(c_i, X_i, 1, z, z) for
+// i = 1, 2, ..., pass after pass (z may be one of the X_i: each element depends on that element only).
 int linear_combination(int count, realtype* c, N_Vector* vectors, N_Vector z) {
   realtype* zd = data(z);
   const sunindextype n = length(z);
-  for (sunindextype j = 0; j < n; ++j) {
-    zd[j] = c[0] * data(vectors[0])[j];
-    for (int i = 1; i < count; ++i) zd[j] = c[i] * data(vectors[i])[j] + zd[j];
+  const realtype* x0 = data(vectors[0]);
+  for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
+  for (int i = 1; i < count; ++i) {
+    const realtype* xi = data(vectors[i]);
+    const realtype ci = c[i];
+    for (sunindextype j = 0; j < n; ++j) zd[j] = ci * xi[j] + zd[j];
   }
   return 0;
 }
 
-// Z_i = a_i x + Y_i: per element, the library's fallback (N_VLinearSum(a_i, x, 1, Y_i, Z_i) for each i in turn).
+// Z_i = a_i x + Y_i: the library's fallback, N_VLinearSum(a_i, x, 1, Y_i, Z_i) for i = 0, 1, ... in turn (a Z_i may
+// be x, which the later terms then read).
 int scale_add_multi(int count, realtype* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
-  realtype* xd = data(x);
+  const realtype* xd = data(x);
   const sunindextype n = length(x);
-  for (sunindextype j = 0; j < n; ++j) {
-    for (int i = 0; i < count; ++i) data(zs[i])[j] = a[i] * xd[j] + data(ys[i])[j];
+  for (int i = 0; i < count; ++i) {
+    const realtype* yd = data(ys[i]);
+    realtype* zd = data(zs[i]);
+    const realtype ai = a[i];
+    for (sunindextype j = 0; j < n; ++j) zd[j] = ai * xd[j] + yd[j];
   }
   return 0;
 }
