@@ -14,3 +14,47 @@ marops_add_test(test_fmi_allocation
   LIBS marops_fmi marops_allocation_counter
   LABELS fmi)
 target_compile_definitions(test_fmi_allocation PRIVATE MAROPS_FMU_DIR="${MAROPS_SHARED_DIR}/fmus")
+
+# FMUs built here from the project's own FMI 2.0 declarations (test_fmus/test_fmu.cpp), one per behaviour of doStep:
+# Counter behaves; Segfault, Abort and Hang misbehave from fail_at_s on. Each is a shared library staged with its
+# modelDescription.xml and zipped into <id>.fmu (cmake -E tar --format=zip) at build time. They are built without
+# the sanitizers, like a third party's binary: an intentional crash must reach the kernel as the signal it is.
+set(test_fmu_stage ${CMAKE_CURRENT_BINARY_DIR}/test_fmus)
+set(test_fmu_files)
+foreach(pair IN ITEMS "Counter;0" "Segfault;1" "Abort;2" "Hang;3")
+  list(GET pair 0 id)
+  list(GET pair 1 behaviour)
+  set(MAROPS_TEST_FMU_ID ${id})
+  configure_file(test_fmus/modelDescription.xml.in ${test_fmu_stage}/${id}/modelDescription.xml @ONLY)
+  add_library(marops_test_fmu_${id} MODULE test_fmus/test_fmu.cpp)
+  target_compile_definitions(marops_test_fmu_${id} PRIVATE MAROPS_TEST_FMU_BEHAVIOUR=${behaviour})
+  target_compile_options(marops_test_fmu_${id} PRIVATE -fno-sanitize=all -fvisibility=hidden)
+  target_link_options(marops_test_fmu_${id} PRIVATE -fno-sanitize=all)
+  set_target_properties(marops_test_fmu_${id} PROPERTIES PREFIX "" OUTPUT_NAME ${id}
+    LIBRARY_OUTPUT_DIRECTORY ${test_fmu_stage}/${id}/binaries/linux64)
+  add_custom_command(OUTPUT ${test_fmu_stage}/${id}.fmu
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${test_fmu_stage}/${id}.fmu
+    COMMAND ${CMAKE_COMMAND} -E tar cf ${test_fmu_stage}/${id}.fmu --format=zip modelDescription.xml binaries
+    WORKING_DIRECTORY ${test_fmu_stage}/${id}
+    DEPENDS marops_test_fmu_${id} ${test_fmu_stage}/${id}/modelDescription.xml
+    COMMENT "Zipping the test FMU ${id}.fmu")
+  list(APPEND test_fmu_files ${test_fmu_stage}/${id}.fmu)
+endforeach()
+add_custom_target(marops_test_fmus DEPENDS ${test_fmu_files})
+
+# Process isolation: the test FMUs and the Reference FMUs in the host process (on the FMU library alone), then
+# scenarios and a served run (an in-process server, as tests/server) whose FMU crashes. The host executable is named
+# by MAROPS_FMU_HOST (the tests set it: the test binaries are not next to it).
+marops_add_test(test_fmi_isolation
+  SOURCES fmu_isolation_test.cpp fmu_isolation_reference_test.cpp
+  LIBS marops_fmi
+  LABELS fmi)
+marops_add_test(test_fmi_isolation_served
+  SOURCES fmu_isolation_scenario_test.cpp fmu_isolation_served_test.cpp
+  LIBS marops_fmi marops_app
+  LABELS fmi)
+foreach(t IN ITEMS test_fmi_isolation test_fmi_isolation_served)
+  add_dependencies(${t} marops_test_fmus marops-fmu-host)
+  target_compile_definitions(${t} PRIVATE MAROPS_FMU_DIR="${MAROPS_SHARED_DIR}/fmus"
+    MAROPS_TEST_FMUS="${test_fmu_stage}" MAROPS_FMU_HOST_PATH="$<TARGET_FILE:marops-fmu-host>")
+endforeach()

@@ -53,9 +53,13 @@ struct Captured {
 // An imported FMU set up at t = 0 with a fixed step, its variables by name.
 class Fmu {
  public:
-  explicit Fmu(const std::string& path, double stop_s = 0.0, const std::string& instance = "fmu") {
+  explicit Fmu(const std::string& path, double stop_s = 0.0, const std::string& instance = "fmu",
+               marops::fmi::Isolation isolation = marops::fmi::Isolation::in_process,
+               double timeout_s = marops::fmi::default_timeout_s) {
     marops::fmi::ImportOptions options;
     options.cache_directory = test_cache();
+    options.isolation = isolation;
+    options.timeout_s = timeout_s;
     auto log = log_;
     options.log = [log](const marops::fmi::LogRecord& r) { log->records.push_back(r); };
     component_ = marops::fmi::import_fmu(path, options);

@@ -1,5 +1,6 @@
 #pragma once
-// FMU import: an FMI 2.0 or 3.0 Co-Simulation FMU as a marops Component, run in this process.
+// FMU import: an FMI 2.0 or 3.0 Co-Simulation FMU as a marops Component, run in this process or, isolated, in a
+// child process of its own (the host executable marops-fmu-host, over shared memory: docs/fmi.md, "Isolation").
 //
 //   auto c = marops::fmi::import_fmu("fmus/Drive.fmu");   // validated, extracted (cached), binary loaded
 //
@@ -25,9 +26,20 @@ struct LogRecord {
 };
 using LogSink = std::function<void(const LogRecord&)>;
 
+// Where the FMU's code runs: in this process (a crash in it ends the process), or in a child process whose crash,
+// abort, exit or hang fails the run and leaves this process running.
+enum class Isolation { in_process, process };
+const char* to_string(Isolation isolation);  // "in_process", "process"
+
+constexpr double default_timeout_s = 10.0;  // wall-clock time an isolated FMU has for one call
+constexpr double max_timeout_s = 86400.0;
+
 struct ImportOptions {
   std::string cache_directory;  // empty: default_cache_directory()
   LogSink log;                  // empty: each record to stderr as "fmu <instance> [<category>] <status>: <message>"
+  Isolation isolation = Isolation::in_process;
+  double timeout_s = default_timeout_s;  // process isolation: the wall-clock limit of one call (s, > 0)
+  std::string host_executable;  // process isolation: empty finds it (MAROPS_FMU_HOST, else next to this program)
 };
 
 // $XDG_CACHE_HOME/marops/fmu, else $HOME/.cache/marops/fmu, else <system temp>/marops-fmu.
@@ -38,7 +50,9 @@ std::string default_cache_directory();
 std::string cache_key(const std::string& fmu_path);
 
 // Opens, validates and loads an FMU. Throws Error(config) naming the file and what was expected (docs/fmi.md lists
-// every check), Error(io) when the file cannot be read or the cache cannot be written.
+// every check), Error(io) when the file cannot be read or the cache cannot be written. With process isolation the
+// description is read and the FMU extracted here, the binary is loaded by the child; a failure of the child to load
+// it is reported as in-process.
 std::unique_ptr<Component> import_fmu(const std::string& fmu_path, const ImportOptions& options = {});
 
 }  // namespace marops::fmi
