@@ -42,15 +42,14 @@ foreach(pair IN ITEMS "Counter;0" "Segfault;1" "Abort;2" "Hang;3")
 endforeach()
 add_custom_target(marops_test_fmus DEPENDS ${test_fmu_files})
 
-# Process isolation: the test FMUs and the Reference FMUs in the host process (on the FMU library alone), then
-# scenarios and a served run (an in-process server, as tests/server) whose FMU crashes. The host executable is named
+# Process isolation: the test FMUs and the Reference FMUs in the host process, and in scenarios; then a served run (an in-process server, as tests/server) whose FMU crashes. The host executable is named
 # by MAROPS_FMU_HOST (the tests set it: the test binaries are not next to it).
 marops_add_test(test_fmi_isolation
-  SOURCES fmu_isolation_test.cpp fmu_isolation_reference_test.cpp
-  LIBS marops_fmi
+  SOURCES fmu_isolation_test.cpp fmu_isolation_reference_test.cpp fmu_isolation_scenario_test.cpp
+  LIBS marops_fmi marops_config marops_models
   LABELS fmi)
 marops_add_test(test_fmi_isolation_served
-  SOURCES fmu_isolation_scenario_test.cpp fmu_isolation_served_test.cpp
+  SOURCES fmu_isolation_served_test.cpp
   LIBS marops_fmi marops_app
   LABELS fmi)
 foreach(t IN ITEMS test_fmi_isolation test_fmi_isolation_served)
