@@ -20,6 +20,18 @@ using protocol::ProtocolError;
 using protocol::SimCommand;
 using protocol::SimState;
 
+namespace {
+
+// The server outlives every client, model and FMU: an FMU component that names no "isolation" runs in a child
+// process here (docs/fmi.md), so that its crash or hang fails the run and not the server.
+Scenario load_served(const std::string& path, const ComponentRegistry& registry) {
+  ScenarioOverrides overrides;
+  overrides.isolate_fmus = true;
+  return load_scenario(path, registry, overrides);
+}
+
+}  // namespace
+
 // One execution with its alarm observer, its run record and the reader of the catalogue values each frame carries.
 struct SimulationHost::Run {
   Scenario scenario;
@@ -120,7 +132,7 @@ void SimulationHost::end_run() {
 
 void SimulationHost::load_initial(const std::string& path) {
   if (started_) throw_usage("load_initial after start");
-  begin_run(load_scenario(path, registry()), path);
+  begin_run(load_served(path, registry()), path);
   publish_state();
 }
 
@@ -267,7 +279,7 @@ std::optional<ProtocolError> SimulationHost::apply(const SimCommand& command) {
       }
       Scenario next;
       try {
-        next = load_scenario(file, registry());
+        next = load_served(file, registry());
       } catch (const std::exception& e) {
         return ProtocolError(ErrorCode::scenario_invalid, e.what(), command.kind == SimCommand::Kind::load ? "scenario" : "");
       }
@@ -278,7 +290,7 @@ std::optional<ProtocolError> SimulationHost::apply(const SimCommand& command) {
         // Initialization failed: try to come back to the previous scenario so the server always has a run.
         std::string message = e.what();
         try {
-          begin_run(load_scenario(scenario_file_, registry()), scenario_file_);
+          begin_run(load_served(scenario_file_, registry()), scenario_file_);
         } catch (const std::exception&) {
         }
         if (!run_) throw;  // nothing to run at all: the thread ends (reported by the caller)

@@ -85,10 +85,10 @@ void read_integrator(const JsonReader& in, double tolerance, SetupContext& conte
 // One component: created, set up, its parameter set and parameters applied, added to the system. Returns the merged
 // parameters for the resolved scenario.
 json add_component(const JsonReader& c, Scenario& s, const fs::path& directory, const ComponentRegistry& registry,
-                   System& system) {
+                   bool isolate_fmus, System& system) {
   // parameter_set_resolved_from: informational, in resolved scenarios (written next to the results of a run).
-  c.allow_keys({"name", "type", "fmu", "parameter_set", "parameters", "step_s", "integrator", "description",
-                "parameter_set_resolved_from"});
+  c.allow_keys({"name", "type", "fmu", "isolation", "timeout_s", "parameter_set", "parameters", "step_s", "integrator",
+                "description", "parameter_set_resolved_from"});
   const std::string name = c.at("name").string("an instance name");
   if (system.has_instance(name)) c.at("name").fail("instance '" + name + "' is defined twice");
   s.instance_origins[name] = c.where();
@@ -98,13 +98,33 @@ json add_component(const JsonReader& c, Scenario& s, const fs::path& directory, 
     // An imported FMU: "fmu" names its file, relative to the scenario's folder (docs/fmi.md).
     const JsonReader file = c.at("fmu");
     const fs::path fmu_path = directory / file.string("an FMU file (relative to the scenario)");
+    fmi::ImportOptions options;
+    options.isolation = isolate_fmus ? fmi::Isolation::process : fmi::Isolation::in_process;
+    if (const auto i = c.find("isolation")) {
+      const std::string what = "\"in_process\" or \"process\"";
+      const std::string isolation = i->string(what);
+      if (isolation == "process") options.isolation = fmi::Isolation::process;
+      else if (isolation == "in_process") options.isolation = fmi::Isolation::in_process;
+      else i->expected(what, config::JsonProblem::out_of_range);
+    }
+    if (const auto t = c.find("timeout_s")) {
+      const std::string what = "a wall-clock time in seconds > 0 and <= " + number_text(fmi::max_timeout_s);
+      options.timeout_s = t->positive(what);
+      if (options.timeout_s > fmi::max_timeout_s) t->expected(what, config::JsonProblem::out_of_range);
+      if (options.isolation != fmi::Isolation::process) {
+        t->fail("\"timeout_s\" limits an FMU run with \"isolation\": \"process\"; this one runs in process");
+      }
+    }
     try {
-      component = fmi::import_fmu(fmu_path.string());
+      component = fmi::import_fmu(fmu_path.string(), options);
     } catch (const Error& e) {
       file.fail(e.what());
     }
   } else {
     if (c.has("fmu")) c.at("fmu").fail("\"fmu\" names the file of a component of type \"fmu\"; this one is '" + type + "'");
+    for (const char* key : {"isolation", "timeout_s"}) {
+      if (c.has(key)) c.at(key).fail(std::string("\"") + key + "\" is for a component of type \"fmu\"; this one is '" + type + "'");
+    }
     try {
       component = registry.create(type);
     } catch (const Error& e) {
@@ -262,7 +282,7 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   if (components.elements().empty()) components.fail("expected at least one component");
   for (std::size_t i = 0; i < components.size(); ++i) {
     json& rc = resolved["components"][i];
-    rc["parameters"] = add_component(components.at(i), s, directory, registry, *system);
+    rc["parameters"] = add_component(components.at(i), s, directory, registry, overrides.isolate_fmus, *system);
     if (rc.contains("parameter_set")) {
       rc["parameter_set_resolved_from"] = rc["parameter_set"];
       rc.erase("parameter_set");

@@ -74,7 +74,7 @@ long futex(const std::atomic<std::uint32_t>& word, int op, std::uint32_t value, 
 }  // namespace
 
 bool wait_while_equal(const std::atomic<std::uint32_t>& word, std::uint32_t unexpected, long long timeout_ns) {
-  for (int spin = 0; spin < 2000; ++spin) {
+  for (int spin = 0; spin < 256; ++spin) {  // a few microseconds: a reply on another core comes that fast
     if (word.load(std::memory_order_acquire) != unexpected) return true;
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();

@@ -37,6 +37,8 @@ struct ScenarioOverrides {
   std::optional<std::uint64_t> seed;
   std::vector<ValueOverride> sets;  // applied in order, after the file's parameters
   std::vector<std::string> record;  // replaces the scenario's recording variables when given
+  // FMU components that name no "isolation" run in a child process (marops serve) rather than in this one.
+  bool isolate_fmus = false;
 };
 
 struct Scenario {
