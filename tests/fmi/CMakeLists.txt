@@ -50,7 +50,7 @@ marops_add_test(test_fmi_isolation
   LABELS fmi)
 marops_add_test(test_fmi_isolation_served
   SOURCES fmu_isolation_served_test.cpp
-  LIBS marops_fmi marops_app
+  LIBS marops_fmi marops_server marops_client
   LABELS fmi)
 foreach(t IN ITEMS test_fmi_isolation test_fmi_isolation_served)
   add_dependencies(${t} marops_test_fmus marops-fmu-host)

@@ -80,7 +80,7 @@ TEST(FmuIsolationServed, CrashingFmuFailsItsRunAndTheServerServesTheNext) {
     EXPECT_EQ(request(c, json{{"type", "ping"}, {"payload", 7}}, "alive")["type"], "pong");
 
     // The next run: another scenario, served to a new connection.
-    ASSERT_EQ(request(c, json{{"type", "control_acquire"}}, "acq")["type"], "ack");
+    ASSERT_EQ(request(c, json{{"type", "control_acquire"}}, "acq")["type"], "control");
     ASSERT_EQ(request(c, json{{"type", "sim"}, {"command", "load"}, {"scenario", "count"}}, "load")["type"], "ack");
     marops::client::Client next;
     next.connect(url);
