@@ -3,6 +3,7 @@
 
 #include "cli_hydro.hpp"
 #include "cli_inspect.hpp"
+#include "cli_operability.hpp"
 #include "cli_plot.hpp"
 #include "cli_run.hpp"
 #include "cli_sweep.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   marops::app::add_types_command(app, exit_code);
   marops::app::add_plot_command(app, exit_code);
   marops::app::add_sweep_command(app, exit_code);
+  marops::app::add_operability_command(app, exit_code);
   marops::app::add_hydro_command(app, exit_code);
   marops::app::add_server_commands(app, exit_code);
   try {

@@ -145,6 +145,7 @@ SweepDesign design_sweep(const Sweep& sweep) {
 ScenarioOverrides case_overrides(const Sweep& sweep, const SweepDesign& design, const Case& c) {
   ScenarioOverrides o;
   o.duration_s = sweep.duration_s;
+  o.base_step_s = sweep.base_step_s;
   o.sets = sweep.fixed_sets;
   for (std::size_t f = 0; f < sweep.factors.size(); ++f) {
     const auto& factor = sweep.factors[f];

@@ -177,25 +177,6 @@ Sampling read_sampling(const config::OrderedJsonReader& r) {
   return s;
 }
 
-std::vector<std::uint64_t> read_seeds(const config::OrderedJsonReader& r) {
-  std::vector<std::uint64_t> seeds;
-  const std::string what = "a number of replications from 1 to " + std::to_string(max_sweep_seeds) +
-                           " (seeds 0 to N-1) or a non-empty array of distinct seeds (integers >= 0)";
-  if (r.json().is_array()) {
-    if (r.size() == 0 || r.size() > max_sweep_seeds) r.expected(what, config::JsonProblem::out_of_range);
-    for (const auto& x : r.elements()) {
-      const std::uint64_t seed = x.unsigned_integer("a seed (an integer from 0 to 2^64 - 1)");
-      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) x.expected("a seed not given before", config::JsonProblem::out_of_range);
-      seeds.push_back(seed);
-    }
-    return seeds;
-  }
-  const std::uint64_t n = r.unsigned_integer(what);
-  if (n < 1 || n > max_sweep_seeds) r.expected(what, config::JsonProblem::out_of_range);
-  for (std::uint64_t k = 0; k < n; ++k) seeds.push_back(k);
-  return seeds;
-}
-
 Sweep read_document(const nlohmann::ordered_json& document, const std::string& path) {
   const config::OrderedJsonReader root(document, path);
   root.allow_keys({"scenario", "duration_s", "statistics_from_s", "statistics", "factors", "sampling", "seeds", "seed",
@@ -217,18 +198,7 @@ Sweep read_document(const nlohmann::ordered_json& document, const std::string& p
   statistics.require_array();
   for (const auto& e : statistics.elements()) s.statistics.push_back(read_statistic(e));
   if (s.statistics.empty()) statistics.expected("a non-empty array of variable names", config::JsonProblem::out_of_range);
-  if (const auto set = root.find("set")) {
-    for (const auto& [name, v] : set->members()) {
-      std::string text;
-      if (v.json().is_boolean()) {
-        text = v.boolean() ? "true" : "false";
-      } else {
-        v.number("a number or a boolean");
-        text = v.json().dump();
-      }
-      s.fixed_sets.emplace_back(name, text, v.where());
-    }
-  }
+  if (const auto set = root.find("set")) s.fixed_sets = read_fixed_sets(*set);
   if (const auto sampling = root.find("sampling")) s.sampling = read_sampling(*sampling);
   if (const auto seeds = root.find("seeds")) s.seeds = read_seeds(*seeds);
   if (const auto seed = root.find("seed")) s.seed = seed->unsigned_integer("the sweep's seed (an integer from 0 to 2^64 - 1)");
@@ -247,6 +217,40 @@ Sweep read_document(const nlohmann::ordered_json& document, const std::string& p
 }
 
 }  // namespace
+
+std::vector<std::uint64_t> read_seeds(const config::OrderedJsonReader& r) {
+  std::vector<std::uint64_t> seeds;
+  const std::string what = "a number of replications from 1 to " + std::to_string(max_sweep_seeds) +
+                           " (seeds 0 to N-1) or a non-empty array of distinct seeds (integers >= 0)";
+  if (r.json().is_array()) {
+    if (r.size() == 0 || r.size() > max_sweep_seeds) r.expected(what, config::JsonProblem::out_of_range);
+    for (const auto& x : r.elements()) {
+      const std::uint64_t seed = x.unsigned_integer("a seed (an integer from 0 to 2^64 - 1)");
+      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) x.expected("a seed not given before", config::JsonProblem::out_of_range);
+      seeds.push_back(seed);
+    }
+    return seeds;
+  }
+  const std::uint64_t n = r.unsigned_integer(what);
+  if (n < 1 || n > max_sweep_seeds) r.expected(what, config::JsonProblem::out_of_range);
+  for (std::uint64_t k = 0; k < n; ++k) seeds.push_back(k);
+  return seeds;
+}
+
+std::vector<ValueOverride> read_fixed_sets(const config::OrderedJsonReader& set) {
+  std::vector<ValueOverride> sets;
+  for (const auto& [name, v] : set.members()) {
+    std::string text;
+    if (v.json().is_boolean()) {
+      text = v.boolean() ? "true" : "false";
+    } else {
+      v.number("a number or a boolean");
+      text = v.json().dump();
+    }
+    sets.emplace_back(name, text, v.where());
+  }
+  return sets;
+}
 
 // Ordered: the levels of a factor are run (and shown) in the order written.
 Sweep read_sweep(const std::string& path) {

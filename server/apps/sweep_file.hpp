@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "marops/config/json_reader.hpp"
 #include "marops/config/scenario.hpp"
 
 namespace marops::app {
@@ -64,6 +65,7 @@ struct Sweep {
   std::string file;
   std::string scenario;
   std::optional<double> duration_s;
+  std::optional<double> base_step_s;  // not a sweep file field: set by an operation file (marops operability)
   double statistics_from_s = 0.0;
   std::string statistics_from_where;  // file and JSON path of statistics_from_s, for its errors
   std::vector<StatisticSpec> statistics;
@@ -80,6 +82,11 @@ struct Sweep {
 Sweep read_sweep(const std::string& path);
 // The same from the text of a sweep file, path naming it in messages and anchoring the scenario path.
 Sweep parse_sweep(std::string_view text, const std::string& path);
+
+// The parts of a sweep file other files share (operation files): `seeds` (a count N for seeds 0 to N-1, or an array of
+// distinct seeds) and `set` (an object variable -> number or boolean, each override named by its JSON path).
+std::vector<std::uint64_t> read_seeds(const config::OrderedJsonReader& seeds);
+std::vector<ValueOverride> read_fixed_sets(const config::OrderedJsonReader& set);
 
 // The largest numbers of samples and of seeds a sweep file may ask for.
 constexpr std::size_t max_sweep_samples = 1000000;

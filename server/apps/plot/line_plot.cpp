@@ -9,11 +9,6 @@
 
 namespace marops::app::plot {
 
-namespace {
-const char* const kColours[] = {"#1f5fa8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#7f8c8d", "#2c3e50"};
-constexpr int kColourCount = sizeof(kColours) / sizeof(kColours[0]);
-}  // namespace
-
 void write_line_plot(const std::vector<LinePanel>& panels, const std::string& title, const std::string& x_label,
                      const std::string& svg_path) {
   if (panels.empty()) throw_config(svg_path + ": no panels to plot");
@@ -62,7 +57,7 @@ void write_line_plot(const std::vector<LinePanel>& panels, const std::string& ti
     svg.text(18, ly, p.y_label, {{"text-anchor", "middle"}, {"transform", "rotate(-90 18 " + format_number(ly) + ")"}});
     for (std::size_t s = 0; s < p.series.size(); ++s) {
       const LineSeries& line = p.series[s];
-      const char* colour = kColours[s % kColourCount];
+      const char* colour = series_colour(s);
       std::vector<std::pair<double, double>> points;
       for (std::size_t i = 0; i < std::min(line.x.size(), line.y.size()); ++i) {
         if (std::isfinite(line.x[i]) && std::isfinite(line.y[i])) points.emplace_back(X(line.x[i]), Y(line.y[i]));

@@ -44,6 +44,11 @@ std::vector<double> ticks(double lo, double hi, int count) {
   return out;
 }
 
+const char* series_colour(std::size_t k) {
+  static const char* const colours[] = {"#1f5fa8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#7f8c8d", "#2c3e50"};
+  return colours[k % (sizeof(colours) / sizeof(colours[0]))];
+}
+
 std::string format_number(double v) {
   std::ostringstream s;
   s << v;

@@ -1,7 +1,9 @@
 #pragma once
 // The one SVG writer of the command-line applications (marops plot, marops run --plot, marops sweep): a document
 // built element by element, every attribute value and every text escaped for XML, numbers written in the C++ stream's
-// default form, plus the axis helpers the figures use. The figures themselves are in time_plot, box_plot and line_plot.
+// default form, plus the axis helpers the figures use. The figures themselves are in time_plot, box_plot, line_plot
+// and polar_plot.
+#include <cstddef>
 #include <initializer_list>
 #include <sstream>
 #include <string>
@@ -21,6 +23,8 @@ double tick_step(double span, int count);
 std::vector<double> ticks(double lo, double hi, int count);
 // A tick label: 4 significant digits, magnitudes below 1e-12 written as 0.
 std::string tick_label(double value);
+// The colour of series k of a figure (a palette of 8, repeating).
+const char* series_colour(std::size_t k);
 // A number as the C++ stream writes a double by default (6 significant digits), as in every attribute.
 std::string format_number(double value);
 
