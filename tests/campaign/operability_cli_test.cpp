@@ -54,7 +54,7 @@ TEST(OperabilityCli, SideLiftExampleBracketsTheLimitDeterministically) {
             "tp_s,heading_deg,outcome,limiting_hs_m,bracket_low_m,bracket_high_m,hs_seed_half_width_m,runs,failed_runs,"
             "limited_by,tip_heave_velocity.at_low,tip_heave_velocity.at_high,roll.at_low,roll.at_high,"
             "slack_margin.at_low,slack_margin.at_high");
-  const double min_m = 0.5, max_m = 4.5, tolerance_m = 0.5;  // the example's hs_search
+  const double min_m = 0.25, max_m = 4.25, tolerance_m = 0.5;  // the example's hs_search
   std::size_t bracketed = 0;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const auto& row = rows[r];
