@@ -203,6 +203,13 @@ bool Session::admit(ClientId id, Client& c, SessionOutput& out) {
   return true;
 }
 
+bool Session::admit_message(ClientId id, SessionOutput& out) {
+  const auto it = clients_.find(id);
+  if (it == clients_.end()) return false;
+  it->second.heard = clock_.now();
+  return admit(id, it->second, out);
+}
+
 void Session::receive(ClientId id, std::string_view text, bool binary, SessionOutput& out) {
   const auto it = clients_.find(id);
   if (it == clients_.end()) return;

@@ -84,6 +84,9 @@ class Session {
   // One WebSocket message (rate limit, decoding, the rules).
   void receive(ClientId client, std::string_view text, bool binary, SessionOutput& out);
   void handle(ClientId client, const protocol::DecodedMessage& message, SessionOutput& out);
+  // The rate limit alone, for a message of another protocol on the same connection (foxglove_session.hpp): true when
+  // the message may be handled; counts as hearing from the client (the lease timeout).
+  bool admit_message(ClientId client, SessionOutput& out);
   // Dead-man, hello and lease timeouts; call often (the server: every 20 ms).
   void tick(SessionOutput& out);
   // An alarm raised or cleared (by the host's alarm monitor): broadcast, and kept while active for welcome.

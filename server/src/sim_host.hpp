@@ -42,6 +42,7 @@ struct LoadedScenario {
   protocol::ScenarioInfo info;
   protocol::Catalogue catalogue;
   std::string hull_json;  // the body of GET /hull.json (hull_json.hpp), encoded once at load
+  std::optional<SceneHull> hull;  // the same hull (scene.hull), for the Foxglove scene (foxglove_scene.hpp)
 };
 
 

@@ -17,6 +17,7 @@
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
+#include "foxglove_session.hpp"
 #include "marops/core/version.hpp"
 #include "origin.hpp"
 #include "realtime.hpp"
@@ -49,6 +50,9 @@ class WsServer::Impl {
         options_(std::move(options)),
         session_(SessionConfig{std::string("marops ") + version_string, options_.token, options_.limits}, clock_,
                  host.inbox(), [&host] { return host.status(); }),
+        foxglove_(foxglove::Config{std::string("marops ") + version_string, 50.0,
+                                   std::to_string(std::chrono::system_clock::now().time_since_epoch().count())},
+                  session_),
         origins_(options_.bind_address, options_.port, options_.allowed_origins) {
     if (!is_loopback_address(options_.bind_address) && options_.token.empty()) {
       throw std::runtime_error("binding " + options_.bind_address +
@@ -77,7 +81,12 @@ class WsServer::Impl {
     endpoint_.set_message_handler([this](Hdl h, Endpoint::message_ptr m) { on_message(h, m); });
 
     host_.set_scenario_listener([this](std::shared_ptr<const LoadedScenario> s) {
-      boost::asio::post(io_, [this, s] { deliver([&](SessionOutput& out) { session_.set_scenario(s, out); }); });
+      boost::asio::post(io_, [this, s] {
+        deliver([&](SessionOutput& out) { session_.set_scenario(s, out); });
+        foxglove::Output fox;
+        foxglove_.set_scenario(s, fox);
+        send_foxglove(fox);
+      });
     });
     host_.set_state_listener([this] { boost::asio::post(io_, [this] { broadcast_status(); }); });
   }
@@ -87,6 +96,8 @@ class WsServer::Impl {
   void start() {
     SessionOutput none;
     session_.set_scenario(host_.scenario(), none);  // no client yet
+    foxglove::Output no_client;
+    foxglove_.set_scenario(host_.scenario(), no_client);
     boost::system::error_code ec;
     const auto address = boost::asio::ip::make_address(
         options_.bind_address == "localhost" ? std::string("127.0.0.1") : options_.bind_address, ec);
@@ -177,10 +188,16 @@ class WsServer::Impl {
   void deliver(F&& call) {
     SessionOutput out;
     call(out);
+    foxglove::Output fox;
     for (const auto& m : out.messages) {
+      if (foxglove_.has(m.to)) {
+        foxglove_.from_session(m.to, m.text, fox);
+        continue;
+      }
       const auto it = handles_.find(m.to);
       if (it != handles_.end()) send(it->second, m.text);
     }
+    send_foxglove(fox);
     for (const auto& c : out.close) {
       const auto it = handles_.find(c.client);
       websocketpp::lib::error_code ec;
@@ -195,10 +212,29 @@ class WsServer::Impl {
       std::string text = error ? protocol::encode_error(id, error->code(), error->what(), error->field())
                                : protocol::encode_ack(id, "sim");
       boost::asio::post(io_, [this, client, text = std::move(text)] {
+        if (foxglove_.has(client)) {
+          foxglove::Output fox;
+          foxglove_.from_session(client, text, fox);
+          send_foxglove(fox);
+          return;
+        }
         const auto it = handles_.find(client);
         if (it != handles_.end()) send(it->second, text);
       });
     });
+  }
+
+  // Foxglove frames; message data and time frames are skipped for a client whose send buffer is full.
+  void send_foxglove(const foxglove::Output& fox) {
+    for (const auto& m : fox.messages) {
+      const auto it = handles_.find(m.to);
+      if (it == handles_.end()) continue;
+      websocketpp::lib::error_code ec;
+      auto con = endpoint_.get_con_from_hdl(it->second, ec);
+      if (ec || !con) continue;
+      if (m.droppable && con->get_buffered_amount() > options_.limits.max_send_buffer_bytes) continue;
+      con->send(m.data, m.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text);
+    }
   }
 
   void broadcast_status() {
@@ -224,17 +260,31 @@ class WsServer::Impl {
       con->set_body("forbidden: the page's origin may not open this server's WebSocket (marops serve --allow-origin)\n");
       return false;
     }
-    if (request_path(con) != "/ws") {
+    // marops.v1 (also without a subprotocol) at /ws; foxglove.websocket.v1 at / and /ws (docs/foxglove.md).
+    const auto& offered = con->get_requested_subprotocols();
+    const auto offers = [&](const char* name) { return std::find(offered.begin(), offered.end(), name) != offered.end(); };
+    const bool foxglove = !offers(protocol::protocol_version) && offers(foxglove::subprotocol);
+    const std::string path = request_path(con);
+    if (path != "/ws" && !(foxglove && path == "/")) {
       con->set_status(websocketpp::http::status_code::not_found);
       return false;
     }
-    const auto& offered = con->get_requested_subprotocols();
     if (offered.empty()) return true;
-    if (std::find(offered.begin(), offered.end(), protocol::protocol_version) == offered.end()) {
-      con->set_status(websocketpp::http::status_code::bad_request, "subprotocol marops.v1 required");
+    if (!foxglove && !offers(protocol::protocol_version)) {
+      con->set_status(websocketpp::http::status_code::bad_request, "subprotocol marops.v1 or foxglove.websocket.v1 required");
       return false;
     }
-    con->select_subprotocol(protocol::protocol_version);
+    if (foxglove) {
+      // No message of that protocol carries a token: it comes in the URL's query, and a wrong one is refused here.
+      const auto token = foxglove::query_parameter(con->get_resource(), "token");
+      if (token && !options_.token.empty() && *token != options_.token) {
+        con->set_status(websocketpp::http::status_code::unauthorized);
+        con->replace_header("Content-Type", "text/plain; charset=utf-8");
+        con->set_body("unauthorized: wrong token\n");
+        return false;
+      }
+    }
+    con->select_subprotocol(foxglove ? foxglove::subprotocol : protocol::protocol_version);
     return true;
   }
 
@@ -255,6 +305,12 @@ class WsServer::Impl {
   void on_open(Hdl h) {
     if (closing_) return;
     std::string refusal;
+    websocketpp::lib::error_code con_ec;
+    auto con = endpoint_.get_con_from_hdl(h, con_ec);
+    if (!con_ec && con && con->get_subprotocol() == foxglove::subprotocol) {
+      open_foxglove(h, *con);
+      return;
+    }
     const auto id = session_.open(refusal);
     if (!id) {
       send(h, refusal);
@@ -267,6 +323,24 @@ class WsServer::Impl {
     handles_.emplace(*id, h);
   }
 
+  void open_foxglove(Hdl h, Endpoint::connection_type& con) {
+    std::string refusal;
+    SessionOutput session_out;
+    foxglove::Output fox;
+    const auto id = foxglove_.open(foxglove::query_parameter(con.get_resource(), "token"), refusal, session_out, fox);
+    if (!id) {
+      send(h, refusal);
+      websocketpp::lib::error_code ec;
+      endpoint_.close(h, websocketpp::close::status::try_again_later, "too many clients", ec);
+      return;
+    }
+    if (!options_.quiet) std::cerr << "marops serve: client " << session_.client_name(*id) << " (foxglove) connected\n";
+    connections_.emplace(h, *id);
+    handles_.emplace(*id, h);
+    send_foxglove(fox);
+    deliver([&](SessionOutput& out) { out = std::move(session_out); });
+  }
+
   void on_close(Hdl h) {
     const auto it = connections_.find(h);
     if (it == connections_.end()) return;
@@ -274,18 +348,29 @@ class WsServer::Impl {
     if (!options_.quiet) std::cerr << "marops serve: client " << session_.client_name(id) << " disconnected\n";
     connections_.erase(it);
     handles_.erase(id);
+    const bool foxglove = foxglove_.has(id);
     if (closing_) {
       SessionOutput ignored;
-      session_.close(id, ignored);
+      if (foxglove) foxglove_.close(id, ignored);
+      else session_.close(id, ignored);
       return;
     }
-    deliver([&](SessionOutput& out) { session_.close(id, out); });
+    deliver([&](SessionOutput& out) {
+      if (foxglove) foxglove_.close(id, out);
+      else session_.close(id, out);
+    });
   }
 
   void on_message(Hdl h, Endpoint::message_ptr m) {
     const auto it = connections_.find(h);
     if (it == connections_.end() || closing_) return;
     const bool binary = m->get_opcode() != websocketpp::frame::opcode::text;
+    if (foxglove_.has(it->second)) {
+      foxglove::Output fox;
+      deliver([&](SessionOutput& out) { foxglove_.receive(it->second, m->get_payload(), binary, out, fox); });
+      send_foxglove(fox);
+      return;
+    }
     deliver([&](SessionOutput& out) { session_.receive(it->second, m->get_payload(), binary, out); });
   }
 
@@ -312,6 +397,9 @@ class WsServer::Impl {
         session_.alarm(protocol::AlarmInfo{a.name, a.raised, a.t, a.value, a.threshold, a.message}, out);
       });
     }
+    foxglove::Output fox;
+    foxglove_.frame(frame, fox);
+    send_foxglove(fox);
     telemetry_.begin(frame);
     for (auto& [hdl, id] : connections_) {
       Subscription* s = session_.due(id, frame.generation, frame.step);
@@ -350,6 +438,7 @@ class WsServer::Impl {
   ServerOptions options_;
   SteadyClock clock_;
   Session session_;
+  foxglove::FoxgloveSession foxglove_;
   OriginPolicy origins_;
   TelemetryEncoder telemetry_;
   boost::asio::io_context io_;

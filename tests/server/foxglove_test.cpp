@@ -1,0 +1,457 @@
+// The foxglove.websocket.v1 side without sockets (server/src/foxglove_*.hpp): the binary framing byte by byte, the
+// component messages and their schemas, the frame tree against the crane's published kinematics
+// (docs/models/crane.md), and the session rules against a hand-driven clock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "foxglove_session.hpp"
+#include "marops/core/math/constants.hpp"
+#include "marops/core/math/frames.hpp"
+
+namespace marops::server {
+namespace {
+
+using nlohmann::json;
+namespace fg = foxglove;
+
+class FakeClock : public Clock {
+ public:
+  time_point now() const override { return now_; }
+  void advance(std::chrono::nanoseconds d) { now_ += d; }
+
+ private:
+  time_point now_{std::chrono::seconds(1000)};
+};
+
+protocol::VariableInfo variable(const std::string& name, Causality causality, VariableType type = VariableType::real,
+                                const std::string& unit = "") {
+  protocol::VariableInfo v;
+  v.name = name;
+  v.type = type;
+  v.causality = causality;
+  v.unit = unit;
+  v.description = "the " + name;
+  v.handle = VariableHandle{0, type, 0, causality};
+  return v;
+}
+
+// ---- binary framing ----
+
+TEST(FoxgloveWire, MessageDataIsOpcodeSubscriptionTimestampPayloadLittleEndian) {
+  const std::string frame = fg::message_data(0x01020304u, 0x1122334455667788ull, "{}");
+  ASSERT_EQ(frame.size(), 1u + 4u + 8u + 2u);
+  const std::string expected_header("\x01\x04\x03\x02\x01\x88\x77\x66\x55\x44\x33\x22\x11", 13);
+  EXPECT_EQ(frame.substr(0, 13), expected_header);
+  EXPECT_EQ(frame.substr(13), "{}");
+}
+
+TEST(FoxgloveWire, TimeFrameIsOpcodeTwoAndNanoseconds) {
+  const std::string frame = fg::time_frame(1500000000ull);  // 1.5 s
+  ASSERT_EQ(frame.size(), 9u);
+  EXPECT_EQ(frame[0], '\x02');
+  EXPECT_EQ(fg::read_u64(frame, 1), 1500000000ull);
+}
+
+TEST(FoxgloveWire, ClientBinaryFramesDecodeOrAreRefusedWithAReason) {
+  std::string publish("\x01", 1);
+  fg::append_u32(publish, 7);
+  publish += "{\"x\":1}";
+  const auto p = fg::decode_client_binary(publish);
+  EXPECT_EQ(p.opcode, fg::ClientOpcode::message_data);
+  EXPECT_EQ(p.channel_or_service_id, 7u);
+  EXPECT_EQ(p.payload, "{\"x\":1}");
+
+  std::string call("\x02", 1);
+  fg::append_u32(call, 3);
+  fg::append_u32(call, 99);
+  fg::append_u32(call, 4);
+  call += "json{}";
+  const auto c = fg::decode_client_binary(call);
+  EXPECT_EQ(c.opcode, fg::ClientOpcode::service_call_request);
+  EXPECT_EQ(c.channel_or_service_id, 3u);
+  EXPECT_EQ(c.call_id, 99u);
+  EXPECT_EQ(c.encoding, "json");
+  EXPECT_EQ(c.payload, "{}");
+
+  EXPECT_THROW(fg::decode_client_binary(""), std::invalid_argument);
+  EXPECT_THROW(fg::decode_client_binary(std::string("\x01\x00", 2)), std::invalid_argument);
+  std::string overrun = call.substr(0, 9);
+  fg::append_u32(overrun, 1000);  // an encoding longer than the frame
+  EXPECT_THROW(fg::decode_client_binary(overrun), std::invalid_argument);
+  EXPECT_THROW(fg::decode_client_binary(std::string("\x09\x00\x00\x00\x00", 5)), std::invalid_argument);
+}
+
+TEST(FoxgloveWire, TokenComesFromTheQueryPercentDecoded) {
+  EXPECT_EQ(fg::query_parameter("/?token=a%20b+c", "token"), std::optional<std::string>("a b c"));
+  EXPECT_EQ(fg::query_parameter("/ws?x=1&token=s3cr%2Ft", "token"), std::optional<std::string>("s3cr/t"));
+  EXPECT_EQ(fg::query_parameter("/?tokens=1", "token"), std::nullopt);
+  EXPECT_EQ(fg::query_parameter("/", "token"), std::nullopt);
+}
+
+// ---- component messages ----
+
+protocol::Catalogue component_catalogue() {
+  return protocol::Catalogue(std::vector<protocol::VariableInfo>{
+      variable("ship.cgShipMotion.ned.north", Causality::output, VariableType::real, "m"),
+      variable("ship.cgShipMotion.ned.east", Causality::output, VariableType::real, "m"),
+      variable("ship.tip[1]", Causality::output),
+      variable("ship.tip[2]", Causality::output),
+      variable("ship.gap[1]", Causality::output),
+      variable("ship.gap[3]", Causality::output),
+      variable("ship.overload", Causality::output, VariableType::boolean),
+      variable("ship.count", Causality::output, VariableType::integer),
+      variable("ship.tip", Causality::output),  // collides with the array: keeps its full name
+      variable("ship.setpoint", Causality::input),
+      variable("other.y", Causality::output)});
+}
+
+TEST(FoxgloveComponent, OutputsNestByNameWithArraysFromZero) {
+  const auto catalogue = component_catalogue();
+  const auto instances = fg::instance_outputs(catalogue);
+  ASSERT_EQ(instances.size(), 2u);
+  EXPECT_EQ(instances[0].instance, "ship");
+  EXPECT_EQ(instances[0].indices.size(), 9u);  // not the input
+  const fg::ComponentMessage message(catalogue, instances[0].indices, "ship");
+  std::vector<double> values{1.5, -2.0, 10.0, 20.0, 5.0, 6.0, 1.0, 42.0, 7.0, 0.0, 0.0};
+  const json m = json::parse(message.encode(values, 2500000000ull));
+  EXPECT_EQ(m["timestamp"], (json{{"sec", 2}, {"nsec", 500000000}}));
+  EXPECT_EQ(m["cgShipMotion"]["ned"]["north"], 1.5);
+  EXPECT_EQ(m["cgShipMotion"]["ned"]["east"], -2.0);
+  EXPECT_EQ(m["tip"], (json{10.0, 20.0}));
+  EXPECT_EQ(m["gap"], (json{{"1", 5.0}, {"3", 6.0}}));  // a gap: object keys
+  EXPECT_EQ(m["overload"], true);
+  EXPECT_EQ(m["count"], 42);
+  EXPECT_EQ(m["ship.tip"], 7.0);
+  values[0] = std::nan("");
+  EXPECT_TRUE(json::parse(message.encode(values, 0))["cgShipMotion"]["ned"]["north"].is_null());
+}
+
+TEST(FoxgloveComponent, SchemaNamesTypesAndUnits) {
+  const auto catalogue = component_catalogue();
+  const fg::ComponentMessage message(catalogue, fg::instance_outputs(catalogue)[0].indices, "ship");
+  const json s = json::parse(message.schema());
+  EXPECT_EQ(s["type"], "object");
+  const json& north = s["properties"]["cgShipMotion"]["properties"]["ned"]["properties"]["north"];
+  EXPECT_EQ(north["type"], "number");
+  EXPECT_NE(north["description"].get<std::string>().find("[m]"), std::string::npos);
+  EXPECT_EQ(s["properties"]["tip"]["type"], "array");
+  EXPECT_EQ(s["properties"]["tip"]["minItems"], 2);
+  EXPECT_EQ(s["properties"]["overload"]["type"], "boolean");
+  EXPECT_EQ(s["properties"]["count"]["type"], "integer");
+  EXPECT_EQ(s["properties"]["timestamp"]["type"], "object");
+  for (const auto& key : {"cgShipMotion", "tip", "gap", "overload", "count", "ship.tip", "timestamp"}) {
+    EXPECT_NE(std::find(s["required"].begin(), s["required"].end(), key), s["required"].end()) << key;
+  }
+}
+
+// ---- frames ----
+
+struct CraneCase {
+  std::vector<protocol::VariableInfo> variables;
+  std::vector<double> values;
+  void add(const std::string& name, double value, Causality causality = Causality::output) {
+    variables.push_back(variable(name, causality));
+    values.push_back(value);
+  }
+};
+
+// A vessel "v" and a crane "k" in a posture, with tip and payload positions as the crane would publish them.
+CraneCase crane_case(double roll, double pitch, double yaw) {
+  CraneCase c;
+  c.add("v.cgShipMotion.ned.north", 10.0);
+  c.add("v.cgShipMotion.ned.east", -4.0);
+  c.add("v.cgShipMotion.ned.down", 0.3);
+  c.add("v.cgShipMotion.angularDisplacement.roll", roll);
+  c.add("v.cgShipMotion.angularDisplacement.pitch", pitch);
+  c.add("v.cgShipMotion.angularDisplacement.yaw", yaw);
+  c.add("k.slewAngle", -0.9);
+  c.add("k.mainBoomAngle", 0.3);
+  c.add("k.outerBoomAngle", 0.8);
+  c.add("k.telescopeExtension", 2.5);
+  c.add("k.input_x_rel_ap", 5.517, Causality::input);
+  c.add("k.input_y_rel_cl", 3.0, Causality::input);
+  c.add("k.input_z_rel_bl", 6.624, Causality::input);
+  c.add("k.input_cg_x_rel_ap", 14.0, Causality::input);
+  c.add("k.input_cg_y_rel_cl", 0.0, Causality::input);
+  c.add("k.input_cg_z_rel_bl", 3.7, Causality::input);
+  for (int i = 1; i <= 3; ++i) c.add("k.tipPosition[" + std::to_string(i) + "]", 0.0);
+  for (int i = 1; i <= 3; ++i) c.add("k.loadPosition[" + std::to_string(i) + "]", 0.0);
+  const double a = 0.38, b = 0.1, cc = 0.3, l0 = 1.0, l1 = 1.2, l2 = 4.5, l3 = 4.68;
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"a", a}, {"b", b}, {"c", cc}, {"l0", l0}, {"l1", l1}, {"l2", l2}, {"l3", l3}}) {
+    c.add("k." + name, value, Causality::parameter);
+  }
+  return c;
+}
+
+// The tip rel AP/BL from the kinematics of docs/models/crane.md (an independent statement of the same geometry).
+Eigen::Vector3d tip_ship_from_docs(const std::vector<double>& v) {
+  const double t1 = v[6], t2 = v[7], t3 = v[8], d4 = v[9];
+  const double a = v[22], b = v[23], c = v[24], l0 = v[25], l1 = v[26], l2 = v[27], l3 = v[28];
+  const double phi = t2 + t3;
+  const double rho = -a + l2 * std::cos(t2) + c * std::cos(phi) + (l3 + d4) * std::sin(phi);
+  const double x = rho * std::cos(t1) + b * std::sin(t1), y = rho * std::sin(t1) - b * std::cos(t1);
+  const double z = l0 + l1 + l2 * std::sin(t2) + c * std::sin(phi) - (l3 + d4) * std::cos(phi);
+  return {v[10] + x, v[11] - y, v[12] + z};  // p_ship = mount + (x_c, -y_c, z_c)
+}
+
+Eigen::Isometry3d pose_of(const std::vector<fg::Transform>& transforms, const std::string& child) {
+  for (const auto& t : transforms) {
+    if (t.child == child) return pose_of(transforms, t.parent) * (Eigen::Translation3d(t.translation) * t.rotation);
+  }
+  return Eigen::Isometry3d::Identity();  // "world"
+}
+
+TEST(FoxgloveFrames, VesselAxesAreEnuAndFlu) {
+  // Heading east (yaw 90 deg): forward is world x (east), port is world y (north). Heading north: forward is y.
+  const Eigen::Quaterniond east = fg::enu_flu_rotation(0, 0, math::pi / 2);
+  EXPECT_NEAR((east * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((east * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
+  const Eigen::Quaterniond north = fg::enu_flu_rotation(0, 0, 0);
+  EXPECT_NEAR((north * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
+  // Positive roll puts starboard down, so port (FLU y) rises.
+  const Eigen::Quaterniond rolled = fg::enu_flu_rotation(0.2, 0, 0);
+  EXPECT_GT((rolled * Eigen::Vector3d::UnitY()).z(), 0.19);
+  EXPECT_EQ(fg::enu_from_ned({1, 2, 3}), Eigen::Vector3d(2, 1, -3));
+}
+
+TEST(FoxgloveFrames, ChainPlacesTheTipWhereTheCraneKinematicsDoAndThePayloadAtItsPosition) {
+  CraneCase c = crane_case(0.05, -0.02, 1.1);
+  const Eigen::Vector3d tip_ship = tip_ship_from_docs(c.values);
+  // The tip and payload NED positions as the crane computes them: vessel position + R(euler) * lever.
+  const Eigen::Vector3d lever_frd(tip_ship.x() - c.values[13], tip_ship.y() - c.values[14], -(tip_ship.z() - c.values[15]));
+  const double euler[3] = {c.values[3], c.values[4], c.values[5]};
+  const Eigen::Vector3d tip_ned = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]) + math::rotation_ned_from_body(euler) * lever_frd;
+  const Eigen::Vector3d load_ned = tip_ned + Eigen::Vector3d(0.4, -0.2, 7.5);
+  for (int k = 0; k < 3; ++k) {
+    c.values[16 + k] = tip_ned[k];
+    c.values[19 + k] = load_ned[k];
+  }
+  const protocol::Catalogue catalogue(c.variables);
+  const fg::FrameTree tree(catalogue, "");
+  ASSERT_FALSE(tree.empty());
+  EXPECT_EQ(tree.vessel_frame(), "v");
+  ASSERT_EQ(tree.cranes(), std::vector<std::string>{"k"});
+  const auto transforms = tree.transforms(c.values);
+  ASSERT_EQ(transforms.size(), 7u);  // world->v, base, slew, main, outer, tip, payload
+  // Rounding only: a few operations on metre-sized numbers (1e-9 m is far below any motion).
+  const Eigen::Vector3d tip_world = pose_of(transforms, "k/tip").translation();
+  EXPECT_NEAR((tip_world - fg::enu_from_ned(tip_ned)).norm(), 0.0, 1e-9);
+  const Eigen::Vector3d tip_vessel = (pose_of(transforms, "v").inverse() * pose_of(transforms, "k/tip")).translation();
+  const Eigen::Vector3d expected_vessel(tip_ship.x() - c.values[13], -(tip_ship.y() - c.values[14]), tip_ship.z() - c.values[15]);
+  EXPECT_NEAR((tip_vessel - expected_vessel).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((pose_of(transforms, "k/payload").translation() - fg::enu_from_ned(load_ned)).norm(), 0.0, 1e-9);
+  const json m = json::parse(tree.encode(c.values, 10));
+  EXPECT_EQ(m["transforms"].size(), 7u);
+  EXPECT_EQ(m["transforms"][0]["parent_frame_id"], "world");
+}
+
+TEST(FoxgloveFrames, NoVesselNoTree) {
+  const protocol::Catalogue catalogue(std::vector<protocol::VariableInfo>{variable("plant.y", Causality::output)});
+  EXPECT_TRUE(fg::FrameTree(catalogue, "").empty());
+}
+
+// ---- the session ----
+
+std::shared_ptr<LoadedScenario> scenario(std::uint64_t generation) {
+  auto s = std::make_shared<LoadedScenario>();
+  s->generation = generation;
+  s->info.name = "unit";
+  s->info.base_step_s = 0.01;  // 100 Hz
+  s->catalogue = protocol::Catalogue(std::vector<protocol::VariableInfo>{
+      variable("plant.y", Causality::output, VariableType::real, "m"), variable("plant.u", Causality::input)});
+  return s;
+}
+
+class FoxgloveSessionTest : public ::testing::Test {
+ protected:
+  FoxgloveSessionTest()
+      : session_(config(), clock_, inbox_, [] { return HostStatus{}; }),
+        fox_(fg::Config{"marops test", 50.0, "s1"}, session_) {
+    inbox_.open(1);
+    SessionOutput out;
+    session_.set_scenario(scenario(1), out);
+    fg::Output fout;
+    fox_.set_scenario(scenario(1), fout);
+  }
+  static SessionConfig config() {
+    SessionConfig c;
+    c.limits.max_messages_per_s = 10.0;
+    c.limits.message_burst = 20.0;
+    c.limits.max_clients = 2;
+    return c;
+  }
+  // Opens a Foxglove client; routes what the marops.v1 session says to it back through the translation.
+  ClientId open(fg::Output& out) {
+    std::string refusal;
+    SessionOutput session_out;
+    const auto id = fox_.open(std::nullopt, refusal, session_out, out);
+    EXPECT_TRUE(id.has_value());
+    route(session_out, out);
+    return *id;
+  }
+  void route(const SessionOutput& session_out, fg::Output& out) {
+    for (const auto& m : session_out.messages) {
+      if (fox_.has(m.to)) fox_.from_session(m.to, m.text, out);
+    }
+  }
+  void send(ClientId id, const json& message, fg::Output& out) {
+    SessionOutput session_out;
+    fox_.receive(id, message.dump(), false, session_out, out);
+    route(session_out, out);
+  }
+  static std::vector<json> texts(const fg::Output& out) {
+    std::vector<json> v;
+    for (const auto& m : out.messages) {
+      if (!m.binary) v.push_back(json::parse(m.data));
+    }
+    return v;
+  }
+  std::uint32_t channel_id(const std::string& topic) const {
+    for (const auto& c : fox_.channels()) {
+      if (c.advert.topic == topic) return c.advert.id;
+    }
+    ADD_FAILURE() << "no channel " << topic;
+    return 0;
+  }
+  Frame frame(std::int64_t step) const {
+    Frame f;
+    f.generation = 1;
+    f.step = step;
+    f.time = step * 10000000;
+    f.values = {0.25 * static_cast<double>(step), 0.0};
+    return f;
+  }
+
+  FakeClock clock_;
+  CommandInbox inbox_;
+  Session session_;
+  fg::FoxgloveSession fox_;
+};
+
+TEST_F(FoxgloveSessionTest, ConnectingSendsServerInfoThenEveryChannel) {
+  fg::Output out;
+  open(out);
+  const auto t = texts(out);
+  ASSERT_GE(t.size(), 2u);
+  EXPECT_EQ(t[0]["op"], "serverInfo");
+  EXPECT_EQ(t[0]["capabilities"], json::array({"time"}));
+  EXPECT_EQ(t[0]["sessionId"], "s1");
+  EXPECT_EQ(t[1]["op"], "advertise");
+  std::vector<std::string> topics;
+  for (const auto& c : t[1]["channels"]) {
+    topics.push_back(c["topic"]);
+    EXPECT_EQ(c["encoding"], "json");
+    EXPECT_TRUE(json::parse(c["schema"].get<std::string>()).is_object());
+  }
+  EXPECT_EQ(topics, (std::vector<std::string>{"/marops/plant", "/log"}));  // no vessel here: no /tf
+  EXPECT_EQ(session_.clients(), 1u);  // a client of the marops.v1 session too
+}
+
+TEST_F(FoxgloveSessionTest, SubscribedChannelsArriveAsMessageDataAtThePublicationRate) {
+  fg::Output out;
+  const ClientId id = open(out);
+  out.messages.clear();
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 7}, {"channelId", channel_id("/marops/plant")}}}}}, out);
+  EXPECT_TRUE(out.messages.empty());
+  fox_.frame(frame(1), out);  // 100 Hz steps, 50 Hz publication: odd steps are skipped
+  EXPECT_TRUE(out.messages.empty());
+  fox_.frame(frame(2), out);
+  ASSERT_EQ(out.messages.size(), 2u);
+  EXPECT_EQ(out.messages[0].data, fg::time_frame(20000000));
+  const std::string& data = out.messages[1].data;
+  ASSERT_TRUE(out.messages[1].binary);
+  EXPECT_EQ(data[0], '\x01');
+  EXPECT_EQ(fg::read_u32(data, 1), 7u);
+  EXPECT_EQ(fg::read_u64(data, 5), 20000000u);
+  EXPECT_EQ(json::parse(data.substr(13))["y"], 0.5);
+  out.messages.clear();
+  send(id, {{"op", "unsubscribe"}, {"subscriptionIds", {7}}}, out);
+  fox_.frame(frame(4), out);
+  ASSERT_EQ(out.messages.size(), 1u);  // the time frame alone
+}
+
+TEST_F(FoxgloveSessionTest, BadSubscriptionsAreRefusedWithAStatus) {
+  fg::Output out;
+  const ClientId id = open(out);
+  const auto plant = channel_id("/marops/plant");
+  out.messages.clear();
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", plant}}}}}, out);
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", channel_id("/log")}}}}}, out);  // id reused
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 2}, {"channelId", plant}}}}}, out);  // channel twice
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 3}, {"channelId", 999}}}}}, out);
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", -1}, {"channelId", plant}}}}}, out);
+  send(id, {{"op", "getParameters"}, {"parameterNames", json::array()}}, out);
+  const auto t = texts(out);
+  ASSERT_EQ(t.size(), 5u);
+  for (const auto& m : t) EXPECT_EQ(m["op"], "status");
+  EXPECT_EQ(t[0]["level"], 2);
+  EXPECT_NE(t[0]["message"].get<std::string>().find("in use"), std::string::npos);
+  EXPECT_NE(t[1]["message"].get<std::string>().find("subscribed already"), std::string::npos);
+  EXPECT_EQ(t[2]["level"], 1);
+  EXPECT_NE(t[4]["message"].get<std::string>().find("getParameters"), std::string::npos);
+  SessionOutput session_out;
+  fox_.receive(id, "not json", false, session_out, out);
+  fox_.receive(id, std::string("\x07", 1), true, session_out, out);
+  EXPECT_EQ(texts(out).size(), 7u);
+}
+
+TEST_F(FoxgloveSessionTest, AlarmsBecomeLogMessagesAndErrorsStatus) {
+  fg::Output out;
+  const ClientId id = open(out);
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 4}, {"channelId", channel_id("/log")}}}}}, out);
+  out.messages.clear();
+  SessionOutput session_out;
+  session_.alarm(protocol::AlarmInfo{"roll_limit", true, 12.5, 0.1, 0.087, "roll beyond limit"}, session_out);
+  route(session_out, out);
+  ASSERT_EQ(out.messages.size(), 1u);
+  const std::string& data = out.messages[0].data;
+  EXPECT_EQ(fg::read_u32(data, 1), 4u);
+  EXPECT_EQ(fg::read_u64(data, 5), 12500000000u);
+  const json log = json::parse(data.substr(13));
+  EXPECT_EQ(log["level"], 3);
+  EXPECT_EQ(log["name"], "alarm/roll_limit");
+  EXPECT_EQ(log["timestamp"], (json{{"sec", 12}, {"nsec", 500000000}}));
+}
+
+TEST_F(FoxgloveSessionTest, SharesTheClientLimitAndTheRateLimitWithMaropsV1) {
+  fg::Output out;
+  const ClientId id = open(out);
+  open(out);
+  std::string refusal;
+  SessionOutput session_out;
+  EXPECT_FALSE(fox_.open(std::nullopt, refusal, session_out, out).has_value());  // max_clients = 2
+  EXPECT_EQ(json::parse(refusal)["op"], "status");
+  out.messages.clear();
+  // The burst of 20 (the hello took one), then the rate limit's error, translated to a status.
+  for (int k = 0; k < 25; ++k) send(id, {{"op", "unsubscribe"}, {"subscriptionIds", json::array()}}, out);
+  const auto t = texts(out);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0]["level"], 2);
+  EXPECT_NE(t[0]["message"].get<std::string>().find("rate_limited"), std::string::npos);
+}
+
+TEST_F(FoxgloveSessionTest, ANewScenarioReadvertisesWithFreshIdsAndEndsSubscriptions) {
+  fg::Output out;
+  const ClientId id = open(out);
+  const auto old_plant = channel_id("/marops/plant");
+  send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", old_plant}}}}}, out);
+  out.messages.clear();
+  fox_.set_scenario(scenario(2), out);
+  const auto t = texts(out);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0]["op"], "unadvertise");
+  EXPECT_EQ(t[1]["op"], "advertise");
+  EXPECT_NE(channel_id("/marops/plant"), old_plant);
+  out.messages.clear();
+  Frame f = frame(2);
+  f.generation = 2;
+  fox_.frame(f, out);
+  EXPECT_EQ(out.messages.size(), 1u);  // time only
+}
+
+}  // namespace
+}  // namespace marops::server
