@@ -67,6 +67,7 @@ void FoxgloveSession::set_scenario(std::shared_ptr<const LoadedScenario> scenari
   scenario_ = std::move(scenario);
   channels_.clear();
   tree_ = FrameTree();
+  scene_ = SceneBuilder();
   if (scenario_) {
     const auto& catalogue = scenario_->catalogue;
     const double step_rate = scenario_->info.step_rate_hz();
@@ -85,6 +86,11 @@ void FoxgloveSession::set_scenario(std::shared_ptr<const LoadedScenario> scenari
       c.kind = ChannelKind::transforms;
       c.advert = ChannelAdvert{next_channel_id_++, transforms_topic, "json", "foxglove.FrameTransforms", FrameTree::schema()};
       channels_.push_back(std::move(c));
+      scene_ = SceneBuilder(tree_, scenario_->hull);
+      Channel scene;
+      scene.kind = ChannelKind::scene;
+      scene.advert = ChannelAdvert{next_channel_id_++, scene_topic, "json", "foxglove.SceneUpdate", SceneBuilder::schema()};
+      channels_.push_back(std::move(scene));
     }
     Channel log;
     log.kind = ChannelKind::log;
@@ -96,6 +102,7 @@ void FoxgloveSession::set_scenario(std::shared_ptr<const LoadedScenario> scenari
   const std::string advertised = advertise(adverts);
   for (auto& [id, client] : clients_) {
     client.subscriptions.clear();
+    client.hull_sent.clear();
     if (!old_ids.empty()) out.messages.push_back({id, unadvertise(old_ids), false, false});
     out.messages.push_back({id, advertised, false, false});
   }
@@ -165,7 +172,9 @@ void FoxgloveSession::unsubscribe(Client& c, const json& message, Output& out, C
   }
   for (const auto& s : *list) {
     const auto sub = id_of(s);
-    if (sub) c.subscriptions.erase(*sub);
+    if (!sub) continue;
+    c.subscriptions.erase(*sub);
+    c.hull_sent.erase(*sub);
   }
 }
 
@@ -247,12 +256,21 @@ void FoxgloveSession::frame(const Frame& frame, Output& out) {
   for (const auto& [id, c] : clients_) out.messages.push_back({id, time_text, true, true});
   for (const auto& ch : channels_) {
     if (ch.kind == ChannelKind::log) continue;
-    std::string payload;
-    for (const auto& [id, c] : clients_) {
+    std::string payload, with_hull;  // each encoded once per frame, when some subscription needs it
+    for (auto& [id, c] : clients_) {
       for (const auto& [sub, channel_id] : c.subscriptions) {
         if (channel_id != ch.advert.id) continue;
+        if (ch.kind == ChannelKind::scene && !c.hull_sent[sub]) {
+          // The hull's first message is not droppable: it is not sent again.
+          if (with_hull.empty()) with_hull = scene_.encode(frame.values, t, true);
+          out.messages.push_back({id, message_data(sub, t, with_hull), true, false});
+          c.hull_sent[sub] = true;
+          continue;
+        }
         if (payload.empty()) {
-          payload = ch.kind == ChannelKind::component ? ch.component->encode(frame.values, t) : tree_.encode(frame.values, t);
+          payload = ch.kind == ChannelKind::component ? ch.component->encode(frame.values, t)
+                    : ch.kind == ChannelKind::scene   ? scene_.encode(frame.values, t, false)
+                                                      : tree_.encode(frame.values, t);
         }
         out.messages.push_back({id, message_data(sub, t, payload), true, true});
       }

@@ -6,6 +6,8 @@
 //     alarms and status as any marops.v1 client, by the same code. What that session addresses to a Foxglove client
 //     (marops.v1 text) comes back through from_session and is translated: errors and lease changes to status
 //     messages, alarms to foxglove.Log messages.
+//   - Channels: one per component (foxglove_component.hpp), the frame tree (foxglove_transforms.hpp), the scene
+//     (foxglove_scene.hpp), the log.
 //   - On connecting: serverInfo (capability `time`), then one advertise of every channel of the scenario; a new
 //     scenario unadvertises the old channels and advertises the new ones (fresh ids; subscriptions end).
 //   - subscribe / unsubscribe by subscription id (one subscription per channel and client); a subscribed channel's
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "foxglove_component.hpp"
+#include "foxglove_scene.hpp"
 #include "foxglove_transforms.hpp"
 #include "foxglove_wire.hpp"
 #include "session.hpp"
@@ -43,7 +46,7 @@ struct Output {
   std::vector<Message> messages;
 };
 
-enum class ChannelKind { component, transforms, log };
+enum class ChannelKind { component, transforms, scene, log };
 
 struct Channel {
   ChannelAdvert advert;
@@ -73,6 +76,7 @@ class FoxgloveSession {
  private:
   struct Client {
     std::map<std::uint32_t, std::uint32_t> subscriptions;  // subscription id -> channel id
+    std::map<std::uint32_t, bool> hull_sent;                 // scene subscriptions that have had the hull
   };
   void subscribe(ClientId id, Client& c, const nlohmann::json& message, Output& out);
   void unsubscribe(Client& c, const nlohmann::json& message, Output& out, ClientId id);
@@ -84,13 +88,15 @@ class FoxgloveSession {
   std::shared_ptr<const LoadedScenario> scenario_;
   std::vector<Channel> channels_;
   FrameTree tree_;
+  SceneBuilder scene_;  // refers to tree_
   std::uint32_t next_channel_id_ = 1;
   int decimation_ = 1;
   std::map<ClientId, Client> clients_;
 };
 
-// The advertised topics: "/marops/<instance>" per component, "/tf", "/log".
+// The advertised topics: "/marops/<instance>" per component, "/tf", "/scene", "/log".
 inline constexpr const char* transforms_topic = "/tf";
+inline constexpr const char* scene_topic = "/scene";
 inline constexpr const char* log_topic = "/log";
 const std::string& log_schema();
 

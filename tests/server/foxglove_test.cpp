@@ -249,6 +249,41 @@ TEST(FoxgloveFrames, ChainPlacesTheTipWhereTheCraneKinematicsDoAndThePayloadAtIt
   EXPECT_EQ(m["transforms"][0]["parent_frame_id"], "world");
 }
 
+TEST(FoxgloveScene, HullOnceAsTrianglesInTheVesselFrameAndCraneLinksInTheirFrames) {
+  CraneCase c = crane_case(0.0, 0.0, 0.0);
+  const protocol::Catalogue catalogue(c.variables);
+  const fg::FrameTree tree(catalogue, "v");
+  SceneHull hull;
+  hull.instance = "v";
+  hull.vertices = {{{0, 0, 0}}, {{1, 2, 3}}, {{0, 1, 0}}};
+  hull.triangles = {{{0, 1, 2}}};
+  const fg::SceneBuilder scene(tree, hull);
+  const json first = json::parse(scene.encode(c.values, 5, true));
+  ASSERT_FALSE(first["entities"].empty());
+  const json& h = first["entities"][0];
+  EXPECT_EQ(h["id"], "hull");
+  EXPECT_EQ(h["frame_id"], "v");
+  EXPECT_EQ(h["timestamp"], (json{{"sec", 0}, {"nsec", 5}}));
+  const json& triangles = h["triangles"][0];
+  EXPECT_EQ(triangles["indices"], (json{0, 1, 2}));
+  // Body axes (y starboard, z down) to the vessel frame (y port, z up).
+  EXPECT_EQ(triangles["points"][1], (json{{"x", 1.0}, {"y", -2.0}, {"z", -3.0}}));
+  const json later = json::parse(scene.encode(c.values, 6, false));
+  std::vector<std::string> ids, frames;
+  for (const auto& e : later["entities"]) {
+    ids.push_back(e["id"]);
+    frames.push_back(e["frame_id"]);
+    EXPECT_TRUE(e["frame_locked"].get<bool>());
+  }
+  EXPECT_EQ(ids, (std::vector<std::string>{"k/column", "k/main_boom", "k/outer_boom", "k/wire_and_payload"}));
+  EXPECT_EQ(frames, (std::vector<std::string>{"k/slew", "k/main_boom", "k/outer_boom", "k/payload"}));
+  // The main boom's line runs from its pivot to the knuckle: l2 along its x.
+  EXPECT_EQ(later["entities"][1]["lines"][0]["points"][1]["x"], c.values[27]);
+  // Another instance's hull is not drawn in this vessel's frame.
+  hull.instance = "other";
+  EXPECT_EQ(json::parse(fg::SceneBuilder(tree, hull).encode(c.values, 5, true))["entities"].size(), 4u);
+}
+
 TEST(FoxgloveFrames, NoVesselNoTree) {
   const protocol::Catalogue catalogue(std::vector<protocol::VariableInfo>{variable("plant.y", Causality::output)});
   EXPECT_TRUE(fg::FrameTree(catalogue, "").empty());

@@ -1,0 +1,241 @@
+// marops serve speaks foxglove.websocket.v1 beside marops.v1 (docs/foxglove.md): the @foxglove/ws-protocol client
+// against a real server running the Gunnerus crane scenario, with a marops.v1 client side by side.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import { createRequire } from 'node:module';
+
+import WebSocket from 'ws';
+import ws_protocol from '@foxglove/ws-protocol';
+import Ajv from 'ajv';
+
+import { start_marops } from './server.mjs';
+
+const { FoxgloveClient } = ws_protocol;
+
+const require = createRequire(import.meta.url);
+const official = require('@foxglove/schemas/jsonschema');
+
+let server;
+before(async () => { server = await start_marops({ scenario: 'scenarios/gunnerus_crane.json' }); });
+after(async () => { if (server) await server.stop(); });
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// A connected Foxglove client with its serverInfo and advertised channels.
+async function foxglove_client(query = '') {
+  const ws = new WebSocket(`ws://127.0.0.1:${server.port}/${query}`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+  const client = new FoxgloveClient({ ws });
+  const channels = new Map();
+  const statuses = [];
+  client.on('status', (s) => statuses.push(s));
+  const info = new Promise((resolve, reject) => {
+    client.on('serverInfo', resolve);
+    client.on('error', reject);
+  });
+  const advertised = new Promise((resolve) => {
+    client.on('advertise', (list) => { for (const c of list) channels.set(c.id, c); resolve(); });
+  });
+  const server_info = await info;
+  await advertised;
+  return { client, ws, channels, statuses, server_info, close: () => client.close() };
+}
+
+function by_topic(channels, topic) {
+  const c = [...channels.values()].find((ch) => ch.topic === topic);
+  assert.ok(c, `channel ${topic} advertised (have ${[...channels.values()].map((ch) => ch.topic).join(', ')})`);
+  return c;
+}
+
+// Collects the messages of the given channels until each has `count`.
+function collect(fox, topics, count, timeout_ms = 20000) {
+  const wanted = new Map();
+  const got = new Map();
+  for (const t of topics) {
+    const ch = by_topic(fox.channels, t);
+    wanted.set(fox.client.subscribe(ch.id), t);
+    got.set(t, []);
+  }
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`timed out waiting for ${topics.join(', ')}`)), timeout_ms);
+    fox.client.on('message', ({ subscriptionId, timestamp, data }) => {
+      const topic = wanted.get(subscriptionId);
+      if (!topic) return;
+      const text = new TextDecoder().decode(data);
+      got.get(topic).push({ timestamp, message: JSON.parse(text) });
+      if ([...got.values()].every((list) => list.length >= count)) {
+        clearTimeout(timer);
+        for (const id of wanted.keys()) fox.client.unsubscribe(id);
+        resolve(got);
+      }
+    });
+  });
+}
+
+// A marops.v1 client: hello, then the telemetry of `variables` (frames by step).
+async function marops_client(variables) {
+  const ws = new WebSocket(`ws://127.0.0.1:${server.port}/ws`, ['marops.v1']);
+  await new Promise((resolve, reject) => { ws.once('open', resolve); ws.once('error', reject); });
+  const frames = new Map();
+  let names = null;
+  ws.on('message', (raw) => {
+    const m = JSON.parse(raw.toString());
+    if (m.type === 'subscribed') names = m.variables;
+    if (m.type === 'telemetry' && names) {
+      const row = {};
+      names.forEach((n, k) => { row[n] = m.values[k]; });
+      frames.set(Math.round(m.t * 1e9), row);
+    }
+  });
+  ws.send(JSON.stringify({ type: 'hello', protocol: 'marops.v1', client: 'foxglove-test' }));
+  ws.send(JSON.stringify({ type: 'subscribe', variables }));
+  return { ws, frames, close: () => ws.close() };
+}
+
+test('serverInfo announces the time capability and advertise lists every channel with a valid JSON Schema', async () => {
+  const fox = await foxglove_client();
+  try {
+    assert.ok(fox.server_info.capabilities.includes('time'));
+    assert.match(fox.server_info.name, /^marops /);
+    const topics = [...fox.channels.values()].map((c) => c.topic);
+    for (const t of ['/marops/vesselModel', '/marops/crane', '/tf', '/log']) assert.ok(topics.includes(t), `${t} in ${topics}`);
+    const ajv = new Ajv({ strict: false, allErrors: true });
+    for (const c of fox.channels.values()) {
+      assert.equal(c.encoding, 'json');
+      const schema = JSON.parse(c.schema);
+      assert.ok(ajv.validateSchema(schema), `${c.topic}: ${ajv.errorsText(ajv.errors)}`);
+      ajv.compile(schema);
+    }
+  } finally { fox.close(); }
+});
+
+test('subscribed messages validate against their advertised schemas and the official Foxglove ones', async () => {
+  const fox = await foxglove_client();
+  try {
+    const topics = ['/marops/vesselModel', '/marops/crane', '/tf'];
+    const got = await collect(fox, topics, 3);
+    const ajv = new Ajv({ strict: false, allErrors: true });
+    const transform = ajv.compile(official.FrameTransform);
+    for (const t of topics) {
+      const validate = ajv.compile(JSON.parse(by_topic(fox.channels, t).schema));
+      for (const { message, timestamp } of got.get(t)) {
+        assert.ok(validate(message), `${t}: ${ajv.errorsText(validate.errors)}`);
+        const stamp = BigInt(message.timestamp?.sec ?? message.transforms[0].timestamp.sec) * 1000000000n +
+          BigInt(message.timestamp?.nsec ?? message.transforms[0].timestamp.nsec);
+        assert.equal(stamp, timestamp, 'the message-data timestamp is the message time (simulation time)');
+      }
+    }
+    for (const { message } of got.get('/tf')) {
+      for (const tr of message.transforms) assert.ok(transform(tr), ajv.errorsText(transform.errors));
+    }
+  } finally { fox.close(); }
+});
+
+test('time frames carry the simulation time and advance', async () => {
+  const fox = await foxglove_client();
+  try {
+    const times = [];
+    await new Promise((resolve) => fox.client.on('time', ({ timestamp }) => { times.push(timestamp); if (times.length >= 5) resolve(); }));
+    for (let k = 1; k < times.length; ++k) assert.ok(times[k] > times[k - 1]);
+  } finally { fox.close(); }
+});
+
+// ---- frames against the marops.v1 telemetry ----
+
+function quat_rotate(q, v) {  // q = {x, y, z, w}, v = [x, y, z]
+  const { x, y, z, w } = q;
+  const tx = 2 * (y * v[2] - z * v[1]), ty = 2 * (z * v[0] - x * v[2]), tz = 2 * (x * v[1] - y * v[0]);
+  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
+}
+function world_position(transforms, frame) {
+  const chain = [];
+  for (let f = frame; f !== 'world';) {
+    const t = transforms.find((tr) => tr.child_frame_id === f);
+    assert.ok(t, `a transform to ${f}`);
+    chain.unshift(t);
+    f = t.parent_frame_id;
+  }
+  // p_world = T1 * T2 * ... * Tn * 0
+  let p = [0, 0, 0];
+  for (let k = chain.length - 1; k >= 0; --k) {
+    const r = quat_rotate(chain[k].rotation, p);
+    p = [r[0] + chain[k].translation.x, r[1] + chain[k].translation.y, r[2] + chain[k].translation.z];
+  }
+  return p;
+}
+const enu = (n, e, d) => [e, n, -d];
+const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+
+test('frame transforms chain world -> payload and match the marops.v1 telemetry of the same step', async () => {
+  const vm = 'vesselModel.cgShipMotion';
+  const variables = [`${vm}.ned.north`, `${vm}.ned.east`, `${vm}.ned.down`, 'crane.tipPosition[*]', 'crane.loadPosition[*]',
+    'crane.tipPositionShipFrame[*]', 'crane.input_cg_x_rel_ap', 'crane.input_cg_y_rel_cl', 'crane.input_cg_z_rel_bl'];
+  const marops = await marops_client(variables);
+  const fox = await foxglove_client();
+  try {
+    const got = await collect(fox, ['/tf'], 10);
+    await sleep(200);  // the marops.v1 frames of the same steps
+    let compared = 0;
+    for (const { timestamp, message } of got.get('/tf')) {
+      const row = marops.frames.get(Number(timestamp));
+      if (!row) continue;
+      const tr = message.transforms;
+      const frames = tr.map((t) => t.child_frame_id);
+      for (const f of ['vesselModel', 'crane/base', 'crane/slew', 'crane/main_boom', 'crane/outer_boom', 'crane/tip', 'crane/payload']) {
+        assert.ok(frames.includes(f), `${f} in ${frames}`);
+      }
+      // The vessel's origin is its CG position, NED turned to ENU: the same numbers.
+      const v = world_position(tr, 'vesselModel');
+      assert.ok(distance(v, enu(row[`${vm}.ned.north`], row[`${vm}.ned.east`], row[`${vm}.ned.down`])) < 1e-9);
+      // The payload is where the crane's loadPosition says (rounding of a few products of 100-m numbers: 1e-6 m).
+      const payload = world_position(tr, 'crane/payload');
+      assert.ok(distance(payload, enu(row['crane.loadPosition[1]'], row['crane.loadPosition[2]'], row['crane.loadPosition[3]'])) < 1e-6);
+      // The tip through the links lands on the crane's tipPosition. The crane takes the vessel's pose one base step
+      // (0.01 s) late (Jacobi coupling, docs/architecture.md) while the world -> vessel transform is the vessel's own
+      // output of this step, so they differ by the tip's motion over one step: below 0.05 m at tip speeds under
+      // 5 m/s, far above anything the crane does here.
+      const tip = world_position(tr, 'crane/tip');
+      assert.ok(distance(tip, enu(row['crane.tipPosition[1]'], row['crane.tipPosition[2]'], row['crane.tipPosition[3]'])) < 0.05);
+      // In the vessel's frame the tip is the crane's own tipPositionShipFrame (rel AP/BL, y starboard) less the CG,
+      // turned to FLU: exact up to rounding.
+      const vt = tr.find((t) => t.child_frame_id === 'vesselModel');
+      const inv = { x: -vt.rotation.x, y: -vt.rotation.y, z: -vt.rotation.z, w: vt.rotation.w };
+      const rel = quat_rotate(inv, [tip[0] - vt.translation.x, tip[1] - vt.translation.y, tip[2] - vt.translation.z]);
+      const expected = [row['crane.tipPositionShipFrame[1]'] - row['crane.input_cg_x_rel_ap'],
+        -(row['crane.tipPositionShipFrame[2]'] - row['crane.input_cg_y_rel_cl']),
+        row['crane.tipPositionShipFrame[3]'] - row['crane.input_cg_z_rel_bl']];
+      assert.ok(distance(rel, expected) < 1e-6, `tip in the vessel frame ${rel} vs ${expected}`);
+      ++compared;
+    }
+    assert.ok(compared >= 5, `compared ${compared} steps with both protocols' numbers`);
+  } finally {
+    fox.close();
+    marops.close();
+  }
+});
+
+test('a marops.v1 client and a Foxglove client run side by side and count as two clients', async () => {
+  const marops = await marops_client(['crane.slewAngle']);
+  const fox = await foxglove_client();
+  try {
+    const got = await collect(fox, ['/marops/crane'], 5);
+    assert.equal(got.get('/marops/crane').length >= 5, true);
+    assert.ok(marops.frames.size > 0, 'the marops.v1 client keeps receiving telemetry');
+    const health = await (await fetch(`http://127.0.0.1:${server.port}/healthz`)).json();
+    assert.ok(health.clients >= 2, JSON.stringify(health));
+  } finally {
+    fox.close();
+    marops.close();
+  }
+});
+
+test('refusals come back as status messages', async () => {
+  const fox = await foxglove_client();
+  try {
+    fox.ws.send(JSON.stringify({ op: 'subscribe', subscriptions: [{ id: 1, channelId: 999999 }] }));
+    fox.ws.send(JSON.stringify({ op: 'setParameters', parameters: [] }));
+    const deadline = Date.now() + 5000;
+    while (fox.statuses.length < 2 && Date.now() < deadline) await sleep(20);
+    assert.ok(fox.statuses.some((s) => /no channel 999999/.test(s.message)), JSON.stringify(fox.statuses));
+    assert.ok(fox.statuses.some((s) => /setParameters/.test(s.message)), JSON.stringify(fox.statuses));
+  } finally { fox.close(); }
+});
