@@ -48,6 +48,38 @@ const std::string& log_schema() {
   return text;
 }
 
+const std::vector<std::pair<std::string, std::string>>& publish_topics() {
+  static const std::vector<std::pair<std::string, std::string>> topics{{"/marops/setpoint", "setpoint"},
+                                                                       {"/marops/environment", "environment"}};
+  return topics;
+}
+
+namespace {
+const char* const service_types[] = {"control_acquire", "control_release", "sim"};
+}  // namespace
+
+const std::vector<ServiceAdvert>& services() {
+  static const std::vector<ServiceAdvert> list = [] {
+    const json response{{"type", "object"}, {"description", "the marops.v1 reply: control (the lease) or ack (sim)"}};
+    const json acquire{{"type", "object"},
+                       {"properties", {{"token", {{"type", "string"}}}, {"force", {{"type", "boolean"}}}}},
+                       {"description", "take the control lease (marops.v1 control_acquire)"}};
+    const json release{{"type", "object"}, {"description", "give the control lease up (marops.v1 control_release)"}};
+    const json sim{{"type", "object"},
+                   {"properties", {{"command", {{"type", "string"}, {"enum", {"pause", "resume", "step", "reset", "set_rtf", "load"}}}},
+                                   {"rtf", {{"type", "number"}, {"minimum", 0}, {"maximum", 1000}}},
+                                   {"steps", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100000}}},
+                                   {"scenario", {{"type", "string"}}}}},
+                   {"required", {"command"}},
+                   {"description", "simulation control (marops.v1 sim; needs the lease)"}};
+    return std::vector<ServiceAdvert>{
+        {1, "/marops/control_acquire", "marops.control_acquire", acquire.dump(), response.dump()},
+        {2, "/marops/control_release", "marops.control_release", release.dump(), response.dump()},
+        {3, "/marops/sim", "marops.sim", sim.dump(), response.dump()}};
+  }();
+  return list;
+}
+
 FoxgloveSession::FoxgloveSession(Config config, Session& session) : config_(std::move(config)), session_(session) {}
 
 const Channel* FoxgloveSession::channel(std::uint32_t id) const {
@@ -117,10 +149,11 @@ std::optional<ClientId> FoxgloveSession::open(const std::optional<std::string>& 
     return std::nullopt;
   }
   clients_.emplace(*id, Client{});
-  out.messages.push_back({*id, server_info(config_.server_name, {"time"}, config_.session_id), false, false});
+  out.messages.push_back({*id, server_info(config_.server_name, {"time", "clientPublish", "services"}, config_.session_id), false, false});
   std::vector<ChannelAdvert> adverts;
   for (const auto& c : channels_) adverts.push_back(c.advert);
   out.messages.push_back({*id, advertise(adverts), false, false});
+  out.messages.push_back({*id, advertise_services(services()), false, false});
   // The marops.v1 greeting in the client's name: from here on it is a session client like any other.
   json hello{{"type", "hello"}, {"protocol", protocol::protocol_version}, {"client", "foxglove"}};
   if (token) hello["token"] = *token;
@@ -146,21 +179,22 @@ void FoxgloveSession::subscribe(ClientId id, Client& c, const json& message, Out
       status_to(id, Level::error, "subscribe: each subscription needs an integer id and channelId in [0, 2^32)", out);
       continue;
     }
-    if (!channel(*ch)) {
-      status_to(id, Level::warning, "subscribe: no channel " + std::to_string(*ch) + " is advertised", out);
+    const std::uint32_t sub_id = sub.value_or(0), channel_id = ch.value_or(0);
+    if (!channel(channel_id)) {
+      status_to(id, Level::warning, "subscribe: no channel " + std::to_string(channel_id) + " is advertised", out);
       continue;
     }
-    if (c.subscriptions.count(*sub)) {
-      status_to(id, Level::error, "subscribe: subscription id " + std::to_string(*sub) + " is in use", out);
+    if (c.subscriptions.count(sub_id)) {
+      status_to(id, Level::error, "subscribe: subscription id " + std::to_string(sub_id) + " is in use", out);
       continue;
     }
     const bool taken = std::any_of(c.subscriptions.begin(), c.subscriptions.end(),
-                                   [&](const auto& kv) { return kv.second == *ch; });
+                                   [&](const auto& kv) { return kv.second == channel_id; });
     if (taken) {
-      status_to(id, Level::error, "subscribe: channel " + std::to_string(*ch) + " is subscribed already", out);
+      status_to(id, Level::error, "subscribe: channel " + std::to_string(channel_id) + " is subscribed already", out);
       continue;
     }
-    c.subscriptions.emplace(*sub, *ch);
+    c.subscriptions.emplace(sub_id, channel_id);
   }
 }
 
@@ -178,19 +212,98 @@ void FoxgloveSession::unsubscribe(Client& c, const json& message, Output& out, C
   }
 }
 
+void FoxgloveSession::client_advertise(ClientId id, Client& c, const json& message, Output& out) {
+  const auto list = message.find("channels");
+  if (list == message.end() || !list->is_array()) {
+    status_to(id, Level::error, "advertise: expected \"channels\": [{\"id\", \"topic\", \"encoding\"}, ..]", out);
+    return;
+  }
+  for (const auto& ch : *list) {
+    const auto cid = ch.is_object() && ch.contains("id") ? id_of(ch["id"]) : std::nullopt;
+    const std::string topic = ch.is_object() && ch.contains("topic") && ch["topic"].is_string() ? ch["topic"].get<std::string>() : "";
+    const std::string encoding = ch.is_object() && ch.contains("encoding") && ch["encoding"].is_string() ? ch["encoding"].get<std::string>() : "";
+    const auto& topics = publish_topics();
+    const auto known = std::find_if(topics.begin(), topics.end(), [&](const auto& t) { return t.first == topic; });
+    if (!cid || known == topics.end() || encoding != "json") {
+      status_to(id, Level::error,
+                "advertise: a client channel needs an integer id, the json encoding and a topic of " +
+                    topics[0].first + " or " + topics[1].first + " (got '" + topic + "', '" + encoding + "')",
+                out);
+      continue;
+    }
+    c.published[*cid] = known->second;
+  }
+}
+
+void FoxgloveSession::publish(ClientId id, Client& c, const ClientBinary& frame, SessionOutput& session_out, Output& out) {
+  const auto it = c.published.find(frame.channel_or_service_id);
+  json body = json::parse(frame.payload, nullptr, false);
+  if (it == c.published.end() || !body.is_object()) {
+    if (!session_.admit_message(id, session_out)) return;
+    status_to(id, Level::error,
+              it == c.published.end() ? "client message data on channel " + std::to_string(frame.channel_or_service_id) +
+                                            ", which this client has not advertised"
+                                      : std::string("client message data: the payload must be a JSON object"),
+              out);
+    return;
+  }
+  body["type"] = it->second;
+  session_.receive(id, body.dump(), false, session_out);  // the marops.v1 path: rate limit, lease, checks
+}
+
+void FoxgloveSession::call_service(ClientId id, const ClientBinary& frame, SessionOutput& session_out, Output& out) {
+  const std::uint32_t sid = frame.channel_or_service_id;
+  json body = frame.payload.empty() ? json::object() : json::parse(frame.payload, nullptr, false);
+  if (sid < 1 || sid > services().size() || frame.encoding != "json" || !body.is_object()) {
+    if (!session_.admit_message(id, session_out)) return;
+    out.messages.push_back({id,
+                            service_call_failure(sid, frame.call_id,
+                                                 sid < 1 || sid > services().size()
+                                                     ? "no service " + std::to_string(sid) + " is advertised"
+                                                     : std::string("the request must be a JSON object in the json encoding")),
+                            false, false});
+    return;
+  }
+  body["type"] = service_types[sid - 1];
+  body["id"] = "fg:" + std::to_string(sid) + ":" + std::to_string(frame.call_id);
+  session_.receive(id, body.dump(), false, session_out);
+}
+
+// A Session reply to a service call (its id is "fg:<service>:<call>"): the response, or a failure.
+bool FoxgloveSession::service_reply(ClientId id, const json& m, const std::string& text, Output& out) {
+  const auto rid = m.find("id");
+  if (rid == m.end() || !rid->is_string()) return false;
+  const std::string tag = *rid;
+  if (tag.compare(0, 3, "fg:") != 0) return false;
+  const auto colon = tag.find(':', 3);
+  if (colon == std::string::npos) return false;
+  const auto sid = static_cast<std::uint32_t>(std::stoul(tag.substr(3, colon - 3)));
+  const auto cid = static_cast<std::uint32_t>(std::stoul(tag.substr(colon + 1)));
+  if (m.value("type", "") == "error") {
+    out.messages.push_back({id, service_call_failure(sid, cid, m.value("code", "error") + ": " + m.value("message", "")), false, false});
+  } else {
+    out.messages.push_back({id, service_call_response(sid, cid, "json", text), true, false});
+  }
+  return true;
+}
+
 void FoxgloveSession::receive(ClientId id, std::string_view data, bool binary, SessionOutput& session_out, Output& out) {
   const auto it = clients_.find(id);
   if (it == clients_.end()) return;
-  if (!session_.admit_message(id, session_out)) return;
   if (binary) {
+    ClientBinary frame;
     try {
-      decode_client_binary(data);
-      status_to(id, Level::error, "client publishing and services are not offered yet (capabilities: time)", out);
+      frame = decode_client_binary(data);
     } catch (const std::invalid_argument& e) {
-      status_to(id, Level::error, e.what(), out);
+      if (session_.admit_message(id, session_out)) status_to(id, Level::error, e.what(), out);
+      return;
     }
+    // Forwarded messages pass the Session's own rate limit (once).
+    if (frame.opcode == ClientOpcode::message_data) publish(id, it->second, frame, session_out, out);
+    else call_service(id, frame, session_out, out);
     return;
   }
+  if (!session_.admit_message(id, session_out)) return;
   json message;
   try {
     message = json::parse(data);
@@ -205,7 +318,14 @@ void FoxgloveSession::receive(ClientId id, std::string_view data, bool binary, S
   const std::string op = message["op"];
   if (op == "subscribe") subscribe(id, it->second, message, out);
   else if (op == "unsubscribe") unsubscribe(it->second, message, out, id);
-  else status_to(id, Level::warning, "op \"" + op + "\" is not offered (capabilities: time)", out);
+  else if (op == "advertise") client_advertise(id, it->second, message, out);
+  else if (op == "unadvertise" && message.contains("channelIds") && message["channelIds"].is_array()) {
+    for (const auto& ch : message["channelIds"]) {
+      if (const auto cid = id_of(ch)) it->second.published.erase(*cid);
+    }
+  } else {
+    status_to(id, Level::warning, "op \"" + op + "\" is not offered (capabilities: time, clientPublish, services)", out);
+  }
 }
 
 void FoxgloveSession::from_session(ClientId id, const std::string& text, Output& out) {
@@ -213,6 +333,7 @@ void FoxgloveSession::from_session(ClientId id, const std::string& text, Output&
   if (it == clients_.end()) return;
   json m = json::parse(text, nullptr, false);
   if (!m.is_object()) return;
+  if (service_reply(id, m, text, out)) return;
   const std::string type = m.value("type", "");
   if (type == "error") {
     std::string what = m.value("code", "error") + ": " + m.value("message", "");

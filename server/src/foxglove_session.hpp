@@ -10,6 +10,11 @@
 //     (foxglove_scene.hpp), the log.
 //   - On connecting: serverInfo (capability `time`), then one advertise of every channel of the scenario; a new
 //     scenario unadvertises the old channels and advertises the new ones (fresh ids; subscriptions end).
+//   - clientPublish: a client channel on /marops/setpoint or /marops/environment carries the body of the marops.v1
+//     setpoint or environment message; each message goes to the Session as that message (lease, dead-man, operator
+//     inputs, range checks: the one path). services: /marops/control_acquire, /marops/control_release and /marops/sim
+//     take the body of the marops.v1 message of that type; the Session's reply is the response (an error: a
+//     serviceCallFailure).
 //   - subscribe / unsubscribe by subscription id (one subscription per channel and client); a subscribed channel's
 //     message goes out as binary message data, and a time frame precedes each published step, both at the
 //     publication rate (a decimation of the step rate) with the simulation time as the timestamp.
@@ -77,9 +82,14 @@ class FoxgloveSession {
   struct Client {
     std::map<std::uint32_t, std::uint32_t> subscriptions;  // subscription id -> channel id
     std::map<std::uint32_t, bool> hull_sent;                 // scene subscriptions that have had the hull
+    std::map<std::uint32_t, std::string> published;          // client channel id -> the marops.v1 message type
   };
   void subscribe(ClientId id, Client& c, const nlohmann::json& message, Output& out);
   void unsubscribe(Client& c, const nlohmann::json& message, Output& out, ClientId id);
+  void client_advertise(ClientId id, Client& c, const nlohmann::json& message, Output& out);
+  void publish(ClientId id, Client& c, const ClientBinary& frame, SessionOutput& session_out, Output& out);
+  void call_service(ClientId id, const ClientBinary& frame, SessionOutput& session_out, Output& out);
+  bool service_reply(ClientId id, const nlohmann::json& message, const std::string& text, Output& out);
   const Channel* channel(std::uint32_t id) const;
   void status_to(ClientId id, Level level, const std::string& text, Output& out) const;
 
@@ -97,6 +107,9 @@ class FoxgloveSession {
 // The advertised topics: "/marops/<instance>" per component, "/tf", "/scene", "/log".
 inline constexpr const char* transforms_topic = "/tf";
 inline constexpr const char* scene_topic = "/scene";
+// What clients may publish on (the marops.v1 message type each carries) and the services (likewise).
+const std::vector<std::pair<std::string, std::string>>& publish_topics();
+const std::vector<ServiceAdvert>& services();
 inline constexpr const char* log_topic = "/log";
 const std::string& log_schema();
 

@@ -31,6 +31,19 @@ std::string status(Level level, const std::string& message) {
   return json{{"op", "status"}, {"level", static_cast<int>(level)}, {"message", message}}.dump();
 }
 
+std::string advertise_services(const std::vector<ServiceAdvert>& services) {
+  json list = json::array();
+  for (const auto& s : services) {
+    list.push_back({{"id", s.id}, {"name", s.name}, {"type", s.type}, {"requestSchema", s.request_schema},
+                    {"responseSchema", s.response_schema}});
+  }
+  return json{{"op", "advertiseServices"}, {"services", std::move(list)}}.dump();
+}
+
+std::string service_call_failure(std::uint32_t service_id, std::uint32_t call_id, const std::string& message) {
+  return json{{"op", "serviceCallFailure"}, {"serviceId", service_id}, {"callId", call_id}, {"message", message}}.dump();
+}
+
 void append_u32(std::string& out, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xffu));
 }
@@ -57,6 +70,19 @@ std::string message_data(std::uint32_t subscription_id, std::uint64_t timestamp_
   out.push_back(static_cast<char>(ServerOpcode::message_data));
   append_u32(out, subscription_id);
   append_u64(out, timestamp_ns);
+  out.append(payload);
+  return out;
+}
+
+std::string service_call_response(std::uint32_t service_id, std::uint32_t call_id, const std::string& encoding,
+                                  std::string_view payload) {
+  std::string out;
+  out.reserve(13 + encoding.size() + payload.size());
+  out.push_back(static_cast<char>(ServerOpcode::service_call_response));
+  append_u32(out, service_id);
+  append_u32(out, call_id);
+  append_u32(out, static_cast<std::uint32_t>(encoding.size()));
+  out.append(encoding);
   out.append(payload);
   return out;
 }

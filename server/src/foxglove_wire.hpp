@@ -36,6 +36,18 @@ std::string advertise(const std::vector<ChannelAdvert>& channels);
 std::string unadvertise(const std::vector<std::uint32_t>& channel_ids);
 std::string status(Level level, const std::string& message);
 
+struct ServiceAdvert {
+  std::uint32_t id = 0;
+  std::string name, type;
+  std::string request_schema, response_schema;  // JSON Schemas, as text
+};
+std::string advertise_services(const std::vector<ServiceAdvert>& services);
+// A failed service call (JSON op serviceCallFailure).
+std::string service_call_failure(std::uint32_t service_id, std::uint32_t call_id, const std::string& message);
+// Opcode 3: service id (u32), call id (u32), encoding length (u32), encoding, payload.
+std::string service_call_response(std::uint32_t service_id, std::uint32_t call_id, const std::string& encoding,
+                                  std::string_view payload);
+
 // Opcode 1: subscription id (u32), receive timestamp (u64 ns), payload.
 std::string message_data(std::uint32_t subscription_id, std::uint64_t timestamp_ns, std::string_view payload);
 // Opcode 2: timestamp (u64 ns).

@@ -296,8 +296,11 @@ std::shared_ptr<LoadedScenario> scenario(std::uint64_t generation) {
   s->generation = generation;
   s->info.name = "unit";
   s->info.base_step_s = 0.01;  // 100 Hz
-  s->catalogue = protocol::Catalogue(std::vector<protocol::VariableInfo>{
-      variable("plant.y", Causality::output, VariableType::real, "m"), variable("plant.u", Causality::input)});
+  protocol::VariableInfo u = variable("plant.u", Causality::input);
+  u.operator_input = true;
+  u.min = -1.0;
+  u.max = 1.0;
+  s->catalogue = protocol::Catalogue(std::vector<protocol::VariableInfo>{variable("plant.y", Causality::output, VariableType::real, "m"), u});
   return s;
 }
 
@@ -373,7 +376,7 @@ TEST_F(FoxgloveSessionTest, ConnectingSendsServerInfoThenEveryChannel) {
   const auto t = texts(out);
   ASSERT_GE(t.size(), 2u);
   EXPECT_EQ(t[0]["op"], "serverInfo");
-  EXPECT_EQ(t[0]["capabilities"], json::array({"time"}));
+  EXPECT_EQ(t[0]["capabilities"], json::array({"time", "clientPublish", "services"}));
   EXPECT_EQ(t[0]["sessionId"], "s1");
   EXPECT_EQ(t[1]["op"], "advertise");
   std::vector<std::string> topics;
@@ -384,6 +387,110 @@ TEST_F(FoxgloveSessionTest, ConnectingSendsServerInfoThenEveryChannel) {
   }
   EXPECT_EQ(topics, (std::vector<std::string>{"/marops/plant", "/log"}));  // no vessel here: no /tf
   EXPECT_EQ(session_.clients(), 1u);  // a client of the marops.v1 session too
+  ASSERT_GE(t.size(), 3u);
+  EXPECT_EQ(t[2]["op"], "advertiseServices");
+  EXPECT_EQ(t[2]["services"].size(), 3u);
+}
+
+std::string publish_frame(std::uint32_t channel, const json& body) {
+  std::string f("\x01", 1);
+  fg::append_u32(f, channel);
+  return f + body.dump();
+}
+
+std::string call_frame(std::uint32_t service, std::uint32_t call, const json& body) {
+  std::string f("\x02", 1);
+  fg::append_u32(f, service);
+  fg::append_u32(f, call);
+  fg::append_u32(f, 4);
+  return f + "json" + body.dump();
+}
+
+TEST_F(FoxgloveSessionTest, PublishedSetpointsTakeTheMaropsPathLeaseAndRangeChecksIncluded) {
+  fg::Output out;
+  const ClientId id = open(out);
+  send(id, {{"op", "advertise"}, {"channels", {{{"id", 5}, {"topic", "/marops/setpoint"}, {"encoding", "json"}, {"schemaName", "x"}}}}}, out);
+  const auto binary = [&](const std::string& frame) {
+    SessionOutput session_out;
+    fox_.receive(id, frame, true, session_out, out);
+    route(session_out, out);
+  };
+  const auto drain = [&] {
+    std::vector<Command> commands;
+    inbox_.drain(commands);
+    return commands;
+  };
+  out.messages.clear();
+  binary(publish_frame(5, {{"values", {{"plant.u", 0.5}}}}));  // no lease yet
+  auto t = texts(out);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_NE(t[0]["message"].get<std::string>().find("not_controller"), std::string::npos);
+  EXPECT_TRUE(drain().empty());
+
+  out.messages.clear();
+  binary(call_frame(1, 77, json::object()));  // /marops/control_acquire
+  ASSERT_EQ(out.messages.size(), 1u);
+  const std::string& response = out.messages[0].data;
+  ASSERT_TRUE(out.messages[0].binary);
+  EXPECT_EQ(response[0], '\x03');
+  EXPECT_EQ(fg::read_u32(response, 1), 1u);
+  EXPECT_EQ(fg::read_u32(response, 5), 77u);
+  EXPECT_EQ(fg::read_u32(response, 9), 4u);
+  EXPECT_EQ(json::parse(response.substr(17))["you"], true);
+
+  out.messages.clear();
+  binary(publish_frame(5, {{"values", {{"plant.u", 0.5}}}}));
+  const auto commands = drain();
+  ASSERT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands[0].variable, "plant.u");
+  EXPECT_EQ(commands[0].real_value, 0.5);
+  binary(publish_frame(5, {{"values", {{"plant.u", 3.0}}}}));  // outside [-1, 1]
+  t = texts(out);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_NE(t[0]["message"].get<std::string>().find("out_of_range"), std::string::npos);
+  EXPECT_TRUE(drain().empty());
+
+  out.messages.clear();
+  binary(publish_frame(6, {{"values", {{"plant.u", 0.5}}}}));  // a channel it never advertised
+  binary(call_frame(9, 1, json::object()));                      // no such service
+  t = texts(out);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0]["op"], "status");
+  EXPECT_EQ(t[1]["op"], "serviceCallFailure");
+  EXPECT_EQ(t[1]["callId"], 1);
+
+  out.messages.clear();
+  binary(call_frame(2, 78, json::object()));  // /marops/control_release: the held set-point goes to zero
+  ASSERT_EQ(out.messages.size(), 1u);
+  EXPECT_EQ(json::parse(out.messages[0].data.substr(17))["you"], false);
+  const auto released = drain();
+  ASSERT_EQ(released.size(), 1u);
+  EXPECT_EQ(released[0].real_value, 0.0);
+}
+
+TEST_F(FoxgloveSessionTest, SimServiceNeedsTheLeaseAndBecomesASimRequest) {
+  fg::Output out;
+  const ClientId id = open(out);
+  out.messages.clear();
+  SessionOutput session_out;
+  fox_.receive(id, call_frame(3, 4, {{"command", "pause"}}), true, session_out, out);
+  ASSERT_EQ(session_out.messages.size(), 1u);  // not_controller, for call 4
+  route(session_out, out);
+  ASSERT_EQ(texts(out).size(), 1u);
+  EXPECT_EQ(texts(out)[0]["op"], "serviceCallFailure");
+  EXPECT_EQ(texts(out)[0]["callId"], 4);
+  session_out = SessionOutput();
+  fox_.receive(id, call_frame(1, 5, json::object()), true, session_out, out);
+  session_out = SessionOutput();
+  fox_.receive(id, call_frame(3, 6, {{"command", "set_rtf"}, {"rtf", 2.0}}), true, session_out, out);
+  ASSERT_EQ(session_out.sim.size(), 1u);
+  EXPECT_EQ(session_out.sim[0].command.kind, protocol::SimCommand::Kind::set_rtf);
+  EXPECT_EQ(session_out.sim[0].command.rtf, 2.0);
+  // The host's answer comes back with the call's id and becomes the response.
+  out.messages.clear();
+  fox_.from_session(id, protocol::encode_ack(session_out.sim[0].id, "sim"), out);
+  ASSERT_EQ(out.messages.size(), 1u);
+  EXPECT_EQ(fg::read_u32(out.messages[0].data, 5), 6u);
 }
 
 TEST_F(FoxgloveSessionTest, SubscribedChannelsArriveAsMessageDataAtThePublicationRate) {
