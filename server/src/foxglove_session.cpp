@@ -224,6 +224,7 @@ void FoxgloveSession::client_advertise(ClientId id, Client& c, const json& messa
     const std::string encoding = ch.is_object() && ch.contains("encoding") && ch["encoding"].is_string() ? ch["encoding"].get<std::string>() : "";
     const auto& topics = publish_topics();
     const auto known = std::find_if(topics.begin(), topics.end(), [&](const auto& t) { return t.first == topic; });
+    const std::uint32_t channel_id = cid.value_or(0);
     if (!cid || known == topics.end() || encoding != "json") {
       status_to(id, Level::error,
                 "advertise: a client channel needs an integer id, the json encoding and a topic of " +
@@ -231,7 +232,7 @@ void FoxgloveSession::client_advertise(ClientId id, Client& c, const json& messa
                 out);
       continue;
     }
-    c.published[*cid] = known->second;
+    c.published[channel_id] = known->second;
   }
 }
 

@@ -27,7 +27,9 @@ async function foxglove_client(query = '') {
   const client = new FoxgloveClient({ ws });
   const channels = new Map();
   const statuses = [];
+  const services = new Map();
   client.on('status', (s) => statuses.push(s));
+  client.on('advertiseServices', (list) => { for (const s of list) services.set(s.name, s); });
   const info = new Promise((resolve, reject) => {
     client.on('serverInfo', resolve);
     client.on('error', reject);
@@ -37,7 +39,7 @@ async function foxglove_client(query = '') {
   });
   const server_info = await info;
   await advertised;
-  return { client, ws, channels, statuses, server_info, close: () => client.close() };
+  return { client, ws, channels, services, statuses, server_info, close: () => client.close() };
 }
 
 function by_topic(channels, topic) {
@@ -94,10 +96,10 @@ async function marops_client(variables) {
 test('serverInfo announces the time capability and advertise lists every channel with a valid JSON Schema', async () => {
   const fox = await foxglove_client();
   try {
-    assert.ok(fox.server_info.capabilities.includes('time'));
+    for (const c of ['time', 'clientPublish', 'services']) assert.ok(fox.server_info.capabilities.includes(c), c);
     assert.match(fox.server_info.name, /^marops /);
     const topics = [...fox.channels.values()].map((c) => c.topic);
-    for (const t of ['/marops/vesselModel', '/marops/crane', '/tf', '/log']) assert.ok(topics.includes(t), `${t} in ${topics}`);
+    for (const t of ['/marops/vesselModel', '/marops/crane', '/tf', '/scene', '/log']) assert.ok(topics.includes(t), `${t} in ${topics}`);
     const ajv = new Ajv({ strict: false, allErrors: true });
     for (const c of fox.channels.values()) {
       assert.equal(c.encoding, 'json');
@@ -175,6 +177,7 @@ test('frame transforms chain world -> payload and match the marops.v1 telemetry 
     const got = await collect(fox, ['/tf'], 10);
     await sleep(200);  // the marops.v1 frames of the same steps
     let compared = 0;
+    const worst = { payload: 0, tip_world: 0, tip_vessel: 0 };
     for (const { timestamp, message } of got.get('/tf')) {
       const row = marops.frames.get(Number(timestamp));
       if (!row) continue;
@@ -188,13 +191,15 @@ test('frame transforms chain world -> payload and match the marops.v1 telemetry 
       assert.ok(distance(v, enu(row[`${vm}.ned.north`], row[`${vm}.ned.east`], row[`${vm}.ned.down`])) < 1e-9);
       // The payload is where the crane's loadPosition says (rounding of a few products of 100-m numbers: 1e-6 m).
       const payload = world_position(tr, 'crane/payload');
-      assert.ok(distance(payload, enu(row['crane.loadPosition[1]'], row['crane.loadPosition[2]'], row['crane.loadPosition[3]'])) < 1e-6);
+      const payload_error = distance(payload, enu(row['crane.loadPosition[1]'], row['crane.loadPosition[2]'], row['crane.loadPosition[3]']));
+      assert.ok(payload_error < 1e-6);
       // The tip through the links lands on the crane's tipPosition. The crane takes the vessel's pose one base step
       // (0.01 s) late (Jacobi coupling, docs/architecture.md) while the world -> vessel transform is the vessel's own
       // output of this step, so they differ by the tip's motion over one step: below 0.05 m at tip speeds under
       // 5 m/s, far above anything the crane does here.
       const tip = world_position(tr, 'crane/tip');
-      assert.ok(distance(tip, enu(row['crane.tipPosition[1]'], row['crane.tipPosition[2]'], row['crane.tipPosition[3]'])) < 0.05);
+      const tip_error = distance(tip, enu(row['crane.tipPosition[1]'], row['crane.tipPosition[2]'], row['crane.tipPosition[3]']));
+      assert.ok(tip_error < 0.05);
       // In the vessel's frame the tip is the crane's own tipPositionShipFrame (rel AP/BL, y starboard) less the CG,
       // turned to FLU: exact up to rounding.
       const vt = tr.find((t) => t.child_frame_id === 'vesselModel');
@@ -204,8 +209,12 @@ test('frame transforms chain world -> payload and match the marops.v1 telemetry 
         -(row['crane.tipPositionShipFrame[2]'] - row['crane.input_cg_y_rel_cl']),
         row['crane.tipPositionShipFrame[3]'] - row['crane.input_cg_z_rel_bl']];
       assert.ok(distance(rel, expected) < 1e-6, `tip in the vessel frame ${rel} vs ${expected}`);
+      worst.payload = Math.max(worst.payload, payload_error);
+      worst.tip_world = Math.max(worst.tip_world, tip_error);
+      worst.tip_vessel = Math.max(worst.tip_vessel, distance(rel, expected));
       ++compared;
     }
+    console.log(`worst deviation over ${compared} steps (m): ${JSON.stringify(worst)}`);
     assert.ok(compared >= 5, `compared ${compared} steps with both protocols' numbers`);
   } finally {
     fox.close();
@@ -228,11 +237,105 @@ test('a marops.v1 client and a Foxglove client run side by side and count as two
   }
 });
 
+test('the scene draws the hull of GET /hull.json in the vessel frame once, then the crane links', async () => {
+  const hull = (await (await fetch(`http://127.0.0.1:${server.port}/hull.json`)).json()).hull;
+  assert.ok(hull, 'the crane scenario has a scene hull');
+  const fox = await foxglove_client();
+  try {
+    const got = await collect(fox, ['/scene'], 3);
+    const ajv = new Ajv({ strict: false, allErrors: true });
+    const advertised = ajv.compile(JSON.parse(by_topic(fox.channels, '/scene').schema));
+    const update = ajv.compile(official.SceneUpdate);
+    for (const { message } of got.get('/scene')) {
+      assert.ok(advertised(message), ajv.errorsText(advertised.errors));
+      assert.ok(update(message), ajv.errorsText(update.errors));
+    }
+    const [first, second] = got.get('/scene').map((m) => m.message);
+    const drawn = first.entities.find((e) => e.id === 'hull');
+    assert.ok(drawn, 'the first message carries the hull');
+    assert.equal(drawn.frame_id, hull.instance);
+    const tri = drawn.triangles[0];
+    assert.equal(tri.indices.length, hull.triangle_count * 3);
+    assert.equal(tri.points.length, hull.vertex_count);
+    // The same vertices, body axes (y starboard, z down) turned to the vessel frame (y port, z up).
+    for (const k of [0, Math.floor(hull.vertex_count / 2), hull.vertex_count - 1]) {
+      assert.deepEqual([tri.points[k].x, tri.points[k].y, tri.points[k].z],
+        [hull.vertices[3 * k], -hull.vertices[3 * k + 1], -hull.vertices[3 * k + 2]]);
+    }
+    assert.ok(!second.entities.some((e) => e.id === 'hull'), 'the hull is not sent again');
+    const ids = second.entities.map((e) => e.id);
+    for (const id of ['crane/column', 'crane/main_boom', 'crane/outer_boom', 'crane/wire_and_payload']) assert.ok(ids.includes(id), `${id} in ${ids}`);
+  } finally { fox.close(); }
+});
+
+// Calls a service; resolves with the parsed response, rejects with a failure's message.
+let next_call = 1;
+function call(fox, name, request) {
+  const service = fox.services.get(name);
+  assert.ok(service, `service ${name} advertised`);
+  const callId = next_call++;
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no answer from ${name}`)), 10000);
+    fox.client.on('serviceCallResponse', (r) => {
+      if (r.callId !== callId) return;
+      clearTimeout(timer);
+      resolve(JSON.parse(new TextDecoder().decode(r.data)));
+    });
+    fox.client.on('serviceCallFailure', (f) => {
+      if (f.callId !== callId) return;
+      clearTimeout(timer);
+      reject(new Error(f.message));
+    });
+    fox.client.sendServiceCallRequest({ serviceId: service.id, callId, encoding: 'json',
+      data: new TextEncoder().encode(JSON.stringify(request)) });
+  });
+}
+
+test('clientPublish of a slew set-point moves the crane only while the client holds the lease; out of range is refused', async () => {
+  const fox = await foxglove_client();
+  try {
+    let slew = null;
+    const crane = by_topic(fox.channels, '/marops/crane');
+    const sub = fox.client.subscribe(crane.id);
+    fox.client.on('message', ({ subscriptionId, data }) => {
+      if (subscriptionId === sub) slew = JSON.parse(new TextDecoder().decode(data)).slewAngle;
+    });
+    const channel = fox.client.advertise({ topic: '/marops/setpoint', encoding: 'json', schemaName: 'marops.setpoint' });
+    const publish = (value) => fox.client.sendMessage(channel,
+      new TextEncoder().encode(JSON.stringify({ values: { 'crane.craneSetPoint1[1]': value } })));
+    // Repeated at 20 Hz, as a set-point must be (the dead-man sets a one-shot one back to zero).
+    const hold = async (value, ms) => { for (const end = Date.now() + ms; Date.now() < end; await sleep(50)) publish(value); };
+    while (slew === null) await sleep(20);
+
+    const before = slew;
+    await hold(0.05, 1000);
+    assert.ok(Math.abs(slew - before) < 0.002, `no lease: the slew stays (moved ${slew - before} rad)`);
+    assert.ok(fox.statuses.some((s) => /not_controller/.test(s.message)), JSON.stringify(fox.statuses.slice(-3)));
+
+    const granted = await call(fox, '/marops/control_acquire', {});
+    assert.equal(granted.you, true);
+    const start = slew;
+    await hold(0.05, 1000);
+    assert.ok(slew - start > 0.02, `with the lease the crane slews (moved ${slew - start} rad in 1 s at 0.05 rad/s)`);
+
+    const refusals = fox.statuses.length;
+    publish(1000.0);
+    const deadline = Date.now() + 5000;
+    while (fox.statuses.length === refusals && Date.now() < deadline) await sleep(20);
+    assert.ok(fox.statuses.slice(refusals).some((s) => /out_of_range/.test(s.message)), JSON.stringify(fox.statuses.slice(refusals)));
+
+    publish(0.0);
+    const released = await call(fox, '/marops/control_release', {});
+    assert.equal(released.you, false);
+    await assert.rejects(call(fox, '/marops/sim', { command: 'pause' }), /not_controller/);
+  } finally { fox.close(); }
+});
+
 test('refusals come back as status messages', async () => {
   const fox = await foxglove_client();
   try {
     fox.ws.send(JSON.stringify({ op: 'subscribe', subscriptions: [{ id: 1, channelId: 999999 }] }));
-    fox.ws.send(JSON.stringify({ op: 'setParameters', parameters: [] }));
+    fox.ws.send(JSON.stringify({ op: 'setParameters', parameters: [] }));  // parameters: not offered
     const deadline = Date.now() + 5000;
     while (fox.statuses.length < 2 && Date.now() < deadline) await sleep(20);
     assert.ok(fox.statuses.some((s) => /no channel 999999/.test(s.message)), JSON.stringify(fox.statuses));
