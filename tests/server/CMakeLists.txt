@@ -2,7 +2,7 @@
 # (CI: -DMAROPS_TSAN=ON, ctest -L server).
 marops_add_test(test_server
   SOURCES server_test.cpp session_test.cpp alarms_test.cpp limits_test.cpp sim_host_test.cpp replay_console_test.cpp http_test.cpp origin_test.cpp
-    realtime_test.cpp frame_ring_test.cpp foxglove_test.cpp
+    realtime_test.cpp frame_ring_test.cpp foxglove_test.cpp foxglove_session_test.cpp
   LIBS marops_app
   LABELS server)
 
