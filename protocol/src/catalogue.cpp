@@ -97,7 +97,8 @@ Catalogue::Catalogue(const System& system, const std::vector<std::string>& opera
 const std::vector<std::string>& environment_fields() {
   static const std::vector<std::string> fields{"wave_height_m",         "peak_period_s",      "wave_direction",
                                                "current_speed_m_per_s", "current_direction",  "wind_speed_m_per_s",
-                                               "wind_direction"};
+                                               "wind_direction",        "wave2_height_m",     "wave2_peak_period_s",
+                                               "wave2_direction"};
   return fields;
 }
 
@@ -241,6 +242,9 @@ std::vector<std::pair<std::size_t, double>> Catalogue::environment_assignments(c
   add(e.current_direction_rad, f[4]);
   add(e.wind_speed_m_per_s, f[5]);
   add(e.wind_direction_rad, f[6]);
+  add(e.wave2_height_m, f[7]);
+  add(e.wave2_peak_period_s, f[8]);
+  add(e.wave2_direction_rad, f[9]);
   return out;
 }
 

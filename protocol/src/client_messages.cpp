@@ -108,6 +108,7 @@ Setpoint decode_setpoint(const Reader& m) {
 
 Environment decode_environment(const Reader& m) {
   static const char* const known[] = {"wave_height_m", "peak_period_s", "wave_direction_rad", "wave_direction_deg",
+                                      "wave2_height_m", "wave2_peak_period_s", "wave2_direction_rad", "wave2_direction_deg",
                                       "current_speed_m_per_s", "current_direction_rad", "current_direction_deg",
                                       "wind_speed_m_per_s", "wind_direction_rad", "wind_direction_deg"};
   for (const auto& [key, value] : m.members()) {
@@ -120,12 +121,16 @@ Environment decode_environment(const Reader& m) {
   e.wave_height_m = non_negative(m, "wave_height_m");
   e.peak_period_s = non_negative(m, "peak_period_s");
   e.wave_direction_rad = direction(m, "wave_direction");
+  e.wave2_height_m = non_negative(m, "wave2_height_m");
+  e.wave2_peak_period_s = non_negative(m, "wave2_peak_period_s");
+  e.wave2_direction_rad = direction(m, "wave2_direction");
   e.current_speed_m_per_s = non_negative(m, "current_speed_m_per_s");
   e.current_direction_rad = direction(m, "current_direction");
   e.wind_speed_m_per_s = non_negative(m, "wind_speed_m_per_s");
   e.wind_direction_rad = direction(m, "wind_direction");
-  if (!e.wave_height_m && !e.peak_period_s && !e.wave_direction_rad && !e.current_speed_m_per_s &&
-      !e.current_direction_rad && !e.wind_speed_m_per_s && !e.wind_direction_rad) {
+  if (!e.wave_height_m && !e.peak_period_s && !e.wave_direction_rad && !e.wave2_height_m && !e.wave2_peak_period_s &&
+      !e.wave2_direction_rad && !e.current_speed_m_per_s && !e.current_direction_rad && !e.wind_speed_m_per_s &&
+      !e.wind_direction_rad) {
     fail(ErrorCode::bad_message, m, "an environment message needs at least one field");
   }
   return e;
@@ -275,6 +280,9 @@ struct Encoder {
     if (e.wave_height_m) m["wave_height_m"] = *e.wave_height_m;
     if (e.peak_period_s) m["peak_period_s"] = *e.peak_period_s;
     if (e.wave_direction_rad) m["wave_direction_rad"] = *e.wave_direction_rad;
+    if (e.wave2_height_m) m["wave2_height_m"] = *e.wave2_height_m;
+    if (e.wave2_peak_period_s) m["wave2_peak_period_s"] = *e.wave2_peak_period_s;
+    if (e.wave2_direction_rad) m["wave2_direction_rad"] = *e.wave2_direction_rad;
     if (e.current_speed_m_per_s) m["current_speed_m_per_s"] = *e.current_speed_m_per_s;
     if (e.current_direction_rad) m["current_direction_rad"] = *e.current_direction_rad;
     if (e.wind_speed_m_per_s) m["wind_speed_m_per_s"] = *e.wind_speed_m_per_s;

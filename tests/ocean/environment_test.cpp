@@ -22,10 +22,10 @@ Environment make(std::uint64_t seed, const EnvironmentTarget& target, Environmen
 
 EnvironmentTarget jonswap(double hs, double tp, double dir = 0.0) {
   EnvironmentTarget t;
-  t.kind = WaveKind::jonswap;
-  t.hs_m = hs;
-  t.tp_s = tp;
-  t.wave_direction_rad = dir;
+  t.waves[0].kind = WaveKind::jonswap;
+  t.waves[0].hs_m = hs;
+  t.waves[0].tp_s = tp;
+  t.waves[0].direction_rad = dir;
   return t;
 }
 
@@ -96,10 +96,10 @@ TEST(Waves, DirectionConventionComingFrom) {
   // A regular wave coming from the north (0 rad) travels south: the crest seen at the origin at t = 0 is found a
   // quarter period later a quarter wavelength to the south.
   EnvironmentTarget t;
-  t.kind = WaveKind::regular;
-  t.hs_m = 2.0;
-  t.tp_s = 8.0;
-  t.wave_direction_rad = 0.0;
+  t.waves[0].kind = WaveKind::regular;
+  t.waves[0].hs_m = 2.0;
+  t.waves[0].tp_s = 8.0;
+  t.waves[0].direction_rad = 0.0;
   const auto env = make(1, t);
   const double k = std::pow(2.0 * pi / 8.0, 2) / 9.81;
   const double quarter_wavelength = 0.25 * 2.0 * pi / k;
@@ -110,8 +110,8 @@ TEST(Waves, DirectionConventionComingFrom) {
 
 TEST(Waves, SpreadingKeepsTheVarianceAndSpreadsDirections) {
   EnvironmentSettings s;
-  s.spreading = Spreading::cos_2s;
-  s.spreading_s = 4.0;
+  s.waves[0].spreading = Spreading::cos_2s;
+  s.waves[0].spreading_s = 4.0;
   const auto env = make(5, jonswap(2.0, 9.0, 1.0), s);
   double sum = 0.0, spread = 0.0;
   for (const auto& c : env.components(0)) {
@@ -131,8 +131,8 @@ TEST(Waves, MeasuredSeriesIsReproducedAtTheOrigin) {
   EnvironmentSettings s;
   s.measured = harmonics_from_series(eta, dt, 0.2, 3.0, 100);
   EnvironmentTarget t;
-  t.kind = WaveKind::measured;
-  t.wave_direction_rad = 2.0;
+  t.waves[0].kind = WaveKind::measured;
+  t.waves[0].direction_rad = 2.0;
   const auto env = make(1, t, s);
   for (std::size_t j = 0; j < n; j += 37) EXPECT_NEAR(env.elevation(j * dt, 0.0, 0.0), eta[j], 1e-9);
 }
@@ -140,12 +140,12 @@ TEST(Waves, MeasuredSeriesIsReproducedAtTheOrigin) {
 TEST(Waves, CustomTableIsScaledToHs) {
   EnvironmentSettings s;
   for (int i = 0; i <= 40; ++i) {
-    s.custom_table.omega.push_back(0.3 + 0.02 * i);
-    s.custom_table.density.push_back(std::sin(pi * i / 40.0));
+    s.waves[0].custom_table.omega.push_back(0.3 + 0.02 * i);
+    s.waves[0].custom_table.density.push_back(std::sin(pi * i / 40.0));
   }
   EnvironmentTarget t;
-  t.kind = WaveKind::custom_table;
-  t.hs_m = 1.2;
+  t.waves[0].kind = WaveKind::custom_table;
+  t.waves[0].hs_m = 1.2;
   const auto env = make(3, t, s);
   double sum = 0.0;
   for (const auto& c : env.components(0)) sum += 0.5 * c.amplitude * c.amplitude;
@@ -158,7 +158,9 @@ TEST(Ramp, HsChangeBlendsAmplitudesWithoutAJump) {
   Environment env = make(9, jonswap(1.0, 9.0), s);
   const double before = env.elevation(50.0, 0.0, 0.0);
   env.update(50.0, jonswap(3.0, 9.0));
-  EXPECT_TRUE(env.coherent());
+  WaveBlend blends[max_wave_systems];
+  ASSERT_EQ(env.wave_blends(55.0, blends), 1);
+  EXPECT_TRUE(blends[0].coherent);
   EXPECT_DOUBLE_EQ(env.elevation(50.0, 0.0, 0.0), before);  // s = 0 at the change: no jump
   // After the ramp the sea is exactly the Hs = 3 sea: three times the Hs = 1 elevation (same phases).
   const Environment ref = make(9, jonswap(1.0, 9.0), s);
@@ -172,16 +174,17 @@ TEST(Ramp, DirectionChangeCrossFadesAndLaterChangesWait) {
   Environment env = make(9, jonswap(2.0, 9.0, 0.0), s);
   const double before = env.elevation(20.0, 30.0, 0.0);
   env.update(20.0, jonswap(2.0, 9.0, 1.0));
-  EXPECT_FALSE(env.coherent());
+  WaveBlend blends[max_wave_systems];
+  ASSERT_EQ(env.wave_blends(25.0, blends), 1);
+  EXPECT_FALSE(blends[0].coherent);
   EXPECT_NEAR(env.elevation(20.0, 30.0, 0.0), before, 1e-12);
-  double w0, w1;
-  env.wave_weights(25.0, w0, w1);
+  const double w0 = blends[0].w_target, w1 = blends[0].w_origin;
   EXPECT_NEAR(w0 * w0 + w1 * w1, 1.0, 1e-12);  // energy-preserving cross-fade
   // A second change during the ramp waits: the target stays at 1.0 rad until the first ramp is over.
   env.update(25.0, jonswap(2.0, 9.0, 2.0));
-  EXPECT_DOUBLE_EQ(env.target().wave_direction_rad, 1.0);
+  EXPECT_DOUBLE_EQ(env.target().waves[0].direction_rad, 1.0);
   env.update(30.5, jonswap(2.0, 9.0, 2.0));
-  EXPECT_DOUBLE_EQ(env.target().wave_direction_rad, 2.0);
+  EXPECT_DOUBLE_EQ(env.target().waves[0].direction_rad, 2.0);
 }
 
 TEST(Ramp, CurrentRampsSmoothlyToTheNewVector) {

@@ -16,15 +16,15 @@ namespace {
 
 Environment sea(WaveKind kind, Spreading spreading) {
   EnvironmentSettings s;
-  s.wave_components = 100;
-  s.spreading = spreading;
+  s.waves[0].components = 100;
+  s.waves[0].spreading = spreading;
   Environment env;
   env.configure(s, 42);
   EnvironmentTarget t;
-  t.kind = kind;
-  t.hs_m = 2.5;
-  t.tp_s = 7.0;
-  t.wave_direction_rad = 0.7;
+  t.waves[0].kind = kind;
+  t.waves[0].hs_m = 2.5;
+  t.waves[0].tp_s = 7.0;
+  t.waves[0].direction_rad = 0.7;
   env.start(0.0, t);
   return env;
 }

@@ -186,7 +186,7 @@ TEST(Catalogue, ShippedScenariosDeclareTheRangeOfEveryOperatorInput) {
   const std::string root = std::string(MAROPS_SOURCE_DIR) + "/scenarios/";
   for (const char* file : {"gunnerus_crane.json", "gunnerus_dp.json", "examples/crane_slew.json",
                            "examples/crane_heave_compensation.json", "examples/mass_spring_damper.json",
-                           "examples/vessel_beam_sea.json"}) {
+                           "examples/vessel_beam_sea.json", "examples/two_seas.json"}) {
     const auto scenario = marops::load_scenario(root + file, marops::models::builtin_registry());
     const Catalogue c(scenario.execution->system(), scenario.operator_inputs, scenario.environment);
     std::vector<std::string> names = c.operator_inputs();
@@ -198,10 +198,32 @@ TEST(Catalogue, ShippedScenariosDeclareTheRangeOfEveryOperatorInput) {
       ASSERT_TRUE(v.min && v.max) << file << ": " << name << " declares no range";
       EXPECT_TRUE(std::isfinite(*v.min) && std::isfinite(*v.max) && *v.min < *v.max) << file << ": " << name;
       if (v.type == VariableType::integer && name.find("wave_spectrum") != std::string::npos) {
-        EXPECT_EQ(v.choices.size(), 6u) << name;
+        EXPECT_EQ(v.choices.size(), 7u) << name;  // 0..6
+      }
+      if (v.type == VariableType::integer && name.find("wave2_spectrum") != std::string::npos) {
+        EXPECT_EQ(v.choices.size(), 6u) << name;  // 0..6 but 5 (a measured record is system 1's)
       }
     }
   }
+}
+
+// The two_seas example binds the second wave system's fields (merged into the base's seven): an environment message
+// sets vesselModel.wave2_* within their declared ranges.
+TEST(Catalogue, TwoSeasBindsTheSecondWaveSystem) {
+  const auto scenario = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/examples/two_seas.json",
+                                              marops::models::builtin_registry());
+  const Catalogue c(scenario.execution->system(), scenario.operator_inputs, scenario.environment);
+  EXPECT_EQ(c.environment().size(), 10u);
+  Environment e;
+  e.wave2_height_m = 0.8;
+  e.wave2_direction_rad = 1.0;
+  const auto assignments = c.environment_assignments(e);
+  ASSERT_EQ(assignments.size(), 2u);
+  EXPECT_EQ(c.variables()[assignments[0].first].name, "vesselModel.wave2_height");
+  EXPECT_EQ(c.variables()[assignments[1].first].name, "vesselModel.wave2_direction");
+  Environment too_high;
+  too_high.wave2_height_m = 31.0;
+  EXPECT_EQ(environment_message(c, too_high).rfind("out_of_range", 0), 0u);
 }
 
 // The crane's set-point ranges are its own speed-limit parameters, read from the loaded scenario (so a parameter
@@ -231,7 +253,7 @@ TEST(Catalogue, RangesComeFromTheModelAndRefuseWhatWouldFailTheRun) {
   EXPECT_EQ(message_of(c, {"crane.craneSetPoint1[1]", 0.2, false}), "accepted");
   EXPECT_EQ(message_of(c, {"vesselModel.wave_spectrum", 1e300, false}).rfind("out_of_range", 0), 0u);
   const std::string seven = message_of(c, {"vesselModel.wave_spectrum", 7.0, false});
-  EXPECT_NE(seven.find("[0, 5]"), std::string::npos) << seven;
+  EXPECT_NE(seven.find("[0, 6]"), std::string::npos) << seven;
   EXPECT_EQ(message_of(c, {"vesselModel.wave_spectrum", 2.0, false}), "accepted");
   EXPECT_EQ(message_of(c, {"vesselModel.wave_height", 1e308, false}).rfind("out_of_range", 0), 0u);
 

@@ -130,6 +130,17 @@ TEST(ClientMessages, EnvironmentConvertsDegreesAtTheEdge) {
   EXPECT_FALSE(e.current_speed_m_per_s);
 }
 
+TEST(ClientMessages, EnvironmentSetsTheSecondWaveSystem) {
+  const auto d = decode_client_message(
+      R"({"type":"environment","wave2_height_m":0.4,"wave2_peak_period_s":6,"wave2_direction_deg":80})");
+  const auto& e = std::get<Environment>(d.message);
+  EXPECT_DOUBLE_EQ(*e.wave2_height_m, 0.4);
+  EXPECT_DOUBLE_EQ(*e.wave2_peak_period_s, 6.0);
+  EXPECT_NEAR(*e.wave2_direction_rad, 80.0 * M_PI / 180.0, 1e-12);
+  EXPECT_FALSE(e.wave_height_m);
+  EXPECT_EQ(decode_error(R"({"type":"environment","wave2_height_m":-1})").code(), ErrorCode::out_of_range);
+}
+
 TEST(ClientMessages, EnvironmentErrors) {
   EXPECT_EQ(decode_error(R"({"type":"environment","wave_height_m":-1})").code(), ErrorCode::out_of_range);
   EXPECT_EQ(decode_error(R"({"type":"environment","wave_direction_deg":10,"wave_direction_rad":1})").code(), ErrorCode::bad_message);

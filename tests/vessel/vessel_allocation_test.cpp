@@ -46,3 +46,28 @@ TEST(VesselAllocation, StepsWithTheHydroDatabaseDoNotAllocate) {
   h.run(15.0);
   EXPECT_EQ(marops::testing::heap_allocations() - before, 0);
 }
+
+TEST(VesselAllocation, StepsWithTwoWaveSystemsDoNotAllocate) {
+  // System 2 on equal-energy bins: its edges are recomputed in place when its Tp changes; system 3 switches on from
+  // off during the run (its components were reserved at initialize).
+  Harness h;
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 1.0);
+  h.set("wave_spreading", 1);
+  h.set("wave2_height", 0.5);
+  h.set("wave2_direction", 1.4);
+  h.set("wave2_discretisation", 1);
+  h.set("wave2_spreading", 2);
+  h.initialize();
+  h.run(1.0);
+  const auto tp2_ref = h.variable("wave2_peak_period").reference;
+  const auto hs3_ref = h.variable("wave3_height").reference;
+  const double tp2 = 7.0, hs3 = 0.3;
+  const long before = marops::testing::heap_allocations();
+  h.run(5.0);
+  h.model->set_real(&tp2_ref, 1, &tp2);  // system 2 cross-fades (its equal-energy edges move), system 1 stays
+  h.run(15.0);
+  h.model->set_real(&hs3_ref, 1, &hs3);  // system 3 from off
+  h.run(15.0);
+  EXPECT_EQ(marops::testing::heap_allocations() - before, 0);
+}

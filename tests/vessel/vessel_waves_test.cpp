@@ -128,6 +128,38 @@ TEST(VesselWaves, WaveElevationOutputMatchesTheEnvironmentAtTheCg) {
   EXPECT_NE(h.get("wave_elevation"), 0.0);
 }
 
+TEST(VesselWaves, TwoWaveSystemsAreSummed) {
+  // The vessel sums every system's components: its elevation output is the environment's (which the ocean tests show
+  // is the sum of the systems), and the first-order force of two systems at the first output is the sum of the
+  // forces of each alone (same hull state, the loads are linear in the components; to rounding).
+  auto first_force = [](double hs1, double hs2) {
+    Harness h(8);
+    h.set("wave_spectrum", 1);
+    h.set("wave_height", hs1);
+    h.set("wave_direction", 340.0 * pi / 180.0);
+    h.set("wave2_height", hs2);
+    h.set("wave2_peak_period", 6.0);
+    h.set("wave2_direction", 80.0 * pi / 180.0);
+    h.set("wave_drift_scale", 0.0);
+    h.initialize();
+    return h.get("waveForce.sway");
+  };
+  const double both = first_force(0.5, 0.5), one = first_force(0.5, 0.0), two = first_force(0.0, 0.5);
+  EXPECT_NE(one, 0.0);
+  EXPECT_NE(two, 0.0);
+  EXPECT_NEAR(both, one + two, 1e-9 * (std::fabs(one) + std::fabs(two)));
+  Harness h(8);
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 0.5);
+  h.set("wave2_height", 0.5);
+  h.set("wave2_direction", 1.4);
+  h.initialize();
+  EXPECT_EQ(h.model->environment().components(0).size(), 200u);
+  h.run(20.0, 0.1);
+  const double n = h.get("cgShipMotion.ned.north"), e = h.get("cgShipMotion.ned.east");
+  EXPECT_NEAR(h.get("wave_elevation"), h.model->environment().elevation(h.time(), n, e), 1e-12);
+}
+
 TEST(VesselWaves, MeanDriftPushesAlongThePropagationDirection) {
   // Beam sea from the east on a vessel heading north: the waves travel west (beta = 3 pi / 2), the drift force is
   // -sum 1/2 rho g a^2 (1 - exp(-2 k T_eq)) L_eq in sway (to port = west) and zero in surge. First-order forces off

@@ -50,27 +50,23 @@ void velocity_from(double speed, double direction_from, double* v) {
 }  // namespace
 
 void Environment::configure(const EnvironmentSettings& settings, std::uint64_t seed) {
-  if (settings.wave_components < 1) throw_config("environment: wave_components must be >= 1");
+  for (const auto& w : settings.waves) {
+    if (w.components < 1) throw_config("environment: wave_components must be >= 1");
+  }
   if (!(settings.omega_min > 0.0) || !(settings.omega_max > settings.omega_min)) {
     throw_config("environment: need 0 < wave_min_frequency < wave_max_frequency");
   }
   if (!(settings.gravity > 0.0)) throw_config("environment: gravity must be > 0");
   settings_ = settings;
+  // System 1 and the gusts draw from the instance seed in the order the single-system sea did (waves first); the
+  // other systems from independent streams, so that adding one changes neither system 1 nor the gusts.
   std::mt19937_64 rng(seed);
-  const SpreadingSampler sampler(settings.spreading, settings.spreading_s);
-  const auto n = static_cast<std::size_t>(settings.wave_components);
-  grid_omega_.resize(n);
-  grid_bin_width_.assign(n, (settings.omega_max - settings.omega_min) / static_cast<double>(n));
-  grid_phase_.resize(n);
-  grid_offset_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    // Three draws per component, always in this order, so that a spreading change does not move the phases.
-    const double u_frequency = uniform01(rng), u_phase = uniform01(rng), u_direction = uniform01(rng);
-    grid_omega_[i] = settings.omega_min + (static_cast<double>(i) + u_frequency) * grid_bin_width_[i];
-    grid_phase_[i] = 2.0 * pi * u_phase;
-    grid_offset_[i] = sampler.offset(u_direction);
+  grids_[0].configure(settings.waves[0], settings.omega_min, settings.omega_max, rng, settings.measured);
+  const std::vector<WaveComponent> no_measured;
+  for (int k = 1; k < max_wave_systems; ++k) {
+    std::mt19937_64 system_rng(WaveSystemGrid::system_seed(seed, k));
+    grids_[k].configure(settings.waves[k], settings.omega_min, settings.omega_max, system_rng, no_measured);
   }
-  regular_phase_ = 0.0;  // regular waves: crest at the NED origin at t = 0
   const auto m = static_cast<std::size_t>(std::max(settings.gust_components, 1));
   gust_frequency_hz_.resize(m);
   gust_bin_width_.resize(m);
@@ -83,7 +79,8 @@ void Environment::configure(const EnvironmentSettings& settings, std::uint64_t s
     gust_bin_width_[j] = hi - lo;
     gust_phase_[j] = 2.0 * pi * uniform01(rng);
   }
-  const std::size_t capacity = std::max<std::size_t>({n, settings.measured.size(), 1});
+  std::size_t capacity = 0;
+  for (const auto& g : grids_) capacity += g.capacity();
   for (auto& s : sets_) {
     s.clear();
     s.reserve(capacity);
@@ -94,54 +91,17 @@ void Environment::configure(const EnvironmentSettings& settings, std::uint64_t s
 
 void Environment::build_components(const EnvironmentTarget& t, std::vector<WaveComponent>& out) const {
   out.clear();  // keeps the capacity reserved at configure()
-  const double g = settings_.gravity;
-  auto add = [&](double omega, double amplitude, double phase, double direction) {
-    WaveComponent c;
-    c.omega = omega;
-    c.wavenumber = deep_water_wavenumber(omega, g);
-    c.amplitude = amplitude;
-    c.phase = phase;
-    c.direction = direction;
-    c.k_north = c.wavenumber * std::cos(direction);
-    c.k_east = c.wavenumber * std::sin(direction);
-    out.push_back(c);
-  };
-  switch (t.kind) {
-    case WaveKind::calm: return;
-    case WaveKind::jonswap:
-    case WaveKind::pierson_moskowitz:
-    case WaveKind::custom_table: {
-      if (t.kind != WaveKind::custom_table && t.hs_m <= 0.0) return;
-      double table_scale = 1.0;
-      if (t.kind == WaveKind::custom_table) {
-        const double m0 = settings_.custom_table.zeroth_moment();
-        if (t.hs_m > 0.0 && m0 > 0.0) table_scale = t.hs_m * t.hs_m / 16.0 / m0;
-      }
-      auto density = [&](double w) {
-        if (t.kind == WaveKind::jonswap) return jonswap_density(w, t.hs_m, t.tp_s, settings_.gamma);
-        if (t.kind == WaveKind::pierson_moskowitz) return pierson_moskowitz_density(w, t.hs_m, t.tp_s);
-        return table_scale * settings_.custom_table.density_at(w);
-      };
-      for (std::size_t i = 0; i < grid_omega_.size(); ++i) {
-        // The component carries the energy of its whole bin (Simpson, 16 intervals), so that the variance of the
-        // sea equals the integral of S over the grid whatever frequency was drawn inside the bin.
-        const double lo = settings_.omega_min + static_cast<double>(i) * grid_bin_width_[i];
-        const double h = grid_bin_width_[i] / 16.0;
-        double energy = density(lo) + density(lo + 16.0 * h);
-        for (int j = 1; j < 16; ++j) energy += (j % 2 ? 4.0 : 2.0) * density(lo + j * h);
-        energy *= h / 3.0;
-        add(grid_omega_[i], std::sqrt(2.0 * energy), grid_phase_[i], t.wave_direction_rad + grid_offset_[i]);
-      }
-      return;
-    }
-    case WaveKind::regular:
-      if (t.hs_m <= 0.0 || t.tp_s <= 0.0) return;
-      add(2.0 * pi / t.tp_s, 0.5 * t.hs_m, regular_phase_, t.wave_direction_rad);
-      return;
-    case WaveKind::measured:
-      for (const auto& h : settings_.measured) add(h.omega, h.amplitude, h.phase, t.wave_direction_rad);
-      return;
+  for (int k = 0; k < max_wave_systems; ++k) grids_[k].append_components(t.waves[k], settings_.gravity, out);
+}
+
+void Environment::build_set(const EnvironmentTarget& t, int set) {
+  auto& out = sets_[set];
+  out.clear();
+  for (int k = 0; k < max_wave_systems; ++k) {
+    system_begin_[set][k] = out.size();
+    grids_[k].append_components(t.waves[k], settings_.gravity, out);
   }
+  system_begin_[set][max_wave_systems] = out.size();
 }
 
 void Environment::build_gust(double mean_speed, std::vector<double>& out) const {
@@ -153,9 +113,9 @@ void Environment::build_gust(double mean_speed, std::vector<double>& out) const 
 
 void Environment::start(double t, const EnvironmentTarget& target) {
   target_ = target;
-  build_components(target, sets_[0]);
-  sets_[1].clear();
-  coherent_ = true;
+  build_set(target, 0);
+  clear_origin_set();
+  for (bool& c : coherent_) c = true;
   ++generation_;
   wave_ramp_active_ = false;
   wave_ramp_start_ = t;
@@ -189,21 +149,25 @@ void Environment::update(double t, const EnvironmentTarget& desired) {
   if (!wave_ramp_active_ && !desired.same_waves(target_)) {
     origin_ = target_;
     std::swap(sets_[0], sets_[1]);  // the old target becomes the origin (no allocation)
-    build_components(desired, sets_[0]);
+    std::swap(system_begin_[0], system_begin_[1]);
+    build_set(desired, 0);
     const auto& a = sets_[0];
     const auto& b = sets_[1];
-    coherent_ = a.size() == b.size();
-    for (std::size_t i = 0; coherent_ && i < a.size(); ++i) {
-      coherent_ = a[i].omega == b[i].omega && a[i].phase == b[i].phase && a[i].direction == b[i].direction;
+    for (int k = 0; k < max_wave_systems; ++k) {
+      // Coherent: the system's components keep their frequencies, phases and directions (an amplitude-only change).
+      const std::size_t a0 = system_begin_[0][k], n = system_begin_[0][k + 1] - a0, b0 = system_begin_[1][k];
+      bool coherent = n == system_begin_[1][k + 1] - b0;
+      for (std::size_t i = 0; coherent && i < n; ++i) {
+        const WaveComponent &x = a[a0 + i], &y = b[b0 + i];
+        coherent = x.omega == y.omega && x.phase == y.phase && x.direction == y.direction;
+      }
+      coherent_[k] = coherent;
+      target_.waves[k] = desired.waves[k];
     }
-    target_.kind = desired.kind;
-    target_.hs_m = desired.hs_m;
-    target_.tp_s = desired.tp_s;
-    target_.wave_direction_rad = desired.wave_direction_rad;
     wave_ramp_start_ = t;
     ++generation_;
     wave_ramp_active_ = settings_.ramp_time_s > 0.0;
-    if (!wave_ramp_active_) sets_[1].clear();
+    if (!wave_ramp_active_) clear_origin_set();
   }
   // Current: blend the NED vector from its value now.
   if (desired.current_speed != target_.current_speed || desired.current_direction_rad != target_.current_direction_rad) {
@@ -229,70 +193,100 @@ void Environment::update(double t, const EnvironmentTarget& desired) {
   }
 }
 
+void Environment::clear_origin_set() {
+  sets_[1].clear();
+  for (std::size_t& b : system_begin_[1]) b = 0;
+}
+
 void Environment::rebuild_components() {
-  build_components(target_, sets_[0]);
+  build_set(target_, 0);
   if (wave_ramp_active_) {
-    build_components(origin_, sets_[1]);
+    build_set(origin_, 1);
   } else {
-    sets_[1].clear();
+    clear_origin_set();
   }
   ++generation_;
 }
 
-void Environment::wave_weights(double t, double& w_target, double& w_origin) const {
+int Environment::wave_blends(double t, WaveBlend (&out)[max_wave_systems]) const {
   if (!wave_ramp_active(t)) {
-    w_target = 1.0;
-    w_origin = 0.0;
-    return;
+    out[0] = WaveBlend{0, sets_[0].size(), 0, 0, 1.0, 0.0, true};
+    return 1;
   }
   const double s = ramp_fraction(t, wave_ramp_start_);
-  if (coherent_) {
-    w_target = s;
-    w_origin = 1.0 - s;
-  } else {
-    w_target = std::sin(0.5 * pi * s);
-    w_origin = std::cos(0.5 * pi * s);
+  int count = 0;
+  for (int k = 0; k < max_wave_systems; ++k) {
+    WaveBlend b;
+    b.target_begin = system_begin_[0][k];
+    b.target_end = system_begin_[0][k + 1];
+    if (!(target_.waves[k] == origin_.waves[k])) {  // changed: it ramps; unchanged: set 0 alone, weight 1
+      b.origin_begin = system_begin_[1][k];
+      b.origin_end = system_begin_[1][k + 1];
+      b.coherent = coherent_[k];
+      if (b.coherent) {
+        b.w_target = s;
+        b.w_origin = 1.0 - s;
+      } else {
+        b.w_target = std::sin(0.5 * pi * s);
+        b.w_origin = std::cos(0.5 * pi * s);
+      }
+    }
+    if (b.target_end > b.target_begin || b.origin_end > b.origin_begin) out[count++] = b;
   }
+  return count;
+}
+
+bool Environment::origin_phases_needed(double t) const {
+  WaveBlend blends[max_wave_systems];
+  const int n = wave_blends(t, blends);
+  for (int i = 0; i < n; ++i) {
+    if (!blends[i].coherent && blends[i].w_origin != 0.0 && blends[i].origin_end > blends[i].origin_begin) return true;
+  }
+  return false;
 }
 
 namespace {
 
-// The elevation of the two component sets blended with weights w0 (sets[0]) and w1 (sets[1]); cosine(set, i) is the
-// cosine of component i's phase. Coherent sets share their phases, so only set 0's are read.
+// The elevation of the two component sets, each system blended by its WaveBlend; cosine(set, i) is the cosine of
+// component i's phase. Coherent systems share their phases, so only set 0's are read for them.
 template <class Cosine>
-double blended_elevation(const std::vector<WaveComponent> (&sets)[2], bool coherent, double w0, double w1,
+double blended_elevation(const std::vector<WaveComponent> (&sets)[2], const WaveBlend* blends, int count,
                          Cosine&& cosine) {
   double eta = 0.0;
   const auto& a = sets[0];
   const auto& b = sets[1];
-  if (w1 == 0.0 || coherent) {
-    const bool blend = w1 != 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double amp = blend ? w0 * a[i].amplitude + w1 * b[i].amplitude : a[i].amplitude;
-      eta += amp * cosine(0, i);
+  for (int k = 0; k < count; ++k) {
+    const WaveBlend& w = blends[k];
+    if (w.w_origin == 0.0 || w.coherent) {
+      const bool blend = w.w_origin != 0.0;
+      for (std::size_t i = w.target_begin; i < w.target_end; ++i) {
+        const double amp = blend ? w.w_target * a[i].amplitude + w.w_origin * b[w.origin_begin + i - w.target_begin].amplitude
+                                 : a[i].amplitude;
+        eta += amp * cosine(0, i);
+      }
+      continue;
     }
-    return eta;
+    for (std::size_t i = w.target_begin; i < w.target_end; ++i) eta += w.w_target * a[i].amplitude * cosine(0, i);
+    for (std::size_t i = w.origin_begin; i < w.origin_end; ++i) eta += w.w_origin * b[i].amplitude * cosine(1, i);
   }
-  for (std::size_t i = 0; i < a.size(); ++i) eta += w0 * a[i].amplitude * cosine(0, i);
-  for (std::size_t i = 0; i < b.size(); ++i) eta += w1 * b[i].amplitude * cosine(1, i);
   return eta;
 }
 
 }  // namespace
 
 double Environment::elevation(double t, double north, double east) const {
-  double w0, w1;
-  wave_weights(t, w0, w1);
-  return blended_elevation(sets_, coherent_, w0, w1, [&](int set, std::size_t i) {
+  WaveBlend blends[max_wave_systems];
+  const int count = wave_blends(t, blends);
+  return blended_elevation(sets_, blends, count, [&](int set, std::size_t i) {
     const WaveComponent& c = sets_[set][i];
     return std::cos(c.omega * t + c.k_north * north + c.k_east * east + c.phase);
   });
 }
 
 double Environment::elevation_from_phases(double t, const double* cos_set0, const double* cos_set1) const {
-  double w0, w1;
-  wave_weights(t, w0, w1);
-  return blended_elevation(sets_, coherent_, w0, w1,
+  WaveBlend blends[max_wave_systems];
+  const int count = wave_blends(t, blends);
+  return blended_elevation(sets_, blends, count,
                            [&](int set, std::size_t i) { return set == 0 ? cos_set0[i] : cos_set1[i]; });
 }
 

@@ -41,17 +41,35 @@ VesselModel::VesselModel()
   // ---- inputs: environment (start values from the scenario; changes ramp over environment_ramp_time) ----
   // Their ranges are what the model is valid for (check_environment_inputs refuses anything else, reading them from
   // here); directions within one turn either way.
-  real("wave_height", &environment_input_.hs_m, Causality::input, "m", "significant wave height Hs (regular: crest-to-trough height)")
-      .range(0.0, 30.0);
-  real("peak_period", &environment_input_.tp_s, Causality::input, "s", "spectral peak period Tp (regular: wave period)")
-      .range(1.0, 40.0);
-  real("wave_direction", &environment_input_.wave_direction_rad, Causality::input, "rad", std::string("mean wave direction") + direction_note)
-      .range(-math::two_pi, math::two_pi);
-  integer("wave_spectrum", &wave_spectrum_, Causality::input,
-          "0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom table (spectrum_file), 5 measured series "
-          "(wave_series_file)")
-      .choices({{0, "calm"}, {1, "jonswap"}, {2, "pierson_moskowitz"}, {3, "regular"}, {4, "custom_table"},
-                {5, "measured_series"}});
+  for (int k = 0; k < ocean::max_wave_systems; ++k) {
+    // System 1: wave_height ... (the names of the single-system sea); system k: wave<k>_height ...
+    const std::string prefix = k == 0 ? "wave_" : "wave" + std::to_string(k + 1) + "_";
+    const std::string system = k == 0 ? "" : " of wave system " + std::to_string(k + 1);
+    ocean::WaveSystemTarget& w = environment_input_.waves[k];
+    if (k > 0) wave_systems_[k].spectrum = 1;  // JONSWAP: the system is on as soon as its Hs is set
+    real(k == 0 ? "wave_height" : prefix + "height", &w.hs_m, Causality::input, "m",
+         "significant wave height Hs (regular: crest-to-trough height)" + system + (k == 0 ? "" : " (0: off)"))
+        .range(0.0, 30.0);
+    real(k == 0 ? "peak_period" : prefix + "peak_period", &w.tp_s, Causality::input, "s",
+         "spectral peak period Tp (regular: wave period)" + system)
+        .range(1.0, 40.0);
+    real(prefix + "direction", &w.direction_rad, Causality::input, "rad",
+         std::string("mean wave direction") + direction_note + system)
+        .range(-math::two_pi, math::two_pi);
+    if (k == 0) {
+      integer("wave_spectrum", &wave_systems_[k].spectrum, Causality::input,
+              "0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom table (spectrum_file), 5 measured series "
+              "(wave_series_file), 6 Torsethaugen (combined wind sea and swell)")
+          .choices({{0, "calm"}, {1, "jonswap"}, {2, "pierson_moskowitz"}, {3, "regular"}, {4, "custom_table"},
+                    {5, "measured_series"}, {6, "torsethaugen"}});
+    } else {
+      integer(prefix + "spectrum", &wave_systems_[k].spectrum, Causality::input,
+              "wave system " + std::to_string(k + 1) + ": 0 off, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom " +
+                  "table (" + prefix + "spectrum_file), 6 Torsethaugen")
+          .choices({{0, "calm"}, {1, "jonswap"}, {2, "pierson_moskowitz"}, {3, "regular"}, {4, "custom_table"},
+                    {6, "torsethaugen"}});
+    }
+  }
   real("global_cur_vel", &environment_input_.current_speed, Causality::input, "m/s", "current speed").range(0.0, 10.0);
   real("global_cur_dir", &environment_input_.current_direction_rad, Causality::input, "rad", std::string("current direction") + direction_note)
       .range(-math::two_pi, math::two_pi);
@@ -130,17 +148,35 @@ VesselModel::VesselModel()
   integer("wind_gust_spectrum", &wind_gust_spectrum_, Causality::parameter, "gust spectrum: 0 none, 1 Harris, 2 NORSOK")
       .range(0, 2);
   integer("wind_gust_components", &wind_gust_components_, Causality::parameter, "number of gust components").range(1, 1000);
-  integer("wave_components", &wave_components_, Causality::parameter, "number of wave components N").range(1, 5000);
-  integer("wave_spreading", &wave_spreading_, Causality::parameter, "0 long-crested, 1 cos^2, 2 cos-2s").range(0, 2);
-  real("wave_min_frequency", &wave_min_frequency_, Causality::parameter, "rad/s", "lower end of the frequency grid")
+  real("wave_min_frequency", &wave_min_frequency_, Causality::parameter, "rad/s",
+       "lower end of the frequency grid (all wave systems)")
       .min(1e-3);
-  real("wave_max_frequency", &wave_max_frequency_, Causality::parameter, "rad/s", "upper end of the frequency grid")
+  real("wave_max_frequency", &wave_max_frequency_, Causality::parameter, "rad/s",
+       "upper end of the frequency grid (all wave systems)")
       .max(20.0);
-  real("jonswap_gamma", &jonswap_gamma_, Causality::parameter, "", "JONSWAP peak enhancement gamma").range(1.0, 10.0);
-  real("wave_spreading_s", &wave_spreading_s_, Causality::parameter, "", "cos-2s spreading exponent s").range(0.5, 100.0);
-  string("spectrum_file", &spectrum_file_, Causality::parameter,
-         "CSV omega_rad_s, density_m2s_per_rad for wave_spectrum 4 (relative to the file that sets it)")
-      .file_path();
+  for (int k = 0; k < ocean::max_wave_systems; ++k) {
+    const std::string prefix = k == 0 ? "wave_" : "wave" + std::to_string(k + 1) + "_";
+    const std::string system = k == 0 ? "" : " (wave system " + std::to_string(k + 1) + ")";
+    WaveSystemVariables& w = wave_systems_[k];
+    integer(prefix + "components", &w.components, Causality::parameter, "number of wave components N" + system)
+        .range(1, 5000);
+    integer(prefix + "spreading", &w.spreading, Causality::parameter,
+            "0 long-crested, 1 cos^2, 2 cos-2s (" + prefix + "spreading_s), 3 cos^n (" + prefix + "spreading_n)" + system)
+        .range(0, 3);
+    integer(prefix + "discretisation", &w.discretisation, Causality::parameter,
+            "frequency bins: 0 equal widths, 1 equal energy of the spectrum (one random frequency per bin)" + system)
+        .choices({{0, "equal_frequency"}, {1, "equal_energy"}});
+    real(k == 0 ? "jonswap_gamma" : prefix + "jonswap_gamma", &w.gamma, Causality::parameter, "",
+         "JONSWAP peak enhancement gamma" + system)
+        .range(1.0, 10.0);
+    real(prefix + "spreading_s", &w.spreading_s, Causality::parameter, "", "cos-2s spreading exponent s" + system)
+        .range(0.5, 100.0);
+    real(prefix + "spreading_n", &w.spreading_n, Causality::parameter, "", "cos^n spreading exponent n" + system)
+        .range(1.0, 100.0);
+    string(k == 0 ? "spectrum_file" : prefix + "spectrum_file", &w.spectrum_file, Causality::parameter,
+           "CSV omega_rad_s, density_m2s_per_rad for " + prefix + "spectrum 4 (relative to the file that sets it)")
+        .file_path();
+  }
   string("wave_series_file", &wave_series_file_, Causality::parameter,
          "CSV time_s, elevation_m (even steps) for wave_spectrum 5 (relative to the file that sets it)")
       .file_path();

@@ -16,7 +16,7 @@ namespace marops::models {
 
 ocean::EnvironmentTarget VesselModel::environment_target() const {
   ocean::EnvironmentTarget t = environment_input_;
-  t.kind = static_cast<ocean::WaveKind>(wave_spectrum_);
+  for (int k = 0; k < ocean::max_wave_systems; ++k) t.waves[k].kind = static_cast<ocean::WaveKind>(wave_systems_[k].spectrum);
   return t;
 }
 
@@ -81,24 +81,33 @@ void VesselModel::initialize_model() {
   }
 
   ocean::EnvironmentSettings settings;
-  settings.wave_components = static_cast<int>(wave_components_);
   settings.omega_min = wave_min_frequency_;
   settings.omega_max = wave_max_frequency_;
-  settings.gamma = jonswap_gamma_;
-  settings.spreading = static_cast<ocean::Spreading>(wave_spreading_);
-  settings.spreading_s = wave_spreading_s_;
   settings.gravity = hull_.gravity;
   settings.ramp_time_s = environment_ramp_time_;
   settings.gust = static_cast<ocean::GustSpectrum>(wind_gust_spectrum_);
   settings.gust_components = static_cast<int>(wind_gust_components_);
-  if (!spectrum_file_.empty()) {
-    try {
-      settings.custom_table = ocean::load_spectrum_table(resolve(spectrum_file_));
-    } catch (const Error& e) {
-      fail_parameter("spectrum_file", std::string("cannot be used: ") + e.what());
+  for (int k = 0; k < ocean::max_wave_systems; ++k) {
+    const WaveSystemVariables& v = wave_systems_[k];
+    const std::string prefix = k == 0 ? "wave_" : "wave" + std::to_string(k + 1) + "_";
+    const std::string file_name = k == 0 ? "spectrum_file" : prefix + "spectrum_file";
+    ocean::WaveSystemSettings& w = settings.waves[k];
+    w.components = static_cast<int>(v.components);
+    w.gamma = v.gamma;
+    w.spreading = static_cast<ocean::Spreading>(v.spreading);
+    w.spreading_s = v.spreading_s;
+    w.spreading_n = v.spreading_n;
+    w.discretisation = static_cast<ocean::Discretisation>(v.discretisation);
+    if (v.spreading == 3) fail_parameter(prefix + "spreading", "= 3 (cos^n) is not available in this build yet");  // DIRSPEC
+    if (!v.spectrum_file.empty()) {
+      try {
+        w.custom_table = ocean::load_spectrum_table(resolve(v.spectrum_file));
+      } catch (const Error& e) {
+        fail_parameter(file_name, std::string("cannot be used: ") + e.what());
+      }
+    } else if (v.spectrum == 4) {
+      fail_parameter(file_name, "is required when " + prefix + "spectrum is 4 (custom table)");
     }
-  } else if (wave_spectrum_ == 4) {
-    fail_parameter("spectrum_file", "is required when wave_spectrum is 4 (custom table)");
   }
   if (!wave_series_file_.empty()) {
     std::vector<std::pair<double, double>> rows;
@@ -117,8 +126,8 @@ void VesselModel::initialize_model() {
       eta.push_back(rows[i].second);
     }
     settings.measured = ocean::harmonics_from_series(eta, dt, wave_min_frequency_, wave_max_frequency_,
-                                                     static_cast<std::size_t>(wave_components_));
-  } else if (wave_spectrum_ == 5) {
+                                                     static_cast<std::size_t>(wave_systems_[0].components));
+  } else if (wave_systems_[0].spectrum == 5) {
     fail_parameter("wave_series_file", "is required when wave_spectrum is 5 (measured series)");
   }
   resolve_environment_ranges();
@@ -133,8 +142,8 @@ void VesselModel::initialize_model() {
     wave_sin_[set].reserve(capacity);
   }
 
-  const std::size_t capacity = std::max<std::size_t>({static_cast<std::size_t>(wave_components_), settings.measured.size(), 1});
-  for (auto& c : coefficients_) c.assign(capacity * 12, 0.0);
+  // The coefficients of both sets for every component the environment reserved (all systems).
+  for (int set = 0; set < 2; ++set) coefficients_[set].assign(environment_.components(set).capacity() * 12, 0.0);
   xdot_scratch_.assign(state_size(), 0.0);
 
   cg_x_rel_ap_ = hull_.lcg_rel_ap;
@@ -146,34 +155,59 @@ void VesselModel::initialize_model() {
 }
 
 namespace {
-// The environment inputs in the order of VesselModel::environment_ranges_.
-constexpr const char* environment_input_names[] = {"wave_height",    "peak_period",           "wave_direction",
-                                                   "wave_spectrum",  "global_cur_vel",        "global_cur_dir",
-                                                   "input_global_wind_vel", "input_global_wind_dir"};
+// The environment inputs in the order of VesselModel::environment_ranges_: the wave systems' (height, period,
+// direction, kind) one after the other, then current and wind.
+std::string environment_input_name(std::size_t i) {
+  static const char* const system_1[] = {"wave_height", "peak_period", "wave_direction", "wave_spectrum"};
+  static const char* const system_k[] = {"height", "peak_period", "direction", "spectrum"};
+  static const char* const others[] = {"global_cur_vel", "global_cur_dir", "input_global_wind_vel", "input_global_wind_dir"};
+  const std::size_t systems = 4 * static_cast<std::size_t>(ocean::max_wave_systems);
+  if (i >= systems) return others[i - systems];
+  if (i < 4) return system_1[i];
+  return "wave" + std::to_string(i / 4 + 1) + "_" + system_k[i % 4];
+}
 }  // namespace
 
 void VesselModel::resolve_environment_ranges() {
   // The ranges are the inputs' declared min/max (vessel_model.cpp), stated there once; looked up once here so that the
   // check before every step neither searches nor allocates.
   for (std::size_t i = 0; i < environment_ranges_.size(); ++i) {
-    environment_ranges_[i] = description().find(environment_input_names[i]);
+    environment_ranges_[i] = description().find(environment_input_name(i));
   }
 }
 
 void VesselModel::check_environment_inputs() const {
   const ocean::EnvironmentTarget& e = environment_input_;
-  const double values[] = {e.hs_m,          e.tp_s,
-                           e.wave_direction_rad, static_cast<double>(wave_spectrum_),
-                           e.current_speed, e.current_direction_rad,
-                           e.wind_speed,    e.wind_direction_rad};
-  static_assert(std::size(values) == std::size(environment_input_names));
+  double values[environment_input_count];
+  std::size_t n = 0;
+  for (int k = 0; k < ocean::max_wave_systems; ++k) {
+    values[n++] = e.waves[k].hs_m;
+    values[n++] = e.waves[k].tp_s;
+    values[n++] = e.waves[k].direction_rad;
+    values[n++] = static_cast<double>(wave_systems_[k].spectrum);
+  }
+  for (double v : {e.current_speed, e.current_direction_rad, e.wind_speed, e.wind_direction_rad}) values[n++] = v;
   for (std::size_t i = 0; i < environment_ranges_.size(); ++i) {
     const VariableDescription& d = *environment_ranges_[i];
     const double value = values[i];
     if (std::isfinite(value) && value >= *d.min && value <= *d.max) continue;
     std::ostringstream what;
     what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
-    throw_model(instance_name() + " (VesselModel): input '" + environment_input_names[i] + "' " + what.str());
+    throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(i) + "' " + what.str());
+  }
+  // DIRSPEC: until the Torsethaugen spectrum is merged from its branch.
+  for (int k = 0; k < ocean::max_wave_systems; ++k) {
+    if (wave_systems_[k].spectrum == static_cast<std::int64_t>(ocean::WaveKind::torsethaugen)) {
+      throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(4 * static_cast<std::size_t>(k) + 3) +
+                  "' = 6 (Torsethaugen) is not available in this build yet");
+    }
+  }
+  // What the ranges cannot say: a measured record is system 1's only.
+  for (int k = 1; k < ocean::max_wave_systems; ++k) {
+    if (wave_systems_[k].spectrum == static_cast<std::int64_t>(ocean::WaveKind::measured)) {
+      throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(4 * static_cast<std::size_t>(k) + 3) +
+                  "' must not be 5: a measured series is wave system 1's only (wave_spectrum)");
+    }
   }
 }
 

@@ -40,37 +40,41 @@ void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
   const bool ramp = environment_.wave_ramp_active(t_mid);
   if (!refresh && !ramp && !drift_ramp_was_active_) return;
   drift_ramp_was_active_ = ramp;
-  double w_target, w_origin;
-  environment_.wave_weights(t_mid, w_target, w_origin);
-  const double weights[2] = {w_target, w_origin};
+  ocean::WaveBlend blends[ocean::max_wave_systems];
+  const int blend_count = environment_.wave_blends(t_mid, blends);
   const double rg = hull_.water_density * hull_.gravity;
   const double length = hull_.waterplane_area / hull_.beam;
   const double depth = hull_.displaced_volume / hull_.waterplane_area;
-  const bool coherent = environment_.coherent();
   drift_body_[0] = drift_body_[1] = 0.0;
   drift_yaw_ = 0.0;
-  for (int s = 0; s < (coherent ? 1 : 2); ++s) {
-    const auto& comps = environment_.components(s);
-    const auto& other = environment_.components(1);
-    for (std::size_t i = 0; i < comps.size(); ++i) {
-      // Mean drift (docs/models/vessel.md): 1/2 rho g a^2 R(k) (B |cos beta| + L |sin beta|) along the propagation,
-      // with the reflection coefficient R = 1 - exp(-2 k depth) (long waves pass, short waves reflect).
-      double amplitude = weights[s] * comps[i].amplitude;
-      if (coherent && w_origin != 0.0 && i < other.size()) amplitude += w_origin * other[i].amplitude;
-      const double beta = comps[i].direction + pi - coefficient_heading_;
-      if (!drift_table_.empty()) {
-        // The database's mean drift per amplitude^2 (surge, sway, yaw).
-        const double a2 = wave_drift_scale_ * amplitude * amplitude;
-        drift_body_[0] += a2 * mean_drift_of(comps[i].omega, beta, 0);
-        drift_body_[1] += a2 * mean_drift_of(comps[i].omega, beta, 1);
-        drift_yaw_ += a2 * mean_drift_of(comps[i].omega, beta, 5);
-        continue;
+  const auto& origin = environment_.components(1);
+  for (int k = 0; k < blend_count; ++k) {
+    const ocean::WaveBlend& w = blends[k];
+    // Per system: its target components (with the origin's amplitude folded in when coherent), then, when it
+    // cross-fades, its origin components.
+    for (int s = 0; s < (w.coherent ? 1 : 2); ++s) {
+      const auto& comps = environment_.components(s);
+      const std::size_t begin = s == 0 ? w.target_begin : w.origin_begin, end = s == 0 ? w.target_end : w.origin_end;
+      for (std::size_t i = begin; i < end; ++i) {
+        // Mean drift (docs/models/vessel.md): 1/2 rho g a^2 R(k) (B |cos beta| + L |sin beta|) along the propagation,
+        // with the reflection coefficient R = 1 - exp(-2 k depth) (long waves pass, short waves reflect).
+        double amplitude = (s == 0 ? w.w_target : w.w_origin) * comps[i].amplitude;
+        if (w.coherent && w.w_origin != 0.0) amplitude += w.w_origin * origin[w.origin_begin + i - w.target_begin].amplitude;
+        const double beta = comps[i].direction + pi - coefficient_heading_;
+        if (!drift_table_.empty()) {
+          // The database's mean drift per amplitude^2 (surge, sway, yaw).
+          const double a2 = wave_drift_scale_ * amplitude * amplitude;
+          drift_body_[0] += a2 * mean_drift_of(comps[i].omega, beta, 0);
+          drift_body_[1] += a2 * mean_drift_of(comps[i].omega, beta, 1);
+          drift_yaw_ += a2 * mean_drift_of(comps[i].omega, beta, 5);
+          continue;
+        }
+        const double reflection = 1.0 - std::exp(-2.0 * comps[i].wavenumber * depth);
+        const double cb = std::cos(beta), sb = std::sin(beta);
+        const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (hull_.beam * std::fabs(cb) + length * std::fabs(sb));
+        drift_body_[0] += wave_drift_scale_ * magnitude * cb;
+        drift_body_[1] += wave_drift_scale_ * magnitude * sb;
       }
-      const double reflection = 1.0 - std::exp(-2.0 * comps[i].wavenumber * depth);
-      const double cb = std::cos(beta), sb = std::sin(beta);
-      const double magnitude = 0.5 * rg * amplitude * amplitude * reflection * (hull_.beam * std::fabs(cb) + length * std::fabs(sb));
-      drift_body_[0] += wave_drift_scale_ * magnitude * cb;
-      drift_body_[1] += wave_drift_scale_ * magnitude * sb;
     }
   }
 }
@@ -108,37 +112,43 @@ void VesselModel::compute_waves(double t, const double* x, double* tau) const {
   tau[0] = drift_body_[0];
   tau[1] = drift_body_[1];
   tau[5] = drift_yaw_;
-  double w_target, w_origin;
-  environment_.wave_weights(t, w_target, w_origin);
+  ocean::WaveBlend blends[ocean::max_wave_systems];
+  const int blend_count = environment_.wave_blends(t, blends);
   const double north = x[0], east = x[1];
   const auto& a = environment_.components(0);
   const auto& b = environment_.components(1);
   // cos and sin of every component's phase at (t, north, east), rotated from the anchor of this macro step.
   phasors_[0].evaluate(t, north, east, wave_cos_[0].data(), wave_sin_[0].data());
-  if (w_origin != 0.0 && !environment_.coherent()) {
-    phasors_[1].evaluate(t, north, east, wave_cos_[1].data(), wave_sin_[1].data());
-  }
-  auto accumulate = [&](const std::vector<ocean::WaveComponent>& comps, const double* coef, const std::vector<ocean::WaveComponent>* blend,
-                        double w_main, double w_blend, int set) {
+  bool origin_phases = false;
+  for (int k = 0; k < blend_count; ++k) origin_phases = origin_phases || (blends[k].w_origin != 0.0 && !blends[k].coherent);
+  if (origin_phases) phasors_[1].evaluate(t, north, east, wave_cos_[1].data(), wave_sin_[1].data());
+  // Components [begin, end) of one set with weight w_main; blend (coherent ramp): plus w_blend times the amplitude of
+  // the origin component at blend_begin + (i - begin).
+  auto accumulate = [&](const std::vector<ocean::WaveComponent>& comps, std::size_t begin, std::size_t end, const double* coef,
+                        const std::vector<ocean::WaveComponent>* blend, std::size_t blend_begin, double w_main, double w_blend,
+                        int set) {
     const double* cs = wave_cos_[set].data();
     const double* sn = wave_sin_[set].data();
     double sum[6] = {0, 0, 0, 0, 0, 0};
-    for (std::size_t i = 0; i < comps.size(); ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       const auto& c = comps[i];
-      const double amplitude = blend ? w_main * c.amplitude + w_blend * (*blend)[i].amplitude : w_main * c.amplitude;
+      const double amplitude = blend ? w_main * c.amplitude + w_blend * (*blend)[blend_begin + i - begin].amplitude : w_main * c.amplitude;
       const double ac = amplitude * cs[i], as = amplitude * sn[i];
       const double* f = coef + 12 * i;
       for (int d = 0; d < 6; ++d) sum[d] += f[2 * d] * ac - f[2 * d + 1] * as;
     }
     for (int d = 0; d < 6; ++d) tau[d] += sum[d];
   };
-  if (w_origin == 0.0) {
-    accumulate(a, coefficients_[0].data(), nullptr, 1.0, 0.0, 0);
-  } else if (environment_.coherent()) {
-    accumulate(a, coefficients_[0].data(), &b, w_target, w_origin, 0);
-  } else {
-    accumulate(a, coefficients_[0].data(), nullptr, w_target, 0.0, 0);
-    accumulate(b, coefficients_[1].data(), nullptr, w_origin, 0.0, 1);
+  for (int k = 0; k < blend_count; ++k) {
+    const ocean::WaveBlend& w = blends[k];
+    if (w.w_origin == 0.0) {
+      accumulate(a, w.target_begin, w.target_end, coefficients_[0].data(), nullptr, 0, 1.0, 0.0, 0);
+    } else if (w.coherent) {
+      accumulate(a, w.target_begin, w.target_end, coefficients_[0].data(), &b, w.origin_begin, w.w_target, w.w_origin, 0);
+    } else {
+      accumulate(a, w.target_begin, w.target_end, coefficients_[0].data(), nullptr, 0, w.w_target, 0.0, 0);
+      accumulate(b, w.origin_begin, w.origin_end, coefficients_[1].data(), nullptr, 0, w.w_origin, 0.0, 1);
+    }
   }
 }
 

@@ -43,6 +43,7 @@ struct Setpoint {
 // SI values (degrees already converted to rad and wrapped to [0, 2 pi)).
 struct Environment {
   std::optional<double> wave_height_m, peak_period_s, wave_direction_rad;
+  std::optional<double> wave2_height_m, wave2_peak_period_s, wave2_direction_rad;  // the second wave system
   std::optional<double> current_speed_m_per_s, current_direction_rad;
   std::optional<double> wind_speed_m_per_s, wind_direction_rad;
 };

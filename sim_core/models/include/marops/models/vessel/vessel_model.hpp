@@ -26,8 +26,10 @@
 //     (a NED force is turned into ship axes by the heading only, consistent with the linear restoring)
 //   wave_height (m: Hs, or crest-to-trough height of a regular wave), peak_period (s: Tp, or the regular period),
 //   wave_direction (rad, coming from), wave_spectrum (integer: 0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular,
-//   4 custom table from spectrum_file, 5 measured series from wave_series_file), global_cur_vel (m/s),
+//   4 custom table from spectrum_file, 5 measured series from wave_series_file, 6 Torsethaugen), global_cur_vel (m/s),
 //   global_cur_dir (rad, coming from), input_global_wind_vel (m/s, mean at 10 m), input_global_wind_dir (rad, from).
+//   wave2_height, wave2_peak_period, wave2_direction, wave2_spectrum (the same, without 5) and wave3_*: further
+//   wave systems (docs/models/ocean.md "Wave systems"); Hs 0 or spectrum 0 = that system is off.
 //   The environment inputs may change during a run; the model ramps to the new values over environment_ramp_time.
 //  parameters (defaults: Gunnerus after 2019; scenarios/parameters/gunnerus_vessel.json)
 //   initial_{north,east,down}_position (m), initial_heading, initial_roll, initial_pitch (rad),
@@ -43,8 +45,11 @@
 //   wind_cd_longitudinal_stern, wind_delta, wind_kappa (Blendermann), wind_gust_spectrum (0 none, 1 Harris,
 //   2 NORSOK), wind_gust_components,
 //   waves: wave_components, wave_min_frequency, wave_max_frequency (rad/s), jonswap_gamma, wave_spreading (0 long-
-//   crested, 1 cos^2, 2 cos-2s), wave_spreading_s, spectrum_file, wave_series_file, rao_file (CSV, relative to the
+//   crested, 1 cos^2, 2 cos-2s, 3 cos^n), wave_spreading_s, wave_spreading_n, wave_discretisation (0 equal-frequency,
+//   1 equal-energy bins), spectrum_file, wave_series_file, rao_file (CSV, relative to the
 //   scenario file; "" = the built-in box-hull table), wave_force_scale, wave_drift_scale, environment_ramp_time (s),
+//   wave2_components, wave2_jonswap_gamma, wave2_spreading, wave2_spreading_s, wave2_spreading_n,
+//   wave2_discretisation, wave2_spectrum_file and wave3_*: the same for the further systems,
 //   hydro_database (own-format database file, relative to the scenario file; "" = the manoeuvring model above with
 //   rao_file). With a database the seakeeping part is Cummins' equation about the CG instead:
 //     (M_RB + A(inf)) nu_dot + mu + C eta = tau (the same manoeuvring, damping, wind and current terms),
@@ -152,18 +157,26 @@ class VesselModel : public ContinuousComponent {
   double wind_cd_transverse_ = 0.85, wind_cd_head_ = 0.55, wind_cd_stern_ = 0.65, wind_delta_ = 0.60,
          wind_kappa_ = 1.4;
   std::int64_t wind_gust_spectrum_ = 0, wind_gust_components_ = 50;
-  std::int64_t wave_components_ = 100, wave_spreading_ = 0;
-  double wave_min_frequency_ = 0.2, wave_max_frequency_ = 3.0, jonswap_gamma_ = 3.3, wave_spreading_s_ = 10.0;
-  std::string spectrum_file_, wave_series_file_, rao_file_;
+  // Per wave system (0: the wave_* variables, k: wave<k+1>_*): the kind is an input, the rest parameters.
+  struct WaveSystemVariables {
+    std::int64_t spectrum = 0;  // input (WaveKind)
+    std::int64_t components = 100, spreading = 0, discretisation = 0;
+    double gamma = 3.3, spreading_s = 10.0, spreading_n = 4.0;
+    std::string spectrum_file;
+  };
+  WaveSystemVariables wave_systems_[ocean::max_wave_systems];
+  double wave_min_frequency_ = 0.2, wave_max_frequency_ = 3.0;
+  std::string wave_series_file_, rao_file_;
   double wave_force_scale_ = 1.0, wave_drift_scale_ = 1.0, environment_ramp_time_ = 10.0;
   std::string hydro_database_file_;
 
   // ---- inputs ----
   PointForce body_force_[body_force_count];
   PointForce ned_force_[ned_force_count];
-  ocean::EnvironmentTarget environment_input_;  // the environment inputs but wave_spectrum (its kind)
-  std::array<const VariableDescription*, 8> environment_ranges_{};  // their descriptions (resolve_environment_ranges)
-  std::int64_t wave_spectrum_ = 0;
+  ocean::EnvironmentTarget environment_input_;  // the environment inputs but the wave kinds (wave_systems_[k].spectrum)
+  static constexpr std::size_t environment_input_count = 4 + 4 * ocean::max_wave_systems;
+  // their descriptions (resolve_environment_ranges)
+  std::array<const VariableDescription*, environment_input_count> environment_ranges_{};
 
   // ---- outputs ----
   double cg_x_rel_ap_ = 0, cg_y_rel_cl_ = 0, cg_z_rel_bl_ = 0;
