@@ -94,6 +94,8 @@ TEST(WaveSystems, EveryKindHasTheVarianceOfItsSpectrum) {
       {"jonswap", WaveKind::jonswap, 1.5, 8.0},
       {"pierson_moskowitz", WaveKind::pierson_moskowitz, 1.5, 8.0},
       {"custom_table", WaveKind::custom_table, 1.0, 0.0},
+      {"torsethaugen wind-dominated", WaveKind::torsethaugen, 2.0, 6.0},
+      {"torsethaugen swell-dominated", WaveKind::torsethaugen, 2.0, 12.0},
   };
   double worst_sum = 0.0, worst_record = 0.0;
   for (const auto& c : cases) {
@@ -121,6 +123,25 @@ TEST(WaveSystems, EveryKindHasTheVarianceOfItsSpectrum) {
     }
   }
   std::printf("worst |sum a^2/2 / integral - 1| %.2e, |record variance / sum a^2/2 - 1| %.2e\n", worst_sum, worst_record);
+}
+
+TEST(WaveSystems, CosNSpreadingKeepsTheVarianceWithinAHalfTurn) {
+  // cos^n (n = 4) in system 2: the offsets stay within +-pi/2 of the mean direction, spread over it, and the
+  // amplitudes (so the variance) are those of the long-crested system.
+  EnvironmentSettings spread, long_crested;
+  spread.waves[1].spreading = Spreading::cos_n;
+  spread.waves[1].spreading_n = 4.0;
+  EnvironmentTarget t;
+  t.waves[1] = system(WaveKind::jonswap, 1.0, 7.0, 1.0);
+  const Environment a = make(9, t, spread), b = make(9, t, long_crested);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < a.components(0).size(); ++i) {
+    const double offset = a.components(0)[i].direction - 1.0;
+    EXPECT_LE(std::fabs(offset), 0.5 * pi);
+    largest = std::max(largest, std::fabs(offset));
+    EXPECT_EQ(a.components(0)[i].amplitude, b.components(0)[i].amplitude);
+  }
+  EXPECT_GT(largest, 0.5);
 }
 
 TEST(WaveSystems, RegularAndMeasuredKindsHaveTheirVariance) {

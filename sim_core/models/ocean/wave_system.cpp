@@ -39,7 +39,7 @@ void WaveSystemGrid::configure(const WaveSystemSettings& settings, double omega_
   omega_max_ = omega_max;
   measured_ = measured;
   const SpreadingSampler sampler(settings.spreading,
-                                 static_cast<int>(settings.spreading) == 3 /* DIRSPEC: Spreading::cos_n */ ? settings.spreading_n : settings.spreading_s);
+                                 settings.spreading == Spreading::cos_n ? settings.spreading_n : settings.spreading_s);
   const auto n = static_cast<std::size_t>(settings.components);
   const double width = (omega_max - omega_min) / static_cast<double>(n);
   u_frequency_.resize(n);
@@ -72,7 +72,7 @@ double WaveSystemGrid::density(const WaveSystemTarget& t, double w, double scale
     case WaveKind::jonswap: return jonswap_density(w, t.hs_m, t.tp_s, settings_.gamma);
     case WaveKind::pierson_moskowitz: return pierson_moskowitz_density(w, t.hs_m, t.tp_s);
     case WaveKind::custom_table: return scale * settings_.custom_table.density_at(w);
-    case WaveKind::torsethaugen: return 0.0;  // DIRSPEC: torsethaugen_density(w, t.hs_m, t.tp_s)
+    case WaveKind::torsethaugen: return torsethaugen_density(w, t.hs_m, t.tp_s);
     case WaveKind::calm:
     case WaveKind::regular:
     case WaveKind::measured: return 0.0;

@@ -98,7 +98,6 @@ void VesselModel::initialize_model() {
     w.spreading_s = v.spreading_s;
     w.spreading_n = v.spreading_n;
     w.discretisation = static_cast<ocean::Discretisation>(v.discretisation);
-    if (v.spreading == 3) fail_parameter(prefix + "spreading", "= 3 (cos^n) is not available in this build yet");  // DIRSPEC
     if (!v.spectrum_file.empty()) {
       try {
         w.custom_table = ocean::load_spectrum_table(resolve(v.spectrum_file));
@@ -194,13 +193,6 @@ void VesselModel::check_environment_inputs() const {
     std::ostringstream what;
     what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
     throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(i) + "' " + what.str());
-  }
-  // DIRSPEC: until the Torsethaugen spectrum is merged from its branch.
-  for (int k = 0; k < ocean::max_wave_systems; ++k) {
-    if (wave_systems_[k].spectrum == static_cast<std::int64_t>(ocean::WaveKind::torsethaugen)) {
-      throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(4 * static_cast<std::size_t>(k) + 3) +
-                  "' = 6 (Torsethaugen) is not available in this build yet");
-    }
   }
   // What the ranges cannot say: a measured record is system 1's only.
   for (int k = 1; k < ocean::max_wave_systems; ++k) {
