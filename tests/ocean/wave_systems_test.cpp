@@ -87,8 +87,11 @@ struct SpectralCase {
 // by the bins' Simpson quadrature (< 0.1 %), so 2 % is the requirement with room; (2) is a finite-record estimate:
 // the cross terms a_i a_j cos((w_i - w_j) t + ...) average to a_i a_j / ((w_i - w_j) T) over the record T = 86 400 s,
 // and with neighbouring frequencies about 0.03 rad/s (equal-frequency) or 0.005 rad/s (equal-energy, at the peak)
-// apart a pair contributes ~1/(0.005 * 86 400) = 0.2 % of its energy; summed with random signs over 100 components
-// the estimate scatters by a few tenths of a per cent (0.3 % worst seen here), so 2 % cannot be missed by chance.
+// apart a pair contributes ~1/(0.005 * 86 400) = 0.2 % of its energy; summed with random signs over 100 components,
+// and more for the narrow swell peak of the swell-dominated Torsethaugen sea, the estimate scatters by up to about
+// 1 % (worst 1.2 % over these 20 cases with seed 17, printed below; the seed is fixed, so the check is deterministic).
+// A record of a finite number of independent-looking periods cannot promise better than ~1 %, so 2 % is the tightest
+// bound that is not a statement about one seed's luck.
 TEST(WaveSystems, EveryKindHasTheVarianceOfItsSpectrum) {
   const std::vector<SpectralCase> cases = {
       {"jonswap", WaveKind::jonswap, 1.5, 8.0},
