@@ -63,16 +63,17 @@ Realised realised(const Components& cs, Amp amp, Dir dir, Omega omega, double lo
 // One spread-sea case: simulate, estimate, compare with the realised moments and with theory.
 void check_spread_sea(Spreading kind, double s, double r1_theory, double r2_theory, std::uint64_t seed) {
   EnvironmentSettings settings;
-  settings.wave_components = 2000;
-  settings.spreading = kind;
-  settings.spreading_s = s;
+  settings.waves[0].components = 2000;
+  settings.waves[0].spreading = kind;
+  settings.waves[0].spreading_s = s;
+  settings.waves[0].spreading_n = s;
   Environment env;
   env.configure(settings, seed);
   EnvironmentTarget target;
-  target.kind = WaveKind::jonswap;
-  target.hs_m = 2.5;
-  target.tp_s = 9.0;
-  target.wave_direction_rad = 40.0 * deg;
+  target.waves[0].kind = WaveKind::jonswap;
+  target.waves[0].hs_m = 2.5;
+  target.waves[0].tp_s = 9.0;
+  target.waves[0].direction_rad = 40.0 * deg;
   env.start(0.0, target);
   // 3 hours at 1 s (Nyquist pi rad/s above the band), Welch segments of 512 samples (512 s, bins of 0.0123 rad/s,
   // 41 segments half overlapping)
