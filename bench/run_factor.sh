@@ -7,16 +7,10 @@
 #   default scenarios: scenarios/gunnerus_crane.json and scenarios/gunnerus_dp.json (the vessel without the crane).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-runs=5
-duration=600
-while getopts "n:d:" opt; do
-  case "$opt" in
-    n) runs="$OPTARG" ;;
-    d) duration="$OPTARG" ;;
-    *) exit 2 ;;
-  esac
-done
-shift $((OPTIND - 1))
+# shellcheck source=bench/run_options.sh
+. "$here/bench/run_options.sh"
+read_run_options "$@"
+shift "$options_used"
 binaries=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do binaries+=("$1"); shift; done
 [ $# -gt 0 ] && shift

@@ -10,16 +10,10 @@
 # Usage: bench/speed.sh [-n RUNS] [-d DURATION_S] MAROPS
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-runs=5
-duration=600
-while getopts "n:d:" opt; do
-  case "$opt" in
-    n) runs="$OPTARG" ;;
-    d) duration="$OPTARG" ;;
-    *) exit 2 ;;
-  esac
-done
-shift $((OPTIND - 1))
+# shellcheck source=bench/run_options.sh
+. "$here/bench/run_options.sh"
+read_run_options "$@"
+shift "$options_used"
 [ $# -eq 1 ] || { echo "usage: $0 [-n RUNS] [-d DURATION_S] MAROPS" >&2; exit 2; }
 marops="$1"
 [ -x "$marops" ] || { echo "$0: $marops is not an executable" >&2; exit 2; }
