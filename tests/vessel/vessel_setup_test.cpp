@@ -1,6 +1,8 @@
 // Parameter checks with messages naming the parameter, data files, registration and a scenario run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "marops/core/error.hpp"
 #include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
@@ -41,6 +43,44 @@ TEST(VesselSetup, RejectsBadParametersNamingThem) {
             std::string::npos);
   EXPECT_NE(initialize_error([](Harness& h) { h.set("wave_spectrum", 4); }).find("'spectrum_file'"), std::string::npos);
   EXPECT_NE(initialize_error([](Harness& h) { h.set("wave_spectrum", 5); }).find("'wave_series_file'"), std::string::npos);
+  EXPECT_NE(initialize_error([](Harness& h) { h.set("wave_spectrum", 7); }).find("'directional_spectrum_file'"),
+            std::string::npos);
+  EXPECT_NE(initialize_error([](Harness& h) { h.set_text("directional_spectrum_file", "no_such_file.csv"); })
+                .find("'directional_spectrum_file'"),
+            std::string::npos);
+  EXPECT_NE(initialize_error([](Harness& h) { h.set("directional_components_per_cell", 65); })
+                .find("'directional_components_per_cell'"),
+            std::string::npos);
+}
+
+TEST(VesselSetup, MeasuredDirectionalSpectrumIsTheSeaAndChangesWindow) {
+  Harness h(3, MAROPS_SOURCE_DIR "/scenarios");
+  h.set("wave_spectrum", 7);
+  h.set_text("directional_spectrum_file", "data/example_directional_spectrum.csv");
+  h.initialize();
+  // The example's window 0 (Hs 2.0 m) then, from 60 s, window 1 (Hs 2.2 m) cross-fading over the 10 s ramp: the ship
+  // moves in it (finite heave and roll that the sea excites), and the elevation at the CG is a sea of about that Hs.
+  double sum_sq = 0.0, roll_max = 0.0;
+  long n = 0;
+  h.run(90.0, 0.05, [&](double) {
+    const double eta = h.get("wave_elevation");
+    sum_sq += eta * eta;
+    ++n;
+    roll_max = std::max(roll_max, std::fabs(h.get("cgShipMotion.angularDisplacement.roll")));
+  });
+  ASSERT_TRUE(std::isfinite(h.get("cgShipMotion.ned.down")));
+  const double hs_seen = 4.0 * std::sqrt(sum_sq / static_cast<double>(n));
+  // 90 s holds about ten wave periods (Tp 9 s), so the sample Hs scatters widely (about 25 % for ~10 independent
+  // cycles); the bound only says the sea is the table's order of magnitude, not calm and not runaway.
+  EXPECT_GT(hs_seen, 0.8);
+  EXPECT_LT(hs_seen, 4.0);
+  EXPECT_GT(roll_max, 1e-4);
+  // Switching the table off during the run ramps to calm; switching to 7 again needs no file reading.
+  h.set("wave_spectrum", 0);
+  h.run(1.0, 0.05);
+  h.set("wave_spectrum", 7);
+  h.run(1.0, 0.05);
+  EXPECT_TRUE(std::isfinite(h.get("cgShipMotion.ned.down")));
 }
 
 TEST(VesselSetup, RejectsABadInputDuringTheRunNamingIt) {
@@ -105,12 +145,15 @@ TEST(VesselSetup, RegisteredAndDescribed) {
   }
 }
 
-TEST(VesselSetup, ExampleScenarioRuns) {
-  auto s = marops::load_scenario(MAROPS_SOURCE_DIR "/scenarios/examples/vessel_beam_sea.json", marops::models::builtin_registry());
-  s.execution->initialize();
-  s.execution->run_until(s.execution->start_time() + marops::from_seconds(20.0));
-  const auto h = s.execution->system().resolve("vesselModel.cgShipMotion.angularDisplacement.roll");
-  EXPECT_TRUE(std::isfinite(s.execution->get_real(h)));
-  EXPECT_NE(s.execution->get_real(h), 0.0);
-  s.execution->terminate();
+TEST(VesselSetup, ExampleScenariosRun) {
+  for (const char* name : {"vessel_beam_sea", "measured_directional_sea"}) {
+    auto s = marops::load_scenario(MAROPS_SOURCE_DIR "/scenarios/examples/" + std::string(name) + ".json",
+                                   marops::models::builtin_registry());
+    s.execution->initialize();
+    s.execution->run_until(s.execution->start_time() + marops::from_seconds(20.0));
+    const auto h = s.execution->system().resolve("vesselModel.cgShipMotion.angularDisplacement.roll");
+    EXPECT_TRUE(std::isfinite(s.execution->get_real(h))) << name;
+    EXPECT_NE(s.execution->get_real(h), 0.0) << name;
+    s.execution->terminate();
+  }
 }

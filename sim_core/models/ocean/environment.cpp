@@ -111,7 +111,16 @@ void Environment::build_gust(double mean_speed, std::vector<double>& out) const 
   }
 }
 
-void Environment::start(double t, const EnvironmentTarget& target) {
+EnvironmentTarget Environment::with_windows(double t, const EnvironmentTarget& target) const {
+  EnvironmentTarget out = target;
+  for (int k = 0; k < max_wave_systems; ++k) {
+    out.waves[k].window = out.waves[k].kind == WaveKind::directional_table ? grids_[k].window_at(t) : 0;
+  }
+  return out;
+}
+
+void Environment::start(double t, const EnvironmentTarget& given) {
+  const EnvironmentTarget target = with_windows(t, given);
   target_ = target;
   build_set(target, 0);
   clear_origin_set();
@@ -143,7 +152,9 @@ double Environment::ramp_rate(double t, double t0) const {
   return 6.0 * tau * (1.0 - tau) / settings_.ramp_time_s;
 }
 
-void Environment::update(double t, const EnvironmentTarget& desired) {
+void Environment::update(double t, const EnvironmentTarget& given) {
+  // A directional table's window in force is part of the target: a new window is a change like any other.
+  const EnvironmentTarget desired = with_windows(t, given);
   // Waves: start a ramp on a change, unless a wave ramp is running (the change then waits for its end).
   if (wave_ramp_active_ && !wave_ramp_active(t)) wave_ramp_active_ = false;
   if (!wave_ramp_active_ && !desired.same_waves(target_)) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "marops/core/error.hpp"
 #include "marops/core/math/constants.hpp"
@@ -56,8 +57,43 @@ void WaveSystemGrid::configure(const WaveSystemSettings& settings, double omega_
   }
   regular_phase_ = 0.0;
   capacity_ = std::max<std::size_t>({n, measured.size(), 1});
+  configure_directional_table(rng);
   edges_.assign(n + 1, 0.0);
   cumulative_.assign(static_cast<std::size_t>(energy_table_intervals) + 1, 0.0);
+}
+
+void WaveSystemGrid::configure_directional_table(std::mt19937_64& rng) {
+  table_components_.clear();
+  table_begin_.assign(1, 0);
+  const DirectionalSpectrumTable* table = settings_.directional_table.get();
+  if (table == nullptr) return;
+  // Every window drawn now, in window order, from one generator seeded by a single draw of the system's stream: the
+  // sea of a window does not depend on when in the run it comes into force, and the stepping never allocates.
+  std::size_t cells = 0;
+  for (std::size_t w = 0; w < table->windows.size(); ++w) {
+    for (std::size_t i = 0; i < table->frequencies(); ++i) {
+      for (std::size_t j = 0; j < table->directions(); ++j) cells += table->cell_energy(w, i, j) > 0.0 ? 1 : 0;
+    }
+  }
+  const std::size_t total = cells * static_cast<std::size_t>(std::max(settings_.directional.components_per_cell, 1));
+  if (total > max_directional_components) {
+    throw_config("directional spectrum: " + table->source + ": " + std::to_string(total) +
+                 " components over all windows; expected at most " + std::to_string(max_directional_components) +
+                 " (fewer components per cell, cells or windows)");
+  }
+  std::mt19937_64 table_rng(rng());
+  table_components_.reserve(total);
+  for (std::size_t w = 0; w < table->windows.size(); ++w) {
+    const auto window = discretise_directional_window(*table, w, settings_.directional, table_rng);
+    table_components_.insert(table_components_.end(), window.begin(), window.end());
+    table_begin_.push_back(table_components_.size());
+    capacity_ = std::max(capacity_, window.size());
+  }
+}
+
+int WaveSystemGrid::window_at(double t_s) const {
+  const DirectionalSpectrumTable* table = settings_.directional_table.get();
+  return table == nullptr ? 0 : static_cast<int>(table->window_at(t_s));
 }
 
 double WaveSystemGrid::table_scale(const WaveSystemTarget& t) const {
@@ -75,7 +111,8 @@ double WaveSystemGrid::density(const WaveSystemTarget& t, double w, double scale
     case WaveKind::torsethaugen: return torsethaugen_density(w, t.hs_m, t.tp_s);
     case WaveKind::calm:
     case WaveKind::regular:
-    case WaveKind::measured: return 0.0;
+    case WaveKind::measured:
+    case WaveKind::directional_table: return 0.0;
   }
   return 0.0;
 }
@@ -161,6 +198,17 @@ void WaveSystemGrid::append_components(const WaveSystemTarget& t, double g, std:
     case WaveKind::measured:
       for (const auto& h : measured_) add(h.omega, h.amplitude, h.phase, t.direction_rad);
       return;
+    case WaveKind::directional_table: {
+      // The table's own energy and directions: Hs, Tp and the mean direction of the target do not apply.
+      if (table_begin_.size() < 2) return;
+      const auto windows = table_begin_.size() - 1;
+      const auto w = static_cast<std::size_t>(std::clamp<int>(t.window, 0, static_cast<int>(windows) - 1));
+      for (std::size_t i = table_begin_[w]; i < table_begin_[w + 1]; ++i) {
+        const DirectionalComponent& c = table_components_[i];
+        add(c.omega_rad_s, c.amplitude_m, c.phase_rad, c.direction_from_rad);
+      }
+      return;
+    }
   }
 }
 

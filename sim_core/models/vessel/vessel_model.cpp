@@ -59,9 +59,10 @@ VesselModel::VesselModel()
     if (k == 0) {
       integer("wave_spectrum", &wave_systems_[k].spectrum, Causality::input,
               "0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom table (spectrum_file), 5 measured series "
-              "(wave_series_file), 6 Torsethaugen (combined wind sea and swell)")
+              "(wave_series_file), 6 Torsethaugen (combined wind sea and swell), 7 measured directional spectrum "
+              "(directional_spectrum_file)")
           .choices({{0, "calm"}, {1, "jonswap"}, {2, "pierson_moskowitz"}, {3, "regular"}, {4, "custom_table"},
-                    {5, "measured_series"}, {6, "torsethaugen"}});
+                    {5, "measured_series"}, {6, "torsethaugen"}, {7, "directional_table"}});
     } else {
       integer(prefix + "spectrum", &wave_systems_[k].spectrum, Causality::input,
               "wave system " + std::to_string(k + 1) + ": 0 off, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular, 4 custom " +
@@ -180,6 +181,17 @@ VesselModel::VesselModel()
   string("wave_series_file", &wave_series_file_, Causality::parameter,
          "CSV time_s, elevation_m (even steps) for wave_spectrum 5 (relative to the file that sets it)")
       .file_path();
+  string("directional_spectrum_file", &directional_spectrum_file_, Causality::parameter,
+         "CSV start_s, frequency_hz, from_north_<deg>... (or from_heading_<deg>) in m2/(Hz.deg), one block of rows per "
+         "time window, for wave_spectrum 7 (relative to the file that sets it)")
+      .file_path();
+  integer("directional_components_per_cell", &directional_components_per_cell_, Causality::parameter,
+          "wave components per cell (frequency x direction) of the directional spectrum, each sqrt(2 E / K)")
+      .range(1, 64);
+  real("directional_table_heading", &directional_table_heading_, Causality::parameter, "rad",
+       "heading the directions of a from_heading_ directional spectrum are measured from (the ship's heading while "
+       "the table was measured)")
+      .range(-math::two_pi, math::two_pi);
   string("rao_file", &rao_file_, Causality::parameter,
          "force RAO CSV (relative to the file that sets it); empty: the built-in equivalent-box Froude-Krylov table")
       .file_path();

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <utility>
 
 #include "marops/core/error.hpp"
+#include "marops/models/ocean/directional_spectrum.hpp"
 #include "marops/models/ocean/measured_waves.hpp"
 
 // Set-up of the vessel model: derived mass, inertia, restoring and damping; the data files; the ocean environment; the
@@ -108,6 +110,19 @@ void VesselModel::initialize_model() {
       fail_parameter(file_name, "is required when " + prefix + "spectrum is 4 (custom table)");
     }
   }
+  if (!directional_spectrum_file_.empty()) {
+    ocean::WaveSystemSettings& w = settings.waves[0];
+    try {
+      w.directional_table = std::make_shared<const ocean::DirectionalSpectrumTable>(
+          ocean::read_directional_spectrum(resolve(directional_spectrum_file_)));
+    } catch (const Error& e) {
+      fail_parameter("directional_spectrum_file", std::string("cannot be used: ") + e.what());
+    }
+    w.directional.components_per_cell = static_cast<int>(directional_components_per_cell_);
+    w.directional.heading_rad = directional_table_heading_;
+  } else if (wave_systems_[0].spectrum == static_cast<std::int64_t>(ocean::WaveKind::directional_table)) {
+    fail_parameter("directional_spectrum_file", "is required when wave_spectrum is 7 (measured directional spectrum)");
+  }
   if (!wave_series_file_.empty()) {
     std::vector<std::pair<double, double>> rows;
     try {
@@ -194,7 +209,13 @@ void VesselModel::check_environment_inputs() const {
     what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
     throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(i) + "' " + what.str());
   }
-  // What the ranges cannot say: a measured record is system 1's only.
+  // What the ranges cannot say: a directional table needs its file (read at configure).
+  if (wave_systems_[0].spectrum == static_cast<std::int64_t>(ocean::WaveKind::directional_table) &&
+      directional_spectrum_file_.empty()) {
+    throw_model(instance_name() + " (VesselModel): input 'wave_spectrum' must not be 7 without a " +
+                "directional_spectrum_file (a parameter, read at initialization)");
+  }
+  // A measured record is system 1's only.
   for (int k = 1; k < ocean::max_wave_systems; ++k) {
     if (wave_systems_[k].spectrum == static_cast<std::int64_t>(ocean::WaveKind::measured)) {
       throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(4 * static_cast<std::size_t>(k) + 3) +

@@ -11,7 +11,11 @@
 // seed, exactly as the single system before; the others from seeds mixed with their index): the same seed gives the
 // same sea, bit for bit. The two component sets below hold the systems' components one after the other.
 //
-// Ramps: a change of the target (any system's Hs, Tp, direction, kind; current, wind) starts a ramp of ramp_time
+// Measured directional spectra (kind directional_table): every window's components are drawn at configure(); the
+// window in force at t (the last one starting at or before t) is part of the target, so a new window cross-fades in
+// like any other change of the sea.
+//
+// Ramps: a change of the target (any system's Hs, Tp, direction, kind, window; current, wind) starts a ramp of ramp_time
 // seconds with a smoothstep s(t). All wave systems ramp together, each in its own way: a system that did not change
 // keeps its components; one whose amplitudes only changed (same frequencies, directions and phases: Hs, Tp, gamma,
 // spectral kind among 0/1/2/4/6 on equal-frequency bins) blends them linearly, a = (1 - s) a_from + s a_to; any
@@ -138,12 +142,15 @@ class Environment {
       declare(p + "hs", &t.waves[k].hs_m);
       declare(p + "tp", &t.waves[k].tp_s);
       declare(p + "wave_direction", &t.waves[k].direction_rad);
+      declare(p + "window", &t.waves[k].window);
     }
     declare(prefix + "current_speed", &t.current_speed);
     declare(prefix + "current_direction", &t.current_direction_rad);
     declare(prefix + "wind_speed", &t.wind_speed);
     declare(prefix + "wind_direction", &t.wind_direction_rad);
   }
+  // The target with each directional-table system's window set to the one in force at t (0 for other kinds).
+  EnvironmentTarget with_windows(double t, const EnvironmentTarget& target) const;
   double ramp_fraction(double t, double t0) const;
   double ramp_rate(double t, double t0) const;
   EnvironmentSettings settings_;

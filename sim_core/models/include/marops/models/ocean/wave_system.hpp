@@ -1,14 +1,17 @@
 #pragma once
 // One wave system of the sea state (docs/models/ocean.md, "Wave systems"): its spectrum kind, Hs, Tp and mean
 // direction (the target, which may change during a run), and its fixed settings: number of components, JONSWAP gamma,
-// directional spreading and its exponent, frequency discretisation and custom table. WaveSystemGrid holds the random
-// numbers a system draws once at configure() (three per component: frequency inside its bin, phase, direction
-// quantile) and turns a target into wave components without allocating.
+// directional spreading and its exponent, frequency discretisation, custom table and measured directional spectrum.
+// WaveSystemGrid holds the random numbers a system draws once at configure() (three per component: frequency inside
+// its bin, phase, direction quantile; for a directional spectrum every window's components) and turns a target into
+// wave components without allocating.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
+#include "marops/models/ocean/directional_components.hpp"
 #include "marops/models/ocean/spectrum.hpp"
 
 namespace marops::models::ocean {
@@ -25,7 +28,8 @@ enum class WaveKind : int {
   regular = 3,
   custom_table = 4,
   measured = 5,  // system 1 only
-  torsethaugen = 6
+  torsethaugen = 6,
+  directional_table = 7  // a measured directional spectrum E(f, theta) in time windows (directional_spectrum.hpp)
 };
 // How the frequency grid [omega_min, omega_max] is split into bins (one component per bin, its frequency drawn
 // uniformly inside the bin): equal widths, or equal energy of the system's spectrum (narrow bins at the peak).
@@ -41,12 +45,15 @@ struct WaveComponent {
   double k_east = 0.0;       // k sin(direction)
 };
 
-// What a system is at a time: the inputs that may change during a run.
+// What a system is at a time: the inputs that may change during a run, and (directional_table) the window of the
+// measured spectrum in force, which the Environment sets from the time.
 struct WaveSystemTarget {
   WaveKind kind = WaveKind::calm;
   double hs_m = 0.0, tp_s = 10.0, direction_rad = 0.0;
+  int window = 0;  // 0-based window of the directional table; 0 for every other kind
   bool operator==(const WaveSystemTarget& o) const {
-    return kind == o.kind && hs_m == o.hs_m && tp_s == o.tp_s && direction_rad == o.direction_rad;
+    return kind == o.kind && hs_m == o.hs_m && tp_s == o.tp_s && direction_rad == o.direction_rad &&
+           window == o.window;
   }
 };
 
@@ -59,7 +66,15 @@ struct WaveSystemSettings {
   double spreading_n = 4.0;                       // cos^n exponent n
   Discretisation discretisation = Discretisation::equal_frequency;
   SpectrumTable custom_table;                     // for WaveKind::custom_table
+  // For WaveKind::directional_table: the measured spectrum (null: none) and how its cells become components
+  // (components per cell; the heading the table's directions are measured from, for a heading-relative table).
+  std::shared_ptr<const DirectionalSpectrumTable> directional_table;
+  DirectionalDiscretisation directional;
 };
+
+// The most components all windows of a directional table may hold together (every window is discretised at
+// configure): 2 million components are about 64 MB.
+constexpr std::size_t max_directional_components = 2000000;
 
 // The random grid of one system and the construction of its components.
 class WaveSystemGrid {
@@ -78,6 +93,8 @@ class WaveSystemGrid {
   double density(const WaveSystemTarget& t, double omega_rad_s) const;
   // The bin edges (size components + 1) the system uses for target t (equal widths or equal energy).
   void bin_edges(const WaveSystemTarget& t, std::vector<double>& edges) const;
+  // The window of the directional table in force at time t (0 without a table).
+  int window_at(double t_s) const;
   const WaveSystemSettings& settings() const { return settings_; }
 
   // Seed of the independent stream of system `index` (>= 1; system 0 draws from the scenario seed itself).
@@ -86,6 +103,7 @@ class WaveSystemGrid {
   static constexpr int energy_table_intervals = 4096;
 
  private:
+  void configure_directional_table(std::mt19937_64& rng);
   double table_scale(const WaveSystemTarget& t) const;
   double density(const WaveSystemTarget& t, double omega_rad_s, double table_scale) const;
   WaveSystemSettings settings_;
@@ -94,6 +112,9 @@ class WaveSystemGrid {
   std::size_t capacity_ = 1;
   std::vector<double> u_frequency_, equal_omega_, phase_, offset_;
   double regular_phase_ = 0.0;  // regular waves: crest at the NED origin at t = 0
+  // directional table: the components of every window, window w in [table_begin_[w], table_begin_[w + 1])
+  std::vector<DirectionalComponent> table_components_;
+  std::vector<std::size_t> table_begin_;
   // scratch of append_components for equal-energy bins (sized at configure: no allocation later)
   mutable std::vector<double> edges_, cumulative_;
 };

@@ -26,9 +26,10 @@
 //     (a NED force is turned into ship axes by the heading only, consistent with the linear restoring)
 //   wave_height (m: Hs, or crest-to-trough height of a regular wave), peak_period (s: Tp, or the regular period),
 //   wave_direction (rad, coming from), wave_spectrum (integer: 0 calm, 1 JONSWAP, 2 Pierson-Moskowitz, 3 regular,
-//   4 custom table from spectrum_file, 5 measured series from wave_series_file, 6 Torsethaugen), global_cur_vel (m/s),
+//   4 custom table from spectrum_file, 5 measured series from wave_series_file, 6 Torsethaugen, 7 measured
+//   directional spectrum from directional_spectrum_file), global_cur_vel (m/s),
 //   global_cur_dir (rad, coming from), input_global_wind_vel (m/s, mean at 10 m), input_global_wind_dir (rad, from).
-//   wave2_height, wave2_peak_period, wave2_direction, wave2_spectrum (the same, without 5) and wave3_*: further
+//   wave2_height, wave2_peak_period, wave2_direction, wave2_spectrum (the same, without 5 and 7) and wave3_*: further
 //   wave systems (docs/models/ocean.md "Wave systems"); Hs 0 or spectrum 0 = that system is off.
 //   The environment inputs may change during a run; the model ramps to the new values over environment_ramp_time.
 //  parameters (defaults: Gunnerus after 2019; scenarios/parameters/gunnerus_vessel.json)
@@ -46,7 +47,8 @@
 //   2 NORSOK), wind_gust_components,
 //   waves: wave_components, wave_min_frequency, wave_max_frequency (rad/s), jonswap_gamma, wave_spreading (0 long-
 //   crested, 1 cos^2, 2 cos-2s, 3 cos^n), wave_spreading_s, wave_spreading_n, wave_discretisation (0 equal-frequency,
-//   1 equal-energy bins), spectrum_file, wave_series_file, rao_file (CSV, relative to the
+//   1 equal-energy bins), spectrum_file, wave_series_file, directional_spectrum_file (CSV in time windows),
+//   directional_components_per_cell, directional_table_heading (rad), rao_file (CSV, relative to the
 //   scenario file; "" = the built-in box-hull table), wave_force_scale, wave_drift_scale, environment_ramp_time (s),
 //   wave2_components, wave2_jonswap_gamma, wave2_spreading, wave2_spreading_s, wave2_spreading_n,
 //   wave2_discretisation, wave2_spectrum_file and wave3_*: the same for the further systems,
@@ -167,6 +169,9 @@ class VesselModel : public ContinuousComponent {
   WaveSystemVariables wave_systems_[ocean::max_wave_systems];
   double wave_min_frequency_ = 0.2, wave_max_frequency_ = 3.0;
   std::string wave_series_file_, rao_file_;
+  std::string directional_spectrum_file_;  // wave_spectrum 7
+  std::int64_t directional_components_per_cell_ = 1;
+  double directional_table_heading_ = 0.0;
   double wave_force_scale_ = 1.0, wave_drift_scale_ = 1.0, environment_ramp_time_ = 10.0;
   std::string hydro_database_file_;
 
