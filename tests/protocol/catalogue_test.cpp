@@ -198,7 +198,7 @@ TEST(Catalogue, ShippedScenariosDeclareTheRangeOfEveryOperatorInput) {
       ASSERT_TRUE(v.min && v.max) << file << ": " << name << " declares no range";
       EXPECT_TRUE(std::isfinite(*v.min) && std::isfinite(*v.max) && *v.min < *v.max) << file << ": " << name;
       if (v.type == VariableType::integer && name.find("wave_spectrum") != std::string::npos) {
-        EXPECT_EQ(v.choices.size(), 7u) << name;  // 0..6
+        EXPECT_EQ(v.choices.size(), 8u) << name;  // 0..7
       }
       if (v.type == VariableType::integer && name.find("wave2_spectrum") != std::string::npos) {
         EXPECT_EQ(v.choices.size(), 6u) << name;  // 0..6 but 5 (a measured record is system 1's)
@@ -252,8 +252,8 @@ TEST(Catalogue, RangesComeFromTheModelAndRefuseWhatWouldFailTheRun) {
   EXPECT_EQ(message_of(c, {"crane.craneSetPoint1[1]", 1e308, false}).rfind("out_of_range", 0), 0u);
   EXPECT_EQ(message_of(c, {"crane.craneSetPoint1[1]", 0.2, false}), "accepted");
   EXPECT_EQ(message_of(c, {"vesselModel.wave_spectrum", 1e300, false}).rfind("out_of_range", 0), 0u);
-  const std::string seven = message_of(c, {"vesselModel.wave_spectrum", 7.0, false});
-  EXPECT_NE(seven.find("[0, 6]"), std::string::npos) << seven;
+  const std::string eight = message_of(c, {"vesselModel.wave_spectrum", 8.0, false});
+  EXPECT_NE(eight.find("[0, 7]"), std::string::npos) << eight;
   EXPECT_EQ(message_of(c, {"vesselModel.wave_spectrum", 2.0, false}), "accepted");
   EXPECT_EQ(message_of(c, {"vesselModel.wave_height", 1e308, false}).rfind("out_of_range", 0), 0u);
 

@@ -209,13 +209,7 @@ void VesselModel::check_environment_inputs() const {
     what << "must be in [" << *d.min << ", " << *d.max << "]" << (d.unit.empty() ? "" : " " + d.unit) << ", got " << value;
     throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(i) + "' " + what.str());
   }
-  // What the ranges cannot say: a directional table needs its file (read at configure).
-  if (wave_systems_[0].spectrum == static_cast<std::int64_t>(ocean::WaveKind::directional_table) &&
-      directional_spectrum_file_.empty()) {
-    throw_model(instance_name() + " (VesselModel): input 'wave_spectrum' must not be 7 without a " +
-                "directional_spectrum_file (a parameter, read at initialization)");
-  }
-  // A measured record is system 1's only.
+  // What the ranges cannot say: a measured record is system 1's only.
   for (int k = 1; k < ocean::max_wave_systems; ++k) {
     if (wave_systems_[k].spectrum == static_cast<std::int64_t>(ocean::WaveKind::measured)) {
       throw_model(instance_name() + " (VesselModel): input '" + environment_input_name(4 * static_cast<std::size_t>(k) + 3) +
