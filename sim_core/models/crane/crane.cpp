@@ -74,19 +74,19 @@ Crane::Crane()
   real("loadSetPoint", &load_set_point_m_per_s_, Causality::input, "m/s", "winch payout speed (AHC), added")
       .within_limit("winch_speed_max");
   boolean("release", &release_, Causality::input, "drop the load (latched)");
-  real_vector({"shipMotionNorth", "shipMotionEast", "shipMotionDown"}, ship_position_ned_m_.data(), Causality::input,
+  real_vector({"shipMotionNorth", "shipMotionEast", "shipMotionDown"}, ship_.position_ned_m.data(), Causality::input,
               {"m"}, "vessel CG position, NED");
-  real_vector({"shipMotionRoll", "shipMotionPitch", "shipMotionYaw"}, ship_euler_rad_.data(), Causality::input, {"rad"},
+  real_vector({"shipMotionRoll", "shipMotionPitch", "shipMotionYaw"}, ship_.euler_rad.data(), Causality::input, {"rad"},
               "vessel roll, pitch and yaw");
-  real_vector({"shipMotionNorthSpeed", "shipMotionEastSpeed", "shipMotionDownSpeed"}, ship_velocity_ned_m_per_s_.data(),
+  real_vector({"shipMotionNorthSpeed", "shipMotionEastSpeed", "shipMotionDownSpeed"}, ship_.velocity_ned_m_per_s.data(),
               Causality::input, {"m/s"}, "vessel CG velocity, NED");
-  real_vector({"shipMotionRollSpeed", "shipMotionPitchSpeed", "shipMotionYawSpeed"}, ship_rate_body_rad_per_s_.data(),
+  real_vector({"shipMotionRollSpeed", "shipMotionPitchSpeed", "shipMotionYawSpeed"}, ship_.rate_body_rad_per_s.data(),
               Causality::input, {"rad/s"}, "vessel body rates p, q, r");
   real_vector({"shipMotionSurgeAcceleration", "shipMotionSwayAcceleration", "shipMotionHeaveAcceleration"},
-              ship_acceleration_body_m_per_s2_.data(), Causality::input, {"m/s2"},
+              ship_.acceleration_body_m_per_s2.data(), Causality::input, {"m/s2"},
               "vessel d(surge, sway, heave speed)/dt (optional: second-order extrapolation)");
   real_vector({"shipMotionRollAcceleration", "shipMotionPitchAcceleration", "shipMotionYawAcceleration"},
-              ship_angular_acceleration_body_rad_per_s2_.data(), Causality::input, {"rad/s2"},
+              ship_.angular_acceleration_body_rad_per_s2.data(), Causality::input, {"rad/s2"},
               "vessel dp/dt, dq/dt, dr/dt (optional: second-order extrapolation)");
   real_vector({"input_x_rel_ap", "input_y_rel_cl", "input_z_rel_bl"}, mount_ship_m_.data(), Causality::input, {"m"},
               "crane mount rel AP/BL (x forward, y starboard, z up)");

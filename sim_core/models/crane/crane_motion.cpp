@@ -10,46 +10,38 @@
 // extrapolated over the step, and the tip's NED position, velocity and acceleration; posture heights for the power.
 namespace marops::models::crane {
 
-namespace {
-
-double finite_or(double value, double fallback) { return std::isfinite(value) ? value : fallback; }
-
-}  // namespace
-
 void Crane::snapshot_ship() {
-  // Non-finite inputs hold the last finite value.
-  for (int i = 0; i < 3; ++i) {
-    const double* inputs[8] = {&ship_position_ned_m_[i], &ship_euler_rad_[i], &ship_velocity_ned_m_per_s_[i],
-                               &ship_rate_body_rad_per_s_[i], &ship_acceleration_body_m_per_s2_[i],
-                               &ship_angular_acceleration_body_rad_per_s2_[i], &mount_ship_m_[i], &cg_ship_m_[i]};
-    for (const double* x : inputs) {
-      if (!std::isfinite(*x)) report(3);
+  // Each input with the array that holds its last finite value (nullptr: a non-finite value becomes 0). The pose and
+  // velocity hold in the step's start values ship_p0_, euler0_, ship_v0_.
+  struct HeldInput {
+    double* value;
+    double* last;
+  };
+  const HeldInput inputs[] = {{ship_.position_ned_m.data(), ship_p0_.data()},
+                               {ship_.euler_rad.data(), euler0_.data()},
+                               {ship_.velocity_ned_m_per_s.data(), ship_v0_.data()},
+                               {ship_.rate_body_rad_per_s.data(), last_rate_.data()},
+                               {ship_.acceleration_body_m_per_s2.data(), nullptr},
+                               {ship_.angular_acceleration_body_rad_per_s2.data(), nullptr},
+                               {mount_ship_m_.data(), last_mount_.data()},
+                               {cg_ship_m_.data(), last_cg_.data()}};
+  for (const HeldInput& input : inputs) {
+    for (int i = 0; i < 3; ++i) {
+      if (!std::isfinite(input.value[i])) {
+        report(3);
+        input.value[i] = input.last ? input.last[i] : 0.0;
+      }
+      if (input.last) input.last[i] = input.value[i];
     }
-    ship_position_ned_m_[i] = finite_or(ship_position_ned_m_[i], ship_p0_[i]);
-    ship_euler_rad_[i] = finite_or(ship_euler_rad_[i], euler0_[i]);
-    ship_velocity_ned_m_per_s_[i] = finite_or(ship_velocity_ned_m_per_s_[i], ship_v0_[i]);
-    ship_rate_body_rad_per_s_[i] = finite_or(ship_rate_body_rad_per_s_[i], last_rate_[i]);
-    ship_acceleration_body_m_per_s2_[i] = finite_or(ship_acceleration_body_m_per_s2_[i], 0.0);
-    ship_angular_acceleration_body_rad_per_s2_[i] = finite_or(ship_angular_acceleration_body_rad_per_s2_[i], 0.0);
-    mount_ship_m_[i] = finite_or(mount_ship_m_[i], last_mount_[i]);
-    cg_ship_m_[i] = finite_or(cg_ship_m_[i], last_cg_[i]);
-    last_rate_[i] = ship_rate_body_rad_per_s_[i];
-    last_mount_[i] = mount_ship_m_[i];
-    last_cg_[i] = cg_ship_m_[i];
-  }
-  for (int i = 0; i < 3; ++i) {
-    ship_p0_[i] = ship_position_ned_m_[i];
-    ship_v0_[i] = ship_velocity_ned_m_per_s_[i];
-    euler0_[i] = ship_euler_rad_[i];
   }
   const Eigen::Matrix3d r = math::rotation_ned_from_body(euler0_.data());
-  const Eigen::Vector3d omega(ship_rate_body_rad_per_s_.data());
+  const Eigen::Vector3d omega(ship_.rate_body_rad_per_s.data());
   const Eigen::Vector3d nu = r.transpose() * ship_v0_;
-  const Eigen::Vector3d nu_dot(ship_acceleration_body_m_per_s2_.data());
+  const Eigen::Vector3d nu_dot(ship_.acceleration_body_m_per_s2.data());
   // NED acceleration of the CG: R (nu_dot + omega x nu).
   ship_a0_ = r * (nu_dot + omega.cross(nu));
-  math::euler_rates_bounded(euler0_.data(), ship_rate_body_rad_per_s_.data(), euler_rate0_.data());
-  math::euler_rates_bounded(euler0_.data(), ship_angular_acceleration_body_rad_per_s2_.data(), euler_acc0_.data());
+  math::euler_rates_bounded(euler0_.data(), ship_.rate_body_rad_per_s.data(), euler_rate0_.data());
+  math::euler_rates_bounded(euler0_.data(), ship_.angular_acceleration_body_rad_per_s2.data(), euler_acc0_.data());
 }
 
 void Crane::estimate_jerk(double t_s) {

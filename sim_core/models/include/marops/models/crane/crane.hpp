@@ -115,12 +115,12 @@ class Crane : public ContinuousComponent {
   double winch_set_point_m_per_s_ = 0.0;
   double load_set_point_m_per_s_ = 0.0;
   bool release_ = false;
-  std::array<double, 3> ship_position_ned_m_{};
-  std::array<double, 3> ship_euler_rad_{};
-  std::array<double, 3> ship_velocity_ned_m_per_s_{};
-  std::array<double, 3> ship_rate_body_rad_per_s_{};
-  std::array<double, 3> ship_acceleration_body_m_per_s2_{};
-  std::array<double, 3> ship_angular_acceleration_body_rad_per_s2_{};
+  // The vessel's motion: CG position and velocity (NED), attitude, body rates and body accelerations.
+  struct ShipMotion {
+    std::array<double, 3> position_ned_m{}, euler_rad{}, velocity_ned_m_per_s{};
+    std::array<double, 3> rate_body_rad_per_s{}, acceleration_body_m_per_s2{}, angular_acceleration_body_rad_per_s2{};
+  };
+  ShipMotion ship_;
   std::array<double, 3> mount_ship_m_{5.517, 3.0, 6.624};
   std::array<double, 3> cg_ship_m_ = gunnerus_defaults::cg_m;
   double theta1_init_rad_ = -1.57;
