@@ -6,7 +6,7 @@
 
 #include "fmi2_api.hpp"
 #include "fmi_components.hpp"
-#include "fmu_instance.hpp"
+#include "standard_component.hpp"
 
 namespace marops::fmi {
 
@@ -44,26 +44,21 @@ std::string file_uri(const std::string& path) {
   return out;
 }
 
-class Fmi2Component final : public FmuComponent {
+// The getters and setters, by type (their names: "fmi2Get" or "fmi2Set" and the type's).
+enum Accessor { reals, integers, booleans, strings, accessor_count };
+
+const StandardNames<char> fmi2_names{"fmi2", "linux64", "fmi2Instantiate",
+                                     {"fmi2FreeInstance", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
+                                      "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate"}};
+
+class Fmi2Component final : public StandardComponent<char, v2::InstantiateFn> {
  public:
-  Fmi2Component(FmuDescription fmu, std::string folder, LogSink log, const std::string& binary)
-      : FmuComponent(std::move(fmu), std::move(folder), std::move(log)), library_(binary, this->fmu().file) {
-    library_.bind(instantiate_, "fmi2Instantiate");
-    instance_.bind(library_);
+  Fmi2Component(FmuDescription fmu, std::string folder, LogSink log)
+      : StandardComponent(std::move(fmu), std::move(folder), std::move(log), fmi2_names) {
     library_.bind(setup_experiment_, "fmi2SetupExperiment");
     library_.bind(enter_initialization_, "fmi2EnterInitializationMode");
-    library_.bind(exit_initialization_, "fmi2ExitInitializationMode");
-    library_.bind(terminate_, "fmi2Terminate");
-    library_.bind(get_real_, "fmi2GetReal");
-    library_.bind(get_integer_, "fmi2GetInteger");
-    library_.bind(get_boolean_, "fmi2GetBoolean");
-    library_.bind(get_string_, "fmi2GetString");
-    library_.bind(set_real_, "fmi2SetReal");
-    library_.bind(set_integer_, "fmi2SetInteger");
-    library_.bind(set_boolean_, "fmi2SetBoolean");
-    library_.bind(set_string_, "fmi2SetString");
+    library_.bind_accessors("fmi2", {"Real", "Integer", "Boolean", "String"}, getters_, setters_);
     library_.bind(do_step_, "fmi2DoStep");
-    if (this->fmu().can_serialize_state) instance_.bind_state(library_);
     library_.require_all();
     ints_.resize(scratch_size());
     texts_.resize(scratch_size());
@@ -79,27 +74,25 @@ class Fmi2Component final : public FmuComponent {
     check(setup_experiment_(instance_, 1, tolerance, start, stop_defined ? 1 : 0, stop), "fmi2SetupExperiment");
     check(enter_initialization_(instance_), "fmi2EnterInitializationMode");
   }
-  void fmu_exit_initialization() override { check(exit_initialization_(instance_), "fmi2ExitInitializationMode"); }
   void fmu_step(double t, double dt) override { check(do_step_(instance_, t, dt, 1), "fmi2DoStep"); }
-  void fmu_terminate() override { check(terminate_(instance_), "fmi2Terminate"); }
 
   void read(FmiType, const std::uint32_t* refs, std::size_t n, double* values, std::size_t) override {
-    check(get_real_(instance_, refs, n, values), "fmi2GetReal");
+    check(getter<v2::GetRealFn>(reals)(instance_, refs, n, values), "fmi2GetReal");
   }
   void read(FmiType, const std::uint32_t* refs, std::size_t n, std::int64_t* values, std::size_t) override {
-    check(get_integer_(instance_, refs, n, ints_.data()), "fmi2GetInteger");
+    check(getter<v2::GetIntegerFn>(integers)(instance_, refs, n, ints_.data()), "fmi2GetInteger");
     for (std::size_t i = 0; i < n; ++i) values[i] = ints_[i];
   }
   void read(FmiType, const std::uint32_t* refs, std::size_t n, bool* values, std::size_t) override {
-    check(get_boolean_(instance_, refs, n, ints_.data()), "fmi2GetBoolean");
+    check(getter<v2::GetBooleanFn>(booleans)(instance_, refs, n, ints_.data()), "fmi2GetBoolean");
     for (std::size_t i = 0; i < n; ++i) values[i] = ints_[i] != 0;
   }
   void read(FmiType, const std::uint32_t* refs, std::size_t n, std::string* values, std::size_t) override {
-    check(get_string_(instance_, refs, n, texts_.data()), "fmi2GetString");
+    check(getter<v2::GetStringFn>(strings)(instance_, refs, n, texts_.data()), "fmi2GetString");
     for (std::size_t i = 0; i < n; ++i) values[i] = texts_[i] ? texts_[i] : "";
   }
   void write(FmiType, const std::uint32_t* refs, std::size_t n, const double* values, std::size_t) override {
-    check(set_real_(instance_, refs, n, values), "fmi2SetReal");
+    check(setter<v2::SetRealFn>(reals)(instance_, refs, n, values), "fmi2SetReal");
   }
   void write(FmiType, const std::uint32_t* refs, std::size_t n, const std::int64_t* values, std::size_t) override {
     for (std::size_t i = 0; i < n; ++i) {
@@ -108,42 +101,35 @@ class Fmi2Component final : public FmuComponent {
       }
       ints_[i] = static_cast<int>(values[i]);
     }
-    check(set_integer_(instance_, refs, n, ints_.data()), "fmi2SetInteger");
+    check(setter<v2::SetIntegerFn>(integers)(instance_, refs, n, ints_.data()), "fmi2SetInteger");
   }
   void write(FmiType, const std::uint32_t* refs, std::size_t n, const bool* values, std::size_t) override {
     for (std::size_t i = 0; i < n; ++i) ints_[i] = values[i] ? 1 : 0;
-    check(set_boolean_(instance_, refs, n, ints_.data()), "fmi2SetBoolean");
+    check(setter<v2::SetBooleanFn>(booleans)(instance_, refs, n, ints_.data()), "fmi2SetBoolean");
   }
   void write(FmiType, const std::uint32_t* refs, std::size_t n, const std::string* values, std::size_t) override {
     for (std::size_t i = 0; i < n; ++i) texts_[i] = values[i].c_str();
-    check(set_string_(instance_, refs, n, texts_.data()), "fmi2SetString");
+    check(setter<v2::SetStringFn>(strings)(instance_, refs, n, texts_.data()), "fmi2SetString");
   }
 
-  std::vector<std::uint8_t> fmu_save() override {
-    return instance_.save([this](int status, const char* function) { check(status, function); });
-  }
-  void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
-    instance_.restore(bytes, [this](int status, const char* function) { check(status, function); });
-  }
   const char* status_name(int status) const override { return v2::status_name(status); }
 
  private:
-  Library library_;
-  v2::InstantiateFn instantiate_ = nullptr;
+  template <class Fn>
+  Fn getter(Accessor a) const {
+    return reinterpret_cast<Fn>(getters_[a]);
+  }
+  template <class Fn>
+  Fn setter(Accessor a) const {
+    return reinterpret_cast<Fn>(setters_[a]);
+  }
+
   v2::SetupExperimentFn setup_experiment_ = nullptr;
-  v2::InstanceFn enter_initialization_ = nullptr, exit_initialization_ = nullptr, terminate_ = nullptr;
-  v2::GetRealFn get_real_ = nullptr;
-  v2::GetIntegerFn get_integer_ = nullptr;
-  v2::GetBooleanFn get_boolean_ = nullptr;
-  v2::GetStringFn get_string_ = nullptr;
-  v2::SetRealFn set_real_ = nullptr;
-  v2::SetIntegerFn set_integer_ = nullptr;
-  v2::SetBooleanFn set_boolean_ = nullptr;
-  v2::SetStringFn set_string_ = nullptr;
+  v2::InstanceFn enter_initialization_ = nullptr;
+  void* getters_[accessor_count] = {};
+  void* setters_[accessor_count] = {};
   v2::DoStepFn do_step_ = nullptr;
   v2::Callbacks callbacks_{};
-  FmuInstance<char> instance_{{"fmi2FreeInstance", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-                                    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate"}};
   std::vector<int> ints_;
   std::vector<v2::String> texts_;
 };
@@ -151,8 +137,7 @@ class Fmi2Component final : public FmuComponent {
 }  // namespace
 
 std::unique_ptr<Component> make_fmi2_component(FmuDescription fmu, const std::string& folder, LogSink log) {
-  const std::string binary = binary_path(folder, "linux64", fmu.model_identifier, fmu.file);
-  return std::make_unique<Fmi2Component>(std::move(fmu), folder, std::move(log), binary);
+  return std::make_unique<Fmi2Component>(std::move(fmu), folder, std::move(log));
 }
 
 }  // namespace marops::fmi

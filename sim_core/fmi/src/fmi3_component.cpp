@@ -7,7 +7,7 @@
 
 #include "fmi3_api.hpp"
 #include "fmi_components.hpp"
-#include "fmu_instance.hpp"
+#include "standard_component.hpp"
 
 namespace marops::fmi {
 
@@ -49,25 +49,28 @@ void with_integer_type(FmiType t, F&& f) {
   }
 }
 
-class Fmi3Component final : public FmuComponent {
+// The name of type t in the getter's and setter's names (Enumeration: Int64; Binary: none, it has its own calls).
+std::string accessor_name(int t) {
+  if (t == static_cast<int>(FmiType::binary)) return "";
+  return t == static_cast<int>(FmiType::enumeration) ? "Int64" : to_string(static_cast<FmiType>(t));
+}
+
+const StandardNames<std::uint8_t> fmi3_names{
+    "fmi3", "x86_64-linux", "fmi3InstantiateCoSimulation",
+    {"fmi3FreeInstance", "fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState", "fmi3SerializedFMUStateSize",
+     "fmi3SerializeFMUState", "fmi3DeserializeFMUState"}};
+
+class Fmi3Component final : public StandardComponent<std::uint8_t, v3::InstantiateFn> {
  public:
-  Fmi3Component(FmuDescription fmu, std::string folder, LogSink log, const std::string& binary)
-      : FmuComponent(std::move(fmu), std::move(folder), std::move(log)), library_(binary, this->fmu().file) {
-    library_.bind(instantiate_, "fmi3InstantiateCoSimulation");
-    instance_.bind(library_);
+  Fmi3Component(FmuDescription fmu, std::string folder, LogSink log)
+      : StandardComponent(std::move(fmu), std::move(folder), std::move(log), fmi3_names) {
     library_.bind(enter_initialization_, "fmi3EnterInitializationMode");
-    library_.bind(exit_initialization_, "fmi3ExitInitializationMode");
-    library_.bind(terminate_, "fmi3Terminate");
     library_.bind(do_step_, "fmi3DoStep");
-    for (int t = 0; t < type_count; ++t) {
-      const std::string name = t == static_cast<int>(FmiType::enumeration) ? "Int64" : to_string(static_cast<FmiType>(t));
-      if (t == static_cast<int>(FmiType::binary)) continue;
-      library_.bind(getters_[t], ("fmi3Get" + name).c_str());
-      library_.bind(setters_[t], ("fmi3Set" + name).c_str());
-    }
+    std::vector<std::string> types;
+    for (int t = 0; t < type_count; ++t) types.push_back(accessor_name(t));
+    library_.bind_accessors("fmi3", types, getters_, setters_);
     library_.bind(get_binary_, "fmi3GetBinary");
     library_.bind(set_binary_, "fmi3SetBinary");
-    if (this->fmu().can_serialize_state) instance_.bind_state(library_);
     library_.require_all();
     raw_.resize(scratch_size());
     texts_.resize(scratch_size());
@@ -84,7 +87,6 @@ class Fmi3Component final : public FmuComponent {
     if (!instance_) fail("fmi3InstantiateCoSimulation returned no instance");
     check(enter_initialization_(instance_, true, tolerance, start, stop_defined, stop), "fmi3EnterInitializationMode");
   }
-  void fmu_exit_initialization() override { check(exit_initialization_(instance_), "fmi3ExitInitializationMode"); }
   void fmu_step(double t, double dt) override {
     bool event_needed = false, terminate = false, early_return = false;
     double last = t;
@@ -92,7 +94,6 @@ class Fmi3Component final : public FmuComponent {
     if (terminate) fail("fmi3DoStep from t = " + seconds_text(t) + " s asked to terminate the simulation (the model has ended)");
     if (early_return) fail("fmi3DoStep returned early at t = " + seconds_text(last) + " s (not requested)");
   }
-  void fmu_terminate() override { check(terminate_(instance_), "fmi3Terminate"); }
 
   void read(FmiType t, const std::uint32_t* refs, std::size_t nr, double* values, std::size_t n) override {
     if (t == FmiType::float64) return call_get<double>(t, refs, nr, values, n);
@@ -145,12 +146,6 @@ class Fmi3Component final : public FmuComponent {
     check(set_binary_(instance_, refs, nr, sizes_.data(), binaries_.data(), n), "fmi3SetBinary");
   }
 
-  std::vector<std::uint8_t> fmu_save() override {
-    return instance_.save([this](int status, const char* function) { check(status, function); });
-  }
-  void fmu_restore(const std::vector<std::uint8_t>& bytes) override {
-    instance_.restore(bytes, [this](int status, const char* function) { check(status, function); });
-  }
   const char* status_name(int status) const override { return v3::status_name(status); }
 
  private:
@@ -194,17 +189,12 @@ class Fmi3Component final : public FmuComponent {
     call_set<T>(t, refs, nr, buffer, n);
   }
 
-  Library library_;
-  v3::InstantiateFn instantiate_ = nullptr;
   v3::EnterInitializationFn enter_initialization_ = nullptr;
-  v3::InstanceFn exit_initialization_ = nullptr, terminate_ = nullptr;
   v3::DoStepFn do_step_ = nullptr;
   void* getters_[type_count] = {};
   void* setters_[type_count] = {};
   v3::GetBinaryFn get_binary_ = nullptr;
   v3::SetBinaryFn set_binary_ = nullptr;
-  FmuInstance<std::uint8_t> instance_{{"fmi3FreeInstance", "fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState",
-                                    "fmi3SerializedFMUStateSize", "fmi3SerializeFMUState", "fmi3DeserializeFMUState"}};
   std::string resource_path_;
   std::vector<std::uint64_t> raw_;  // 8 bytes per value: any numeric type's scratch
   std::vector<v3::String> texts_;
@@ -215,8 +205,7 @@ class Fmi3Component final : public FmuComponent {
 }  // namespace
 
 std::unique_ptr<Component> make_fmi3_component(FmuDescription fmu, const std::string& folder, LogSink log) {
-  const std::string binary = binary_path(folder, "x86_64-linux", fmu.model_identifier, fmu.file);
-  return std::make_unique<Fmi3Component>(std::move(fmu), folder, std::move(log), binary);
+  return std::make_unique<Fmi3Component>(std::move(fmu), folder, std::move(log));
 }
 
 }  // namespace marops::fmi

@@ -29,6 +29,15 @@ void* Library::symbol(const char* name) {
   return s;
 }
 
+void Library::bind_accessors(const std::string& prefix, const std::vector<std::string>& type_names, void* getters[],
+                             void* setters[]) {
+  for (std::size_t i = 0; i < type_names.size(); ++i) {
+    if (type_names[i].empty()) continue;
+    bind(getters[i], (prefix + "Get" + type_names[i]).c_str());
+    bind(setters[i], (prefix + "Set" + type_names[i]).c_str());
+  }
+}
+
 void Library::require_all() const {
   if (missing_.empty()) return;
   std::string list;

@@ -19,6 +19,10 @@ class Library {
   void bind(F& function, const char* name) {
     function = reinterpret_cast<F>(symbol(name));
   }
+  // The getter and setter of each type: prefix + "Get" + type_names[i] into getters[i], prefix + "Set" + type_names[i]
+  // into setters[i] (an empty name: neither).
+  void bind_accessors(const std::string& prefix, const std::vector<std::string>& type_names, void* getters[],
+                      void* setters[]);
   // Throws Error(config) listing every missing symbol (none: returns).
   void require_all() const;
 
