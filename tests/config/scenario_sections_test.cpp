@@ -9,6 +9,7 @@
 #include "marops/config/scenario.hpp"
 #include "marops/core/error.hpp"
 #include "marops/models/register.hpp"
+#include "scenario_fixture.hpp"
 
 namespace marops {
 
@@ -16,33 +17,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class Sections : public ::testing::Test {
+class Sections : public test_support::ScenarioFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("marops_sections_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  Sections() : ScenarioFixture("sections_test") {}
   // A scenario of a mass-spring-damper and a signal generator with the given extra top-level keys.
   std::string scenario(const std::string& name, const std::string& extra) {
     return write(name, R"({"name": "t", "base_step_s": 0.01, "duration_s": 1,
       "components": [{"name": "msd", "type": "MassSpringDamper"}, {"name": "gen", "type": "SignalGenerator"}])" +
                            (extra.empty() ? "" : ", " + extra) + "}");
   }
-  std::string error_of(const std::string& path) {
-    try {
-      load_scenario(path, models::builtin_registry());
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
-  }
-  fs::path dir_;
 };
 
 const char* roll_alarm = R"({"name": "big_x", "variables": ["msd.x"], "measure": "abs", "condition": "above",

@@ -9,6 +9,7 @@
 
 #include "marops/core/error.hpp"
 #include "marops/models/register.hpp"
+#include "scenario_fixture.hpp"
 
 namespace marops {
 
@@ -18,27 +19,13 @@ namespace {
 
 const std::string msd_path = std::string(MAROPS_SOURCE_DIR) + "/scenarios/examples/mass_spring_damper.json";
 
-class ScenarioFiles : public ::testing::Test {
+class ScenarioFiles : public test_support::ScenarioFixture {
  protected:
+  ScenarioFiles() : ScenarioFixture("scenario_test") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("marops_scenario_test_" + std::to_string(::getpid()));
+    TempDirTest::SetUp();
     fs::create_directories(dir_ / "params");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string error_of(const std::string& path, const ScenarioOverrides& o = {}) {
-    try {
-      load_scenario(path, models::builtin_registry(), o);
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
-  }
-  fs::path dir_;
 };
 
 const char* minimal = R"({

@@ -17,6 +17,7 @@
 #include "marops/models/seakeeping/hydrostatics.hpp"
 
 #include "../common/mesh_checks.hpp"
+#include "scenario_fixture.hpp"
 
 namespace marops {
 
@@ -48,32 +49,14 @@ Reference reference(const Scenario& s) {
   return r;
 }
 
-class Scene : public ::testing::Test {
+class Scene : public test_support::ScenarioFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("marops_scene_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  Scene() : ScenarioFixture("scene_test") {}
   // gunnerus_dp.json extended with another scene.
   std::string gunnerus_with_scene(const std::string& scene) {
     return write("g.json", R"({"extends": ")" + kSource + R"(/scenarios/gunnerus_dp.json", "name": "g", "scene": )" +
                                scene + "}");
   }
-  std::string error_of(const std::string& path) {
-    try {
-      load_scenario(path, models::builtin_registry());
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
-  }
-  fs::path dir_;
 };
 
 }  // namespace

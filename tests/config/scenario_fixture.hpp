@@ -1,0 +1,26 @@
+#pragma once
+// The fixture of the scenario tests: a folder of their own with write() (temp_dir_test.hpp), and error_of(): the
+// message load_scenario throws for a file, or "no error".
+#include <string>
+
+#include "../common/temp_dir_test.hpp"
+#include "marops/config/scenario.hpp"
+#include "marops/core/error.hpp"
+#include "marops/models/register.hpp"
+
+namespace marops::test_support {
+
+class ScenarioFixture : public TempDirTest {
+ protected:
+  using TempDirTest::TempDirTest;
+  std::string error_of(const std::string& path, const ScenarioOverrides& o = {}) {
+    try {
+      load_scenario(path, models::builtin_registry(), o);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+}  // namespace marops::test_support
