@@ -312,15 +312,22 @@ class WsServer::Impl {
       return;
     }
     const auto id = session_.open(refusal);
+    admit(h, id, refusal, "");
+  }
+
+  // Registers the connection of a client its session took (id), or sends a refused one the refusal and closes it.
+  // kind: "" or " (foxglove)", for the log line.
+  bool admit(Hdl h, const std::optional<ClientId>& id, const std::string& refusal, const char* kind) {
     if (!id) {
       send(h, refusal);
       websocketpp::lib::error_code ec;
       endpoint_.close(h, websocketpp::close::status::try_again_later, "too many clients", ec);
-      return;
+      return false;
     }
-    if (!options_.quiet) std::cerr << "marops serve: client " << session_.client_name(*id) << " connected\n";
+    if (!options_.quiet) std::cerr << "marops serve: client " << session_.client_name(*id) << kind << " connected\n";
     connections_.emplace(h, *id);
     handles_.emplace(*id, h);
+    return true;
   }
 
   void open_foxglove(Hdl h, Endpoint::connection_type& con) {
@@ -328,15 +335,7 @@ class WsServer::Impl {
     SessionOutput session_out;
     foxglove::Output fox;
     const auto id = foxglove_.open(foxglove::query_parameter(con.get_resource(), "token"), refusal, session_out, fox);
-    if (!id) {
-      send(h, refusal);
-      websocketpp::lib::error_code ec;
-      endpoint_.close(h, websocketpp::close::status::try_again_later, "too many clients", ec);
-      return;
-    }
-    if (!options_.quiet) std::cerr << "marops serve: client " << session_.client_name(*id) << " (foxglove) connected\n";
-    connections_.emplace(h, *id);
-    handles_.emplace(*id, h);
+    if (!admit(h, id, refusal, " (foxglove)")) return;
     send_foxglove(fox);
     deliver([&](SessionOutput& out) { out = std::move(session_out); });
   }
