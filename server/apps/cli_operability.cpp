@@ -6,8 +6,8 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <thread>
 
+#include "campaign_options.hpp"
 #include "cli_common.hpp"
 #include "operability_file.hpp"
 #include "operability_outputs.hpp"
@@ -71,28 +71,24 @@ int run_study(const std::string& file, const std::string& out_dir, int jobs, boo
 }  // namespace
 
 void add_operability_command(CLI::App& app, int& exit_code) {
-  struct Options {
-    std::string file, out = "out/operability", decide_on;
-    int jobs = 0;
-    bool quiet = false;
+  struct Options : CampaignOptions {
+    std::string decide_on;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "operability", "Find an operation's limiting significant wave height per peak period and heading by bisection over "
                      "Hs with replications (docs/campaigns.md, Operability)");
-  cmd->add_option("OPERATION", o->file, "Operation file (JSON; see docs/campaigns.md)")->required();
-  cmd->add_option("--out", o->out, "Output folder: operability.csv, operability_evaluations.csv, best_heading.csv, "
-                                   "operability_polar.svg")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Runs in parallel (default: the number of cores); the results do not depend on it");
+  add_campaign_options(*cmd, *o, "OPERATION", "Operation file (JSON; see docs/campaigns.md)",
+                       "Output folder: operability.csv, operability_evaluations.csv, best_heading.csv, "
+                       "operability_polar.svg",
+                       "Runs in parallel (default: the number of cores); the results do not depend on it")
+      ->required();
   cmd->add_option("--decide-on", o->decide_on, "Compare with the limits the mean over the seeds (mean) or its "
                                                "confidence bound on the limit's side (confidence_bound); default: the "
                                                "file's decide_on, else mean");
-  cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
   cmd->callback([o, &exit_code] {
-    exit_code = guarded("operability", [&] {
-      const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      return run_study(o->file, o->out, jobs, o->quiet, o->decide_on);
-    });
+    exit_code =
+        guarded("operability", [&] { return run_study(o->file, o->out, o->jobs_or_cores(), o->quiet, o->decide_on); });
   });
 }
 

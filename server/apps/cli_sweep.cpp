@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "campaign_options.hpp"
 #include "cli_common.hpp"
 #include "marops/core/error.hpp"
 #include "sweep_design.hpp"
@@ -97,10 +98,9 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
 }  // namespace
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
-  struct Options {
-    std::string file, out = "out/sweep", shard;
-    int jobs = 0;
-    bool quiet = false, keep_runs = false, mpi = false;
+  struct Options : CampaignOptions {
+    std::string shard;
+    bool keep_runs = false, mpi = false;
     std::vector<std::string> merge_dirs;
     std::string merge_out = "out/sweep";
   };
@@ -108,11 +108,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   CLI::App* sweep = app.add_subcommand(
       "sweep", "Run a scenario for every case of a sweep file (factor levels x random samples x seeds) and summarize "
                "outputs (docs/campaigns.md)");
-  sweep->add_option("SWEEP", o->file, "Sweep file (JSON; see docs/campaigns.md)");
-  sweep->add_option("--out", o->out, "Output folder: sweep.csv, sweep_seeds.csv (with seeds), boxplot.svg; shard.json "
-                                     "with --shard")->capture_default_str();
-  sweep->add_option("--jobs", o->jobs, "Runs in parallel (default: the number of cores; with --mpi, 1 per rank)");
-  sweep->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  add_campaign_options(*sweep, *o, "SWEEP", "Sweep file (JSON; see docs/campaigns.md)",
+                       "Output folder: sweep.csv, sweep_seeds.csv (with seeds), boxplot.svg; shard.json with --shard",
+                       "Runs in parallel (default: the number of cores; with --mpi, 1 per rank)");
   sweep->add_flag("--keep-runs", o->keep_runs, "Keep each case's time series in OUT/runs/case_N/ (results.csv, "
                                                "variables.json, scenario.json)");
   sweep->add_option("--shard", o->shard, "Run only the cases c with c mod N = K (K/N, 0 <= K < N) and write shard.json "
@@ -136,8 +134,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       }
       const bool sharded = !o->shard.empty();
       const Shard shard = sharded ? shard_option(o->shard) : Shard{};
-      const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      return run_sweep(o->file, o->out, jobs, o->quiet, o->keep_runs, shard, sharded);
+      return run_sweep(o->file, o->out, o->jobs_or_cores(), o->quiet, o->keep_runs, shard, sharded);
     });
   });
 }
