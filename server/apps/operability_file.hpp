@@ -46,19 +46,11 @@ struct HsRange {
   double min_m = 0, max_m = 0, tolerance_m = 0;
 };
 
-struct Operation {
-  std::string file;
-  std::string scenario;  // relative to the operation file's folder, resolved
-  std::optional<double> duration_s, base_step_s;
-  double statistics_from_s = 0;
-  std::string statistics_from_where;
-  std::vector<ValueOverride> fixed_sets;
+struct Operation : CampaignRuns {
   std::vector<std::string> hs_variables, tp_variables, heading_variables;  // set together, per sea-state quantity
   std::vector<std::string> hs_origins, tp_origins, heading_origins;
   std::vector<double> tp_s;          // the grid's peak periods
   std::vector<double> headings_deg;  // the grid's headings, as written
-  std::vector<std::uint64_t> seeds;
-  double confidence = 0.95;
   Decision decision = Decision::mean;
   HsRange hs;
   std::vector<Criterion> criteria;

@@ -108,16 +108,8 @@ std::vector<GridPoint> operability_grid(const Operation& op) {
 
 Sweep evaluation_sweep(const Operation& op, const GridPoint& point, double hs_m) {
   Sweep s;
-  s.file = op.file;
-  s.scenario = op.scenario;
-  s.duration_s = op.duration_s;
-  s.base_step_s = op.base_step_s;
-  s.statistics_from_s = op.statistics_from_s;
-  s.statistics_from_where = op.statistics_from_where;
+  static_cast<CampaignRuns&>(s) = op;  // the scenario, its overrides, the window, the fixed values and the seeds
   s.statistics = plan_statistics(op).specs;
-  s.seeds = op.seeds;
-  s.confidence = op.confidence;
-  s.fixed_sets = op.fixed_sets;
   const auto set_all = [&](const std::vector<std::string>& variables, const std::vector<std::string>& origins, double value) {
     for (std::size_t k = 0; k < variables.size(); ++k) s.fixed_sets.emplace_back(variables[k], number_text(value), origins[k]);
   };

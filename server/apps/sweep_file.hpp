@@ -59,22 +59,28 @@ struct StatisticSpec {
   std::optional<double> duration_s;          // the duration of the most probable maximum (default: the window)
 };
 
-// A sweep file as read: every level scaled, every field checked for shape (the variables are checked when the scenario
-// is loaded).
-struct Sweep {
+// What every run of a campaign has in common, from a sweep file or an operation file: the scenario (relative to the
+// campaign file's folder, resolved), the duration and base step that override the scenario's, the start of the
+// statistics window, the fixed values, the replications over seeds and the confidence of the interval over them.
+struct CampaignRuns {
   std::string file;
   std::string scenario;
   std::optional<double> duration_s;
   std::optional<double> base_step_s;  // not a sweep file field: set by an operation file (marops operability)
   double statistics_from_s = 0.0;
   std::string statistics_from_where;  // file and JSON path of statistics_from_s, for its errors
+  std::vector<ValueOverride> fixed_sets;
+  std::vector<std::uint64_t> seeds;  // replications: one run per seed (empty: the scenario's seed, no seed column)
+  double confidence = 0.95;          // of the interval over seeds
+};
+
+// A sweep file as read: every level scaled, every field checked for shape (the variables are checked when the scenario
+// is loaded).
+struct Sweep : CampaignRuns {
   std::vector<StatisticSpec> statistics;
   std::vector<Factor> factors;
   std::optional<Sampling> sampling;
-  std::vector<std::uint64_t> seeds;  // replications: one run per seed (empty: the scenario's seed, no seed column)
-  std::uint64_t seed = 0;            // the sweep's own seed: draws the samples
-  double confidence = 0.95;          // of the interval over seeds
-  std::vector<ValueOverride> fixed_sets;
+  std::uint64_t seed = 0;  // the sweep's own seed: draws the samples
 };
 
 // Reads and checks a sweep file; the scenario path is made relative to the file's folder. Throws config::JsonError
