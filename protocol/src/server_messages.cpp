@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "marops/config/json_reader.hpp"
+#include "marops/core/enum_names.hpp"
 
 namespace marops::protocol {
 
@@ -42,14 +43,10 @@ json Limits::to_json() const {
               {"max_subscription_variables", max_subscription_variables}};
 }
 
-const char* to_string(SimState state) {
-  switch (state) {
-    case SimState::running: return "running";
-    case SimState::paused: return "paused";
-    case SimState::failed: return "failed";
-  }
-  return "running";
-}
+const EnumNames<SimState, 3> sim_state_names{
+    {{SimState::running, "running"}, {SimState::paused, "paused"}, {SimState::failed, "failed"}}};
+
+const char* to_string(SimState state) { return name_of(sim_state_names, state); }
 
 namespace {
 // The environment fields the scenario supports and the variable each sets: {"wave_height_m": "vessel.wave_height"}.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "marops/core/enum_names.hpp"
 #include "sweep_statistics.hpp"
 
 namespace marops::app {
@@ -49,14 +50,11 @@ std::string failing_criteria(const std::vector<Criterion>& criteria, const Verdi
   return names;
 }
 
-const char* to_string(SearchOutcome o) {
-  switch (o) {
-    case SearchOutcome::bracketed: return "bracketed";
-    case SearchOutcome::below_range: return "below_range";
-    case SearchOutcome::above_range: return "above_range";
-  }
-  return "";
-}
+const EnumNames<SearchOutcome, 3> search_outcome_names{{{SearchOutcome::bracketed, "bracketed"},
+                                                          {SearchOutcome::below_range, "below_range"},
+                                                          {SearchOutcome::above_range, "above_range"}}};
+
+const char* to_string(SearchOutcome o) { return name_of(search_outcome_names, o); }
 
 const Evaluation* SearchResult::at_low() const { return evaluation_at(*this, low_m); }
 const Evaluation* SearchResult::at_high() const { return evaluation_at(*this, high_m); }
