@@ -1,19 +1,18 @@
-// A served run whose FMU crashes: an in-process server (SimulationHost and WsServer on an ephemeral port, as
-// tests/server does) loads a scenario with the Segfault FMU, naming no isolation (the server's default is process
+// A served run whose FMU crashes: an in-process server (tests/server's TestServer: SimulationHost and WsServer on an
+// ephemeral port) loads a scenario with the Segfault FMU, naming no isolation (the server's default is process
 // isolation). The run fails with the message, the server (this process) stays up, answers, and serves the next
 // run: a load of a scenario with the well-behaved Counter FMU, whose telemetry a new connection receives.
 #include <chrono>
 #include <fstream>
 #include <thread>
 
+#include "../server/server_fixture.hpp"
 #include "fmu_isolation_support.hpp"
-#include "sim_host.hpp"
-#include "ws_client.hpp"
-#include "ws_server.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using marops::testing::request;
 using namespace std::chrono_literals;
 using nlohmann::json;
 
@@ -29,38 +28,20 @@ void write_scenario(const fs::path& dir, const std::string& name, const std::str
       {"recording", {{"variables", {"drive.x", "drive.steps"}}, {"decimation", 1}}}}.dump(2);
 }
 
-json request(marops::client::Client& c, json message, const std::string& id) {
-  message["id"] = id;
-  c.send(message);
-  const auto r = c.wait_reply(id, 10s);
-  EXPECT_TRUE(r.has_value()) << "no reply to " << message.dump();
-  return r ? r->message : json{{"type", "<timeout>"}};
-}
-
 }  // namespace
 
 TEST(FmuIsolationServed, CrashingFmuFailsItsRunAndTheServerServesTheNext) {
   const fs::path dir = fs::temp_directory_path() / ("marops_fmu_served_" + std::to_string(::getpid()));
-  fs::create_directories(dir / "runs");
+  fs::create_directories(dir);
   for (const char* id : {"Segfault", "Counter"}) {
     fs::copy_file(fmu_test::test_fmu(id), dir / (std::string(id) + ".fmu"), fs::copy_options::overwrite_existing);
   }
   write_scenario(dir, "crash", "Segfault");
   write_scenario(dir, "count", "Counter");
   {
-    marops::server::HostOptions host_options;
-    host_options.scenarios_dir = dir.string();
-    host_options.runs_dir = (dir / "runs").string();
-    host_options.rtf = 4.0;  // the crash comes after 0.05 s of wall-clock time
-    marops::server::SimulationHost host(host_options);
-    host.load_initial((dir / "crash.json").string());
-    marops::server::ServerOptions options;
-    options.port = 0;
-    options.quiet = true;
-    marops::server::WsServer server(host, options);
-    server.start();
-    host.start(false);
-    const std::string url = "ws://127.0.0.1:" + std::to_string(server.port()) + "/ws";
+    // The crash comes after 0.05 s of wall-clock time.
+    marops::testing::TestServer server({}, (dir / "crash.json").string(), false, 4.0, dir.string());
+    const std::string url = server.url();
 
     marops::client::Client c;
     c.connect(url);
@@ -88,7 +69,6 @@ TEST(FmuIsolationServed, CrashingFmuFailsItsRunAndTheServerServesTheNext) {
     ASSERT_EQ(request(next, json{{"type", "subscribe"}, {"variables", {"drive.steps"}}}, "sub")["type"], "subscribed");
     const auto frame = next.wait_for([](const json& m) { return m["type"] == "telemetry"; }, 10s);
     EXPECT_TRUE(frame) << "no telemetry from the next run";
-    host.stop();
     server.stop();
   }
   EXPECT_TRUE(fmu_test::no_child_left());

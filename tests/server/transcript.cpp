@@ -7,11 +7,9 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
-#include <random>
 
-#include "sim_host.hpp"
+#include "test_server.hpp"
 #include "ws_client.hpp"
-#include "ws_server.hpp"
 
 namespace {
 
@@ -69,23 +67,10 @@ int main(int argc, char** argv) {
     std::cerr << "cannot write " << argv[1] << "\n";
     return 2;
   }
-  std::random_device rd;  // only names a temporary folder
-  const auto runs = std::filesystem::temp_directory_path() / ("marops-transcript-" + std::to_string(rd()));
-  const std::string data = std::string(MAROPS_SOURCE_DIR) + "/tests/server/data/";
   int status = 0;
   try {
-    marops::server::HostOptions host_options;
-    host_options.scenarios_dir = data;
-    host_options.runs_dir = runs.string();
-    marops::server::SimulationHost host(host_options);
-    host.load_initial(data + "server_test.json");
-    marops::server::ServerOptions options;
-    options.port = 0;
-    options.quiet = true;
-    marops::server::WsServer server(host, options);
-    server.start();
-    host.start(false);
-    const std::string url = "ws://127.0.0.1:" + std::to_string(server.port()) + "/ws";
+    marops::testing::TestServer server;
+    const std::string url = server.url();
     {
       Recorded a(transcript, url), b(transcript, url);
       a.client.send(json{{"type", "ping"}, {"id", "early"}});  // before hello: hello_required
@@ -115,13 +100,9 @@ int main(int argc, char** argv) {
       a.client.wait_reply("bad", 10s);
       a.wait("status");  // pushed at 1 Hz
     }
-    host.stop();
-    server.stop();
   } catch (const std::exception& e) {
     std::cerr << "protocol_transcript: " << e.what() << "\n";
     status = 1;
   }
-  std::error_code ec;
-  std::filesystem::remove_all(runs, ec);
   return status;
 }
