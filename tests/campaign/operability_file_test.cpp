@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../common/error_message.hpp"
 #include "marops/core/error.hpp"
 #include "operability_file.hpp"
 
@@ -43,13 +44,7 @@ std::string operation(const std::string& key = "", const std::string& value = ""
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_operation(text, "op/side.json");
-  } catch (const Error& e) {
-    EXPECT_EQ(e.category(), ErrorCategory::config) << e.what();
-    return e.what();
-  }
-  return "no error";
+  return test_support::error_message([&] { parse_operation(text, "op/side.json"); }, ErrorCategory::config);
 }
 
 #define EXPECT_CONTAINS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../common/error_message.hpp"
 #include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
 
@@ -11,13 +12,7 @@ namespace marops::app {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_sweep(text, "sweeps/s.json");
-  } catch (const Error& e) {
-    EXPECT_EQ(e.category(), ErrorCategory::config) << e.what();
-    return e.what();
-  }
-  return "no error";
+  return test_support::error_message([&] { parse_sweep(text, "sweeps/s.json"); }, ErrorCategory::config);
 }
 
 const std::string head = R"({"scenario": "x.json", "statistics": ["a.b"], "factors": [)";

@@ -1,11 +1,11 @@
 #pragma once
 // The fixture of the scenario tests: a folder of their own with write() (temp_dir_test.hpp), and error_of(): the
-// message load_scenario throws for a file, or "no error".
+// message load_scenario throws for a file, or "no error" (error_message.hpp).
 #include <string>
 
+#include "../common/error_message.hpp"
 #include "../common/temp_dir_test.hpp"
 #include "marops/config/scenario.hpp"
-#include "marops/core/error.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::test_support {
@@ -14,12 +14,7 @@ class ScenarioFixture : public TempDirTest {
  protected:
   using TempDirTest::TempDirTest;
   std::string error_of(const std::string& path, const ScenarioOverrides& o = {}) {
-    try {
-      load_scenario(path, models::builtin_registry(), o);
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "no error";
+    return error_message([&] { load_scenario(path, models::builtin_registry(), o); });
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/error_message.hpp"
 #include "marops/core/error.hpp"
 #include "test_components.hpp"
 
@@ -15,15 +16,7 @@ std::unique_ptr<System> two_gains() {
   return s;
 }
 
-std::string build_error(System& s) {
-  try {
-    s.build();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.category(), ErrorCategory::config);
-    return e.what();
-  }
-  return "no error";
-}
+std::string build_error(System& s) { return test_support::error_message([&] { s.build(); }, ErrorCategory::config); }
 }  // namespace
 
 TEST(Glob, MatchesStarsAndQuestionMarks) {

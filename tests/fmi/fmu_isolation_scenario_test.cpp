@@ -2,6 +2,8 @@
 // path and what was expected; a crash of an isolated FMU in a scenario's run names the component and the time.
 #include <fstream>
 
+#include "../common/error_message.hpp"
+#include "../common/temp_dir_test.hpp"
 #include "fmu_isolation_support.hpp"
 #include "marops/config/scenario.hpp"
 #include "marops/core/error.hpp"
@@ -13,16 +15,15 @@ namespace fs = std::filesystem;
 using fmu_test::test_fmu;
 
 // The scenario keys: "isolation" and "timeout_s" on an FMU component, refused elsewhere and out of range.
-class FmuIsolationScenario : public ::testing::Test {
+class FmuIsolationScenario : public marops::test_support::TempDirTest {
  protected:
+  FmuIsolationScenario() : TempDirTest("fmu_isolation") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("marops_fmu_isolation_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     for (const char* id : {"Counter", "Segfault"}) {
       fs::copy_file(test_fmu(id), dir_ / (std::string(id) + ".fmu"), fs::copy_options::overwrite_existing);
     }
   }
-  void TearDown() override { fs::remove_all(dir_); }
   marops::Scenario load(const std::string& component) {
     const fs::path p = dir_ / "scenario.json";
     std::ofstream(p) << R"({"name": "iso", "base_step_s": 0.1, "duration_s": 1, "components": [)" << component
@@ -30,14 +31,8 @@ class FmuIsolationScenario : public ::testing::Test {
     return marops::load_scenario(p.string(), marops::models::builtin_registry());
   }
   std::string error_of(const std::string& component) {
-    try {
-      load(component);
-    } catch (const marops::Error& e) {
-      return e.what();
-    }
-    return "no error";
+    return marops::test_support::error_message([&] { load(component); });
   }
-  fs::path dir_;
 };
 
 }  // namespace

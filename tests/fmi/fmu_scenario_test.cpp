@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "../common/error_message.hpp"
+#include "../common/temp_dir_test.hpp"
 #include "fmu_test_support.hpp"
 #include "marops/config/scenario.hpp"
 #include "marops/core/error.hpp"
@@ -14,14 +16,14 @@ namespace {
 namespace fs = std::filesystem;
 using fmu_test::reference_fmu;
 
-class FmuScenario : public ::testing::Test {
+class FmuScenario : public marops::test_support::TempDirTest {
  protected:
+  FmuScenario() : TempDirTest("fmu_scenario") {}
   void SetUp() override {
     if (!fs::exists(reference_fmu(3, "Feedthrough"))) {
       GTEST_SKIP() << "the Reference FMUs are not there (" << reference_fmu(3, "Feedthrough")
                    << "): put the shared test files next to the source tree or set MAROPS_FMU_DIR";
     }
-    dir_ = fs::temp_directory_path() / ("marops_fmu_scenario_" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "fmus");
     for (int version : {2, 3}) {
       for (const char* model : {"Feedthrough", "Dahlquist"}) {
@@ -30,23 +32,12 @@ class FmuScenario : public ::testing::Test {
       }
     }
   }
-  void TearDown() override {
-    if (!dir_.empty()) fs::remove_all(dir_);
-  }
   marops::Scenario load(const std::string& text) {
-    const fs::path p = dir_ / "scenario.json";
-    std::ofstream(p) << text;
-    return marops::load_scenario(p.string(), marops::models::builtin_registry());
+    return marops::load_scenario(write("scenario.json", text), marops::models::builtin_registry());
   }
   std::string error_of(const std::string& text) {
-    try {
-      load(text);
-    } catch (const marops::Error& e) {
-      return e.what();
-    }
-    return "no error";
+    return marops::test_support::error_message([&] { load(text); });
   }
-  fs::path dir_;
 };
 
 double value(const marops::Scenario& s, const std::string& name) {
