@@ -112,7 +112,9 @@ void FoxgloveSession::set_scenario(std::shared_ptr<const LoadedScenario> scenari
                                c.component->schema()};
       channels_.push_back(std::move(c));
     }
-    tree_ = FrameTree(catalogue, scenario_->hull ? scenario_->hull->instance : std::string());
+    std::vector<std::string> cranes;
+    if (scenario_->crane) cranes.push_back(scenario_->crane->instance);
+    tree_ = FrameTree(catalogue, scenario_->hull ? scenario_->hull->instance : std::string(), cranes);
     if (!tree_.empty()) {
       Channel c;
       c.kind = ChannelKind::transforms;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foxglove_wire.hpp"
+#include "marops/config/scene.hpp"
 #include "marops/core/math/frames.hpp"
 
 namespace marops::server::foxglove {
@@ -37,13 +38,6 @@ constexpr std::array<const char*, 6> vessel_names{
     "cgShipMotion.ned.north",        "cgShipMotion.ned.east",         "cgShipMotion.ned.down",
     "cgShipMotion.angularDisplacement.roll", "cgShipMotion.angularDisplacement.pitch", "cgShipMotion.angularDisplacement.yaw"};
 
-constexpr std::array<const char*, 23> crane_names{
-    "slewAngle",         "mainBoomAngle",     "outerBoomAngle",    "telescopeExtension", "input_x_rel_ap",
-    "input_y_rel_cl",    "input_z_rel_bl",    "input_cg_x_rel_ap", "input_cg_y_rel_cl",  "input_cg_z_rel_bl",
-    "tipPosition[1]",    "tipPosition[2]",    "tipPosition[3]",    "loadPosition[1]",    "loadPosition[2]",
-    "loadPosition[3]",   "a",                 "b",                 "c",                  "l0",
-    "l1",                "l2",                "l3"};
-
 Eigen::Quaterniond about_z(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 Eigen::Quaterniond about_y(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())); }
 
@@ -66,7 +60,8 @@ Eigen::Quaterniond enu_flu_rotation(double roll, double pitch, double yaw) {
   return q;
 }
 
-FrameTree::FrameTree(const protocol::Catalogue& catalogue, const std::string& vessel_instance) {
+FrameTree::FrameTree(const protocol::Catalogue& catalogue, const std::string& vessel_instance,
+                     const std::vector<std::string>& cranes) {
   const auto vessel_at = [&](const std::string& instance) -> bool {
     const auto found = find_all(catalogue, instance, vessel_names);
     if (!found) return false;
@@ -84,8 +79,8 @@ FrameTree::FrameTree(const protocol::Catalogue& catalogue, const std::string& ve
   if (!vessel_instance.empty()) vessel_at(vessel_instance);
   for (std::size_t k = 0; !vessel_ && k < instances.size(); ++k) vessel_at(instances[k]);
   if (!vessel_) return;
-  for (const auto& instance : instances) {
-    const auto f = find_all(catalogue, instance, crane_names);
+  for (const auto& instance : cranes) {
+    const auto f = find_all(catalogue, instance, config::scene_crane_variables);
     if (!f) continue;
     const auto& i = *f;
     cranes_.push_back(Crane{instance, i[0], i[1], i[2], i[3], {i[4], i[5], i[6]}, {i[7], i[8], i[9]},

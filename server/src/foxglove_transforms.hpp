@@ -4,10 +4,11 @@
 // axes). Which instances take part is found in the catalogue, never by a model's name:
 //   - the vessel: the scene's hull instance (scenario `scene.hull.instance`), or else the first instance with the
 //     outputs cgShipMotion.ned.{north,east,down} and cgShipMotion.angularDisplacement.{roll,pitch,yaw};
-//   - a crane: every instance with the outputs slewAngle, mainBoomAngle, outerBoomAngle, telescopeExtension,
-//     tipPosition[1..3], loadPosition[1..3], the inputs input_{x_rel_ap,y_rel_cl,z_rel_bl} (its mount) and
-//     input_cg_{x_rel_ap,y_rel_cl,z_rel_bl} (the vessel CG it is told), and the link parameters a, b, c, l0..l3
-//     (docs/models/crane.md, "Kinematics").
+//   - the cranes: the instances the scenario names (`scene.crane.instance`), read through the variables the scenario
+//     loader checked them for (config::scene_crane_variables: the joints slewAngle, mainBoomAngle, outerBoomAngle,
+//     telescopeExtension, the mount input_{x_rel_ap,y_rel_cl,z_rel_bl} and the vessel CG it is told
+//     input_cg_{x_rel_ap,y_rel_cl,z_rel_bl}, tipPosition[1..3], loadPosition[1..3], the links a, b, c, l0..l3;
+//     docs/models/crane.md, "Kinematics"). No crane is found by its variables alone.
 // Axes: "world" is x east, y north, z up (ENU; the NED origin); the vessel frame is its body at the CG with x forward,
 // y to port, z up (FLU, Fossen's body axes turned 180 degrees about x); the crane frames are the crane's own (x forward,
 // y port, z up at the mount), then slewed, then along each boom. The payload frame is placed where the crane's
@@ -33,7 +34,10 @@ struct Transform {
 class FrameTree {
  public:
   FrameTree() = default;
-  FrameTree(const protocol::Catalogue& catalogue, const std::string& vessel_instance);
+  // vessel_instance: the scene hull's instance, or empty (then the first with the vessel's outputs); cranes: the
+  // scene's crane instances (one lacking a variable, which the loader refuses, is left out).
+  FrameTree(const protocol::Catalogue& catalogue, const std::string& vessel_instance,
+            const std::vector<std::string>& cranes = {});
 
   bool empty() const { return !vessel_; }
   const std::string& vessel_frame() const { return vessel_instance_; }

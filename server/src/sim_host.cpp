@@ -87,6 +87,7 @@ void SimulationHost::begin_run(Scenario scenario, const std::string& file) {
   loaded->info.base_step_s = to_seconds(execution.base_step());
   loaded->hull_json = encode_hull_json(run->scenario.hull, run->scenario.name);
   loaded->hull = run->scenario.hull;
+  loaded->crane = run->scenario.crane;
   run->names.reserve(loaded->catalogue.variables().size());
   for (const auto& v : loaded->catalogue.variables()) run->names.push_back(v.name);
   run->alarms = std::make_shared<AlarmMonitor>(run->scenario.alarms);

@@ -43,6 +43,7 @@ struct LoadedScenario {
   protocol::Catalogue catalogue;
   std::string hull_json;  // the body of GET /hull.json (hull_json.hpp), encoded once at load
   std::optional<SceneHull> hull;  // the same hull (scene.hull), for the Foxglove scene (foxglove_scene.hpp)
+  std::optional<SceneCrane> crane;  // scene.crane: the crane the Foxglove frames and scene draw
 };
 
 

@@ -204,4 +204,31 @@ TEST_F(Scene, ExtendingRebasesTheOffsetsAndUnscaledKeepsTheTable) {
   EXPECT_NEAR(half_beam, sk::read_hull_offsets_csv(offsets).max_half_breadth_m(), 1e-12);  // the table as it is
 }
 
+TEST_F(Scene, CraneNamesTheInstanceDrawnAndMergesWithTheInheritedHull) {
+  const Scenario crane = load_scenario(kSource + "/scenarios/gunnerus_crane.json", models::builtin_registry());
+  ASSERT_TRUE(crane.crane.has_value());
+  EXPECT_EQ(crane.crane->instance, "crane");
+  ASSERT_TRUE(crane.hull.has_value()) << "the hull of gunnerus_dp.json stays beside the crane";
+  EXPECT_EQ(crane.hull->instance, "vesselModel");
+  const Scenario inherited =
+      load_scenario(kSource + "/scenarios/case_studies/case2_crane_operations.json", models::builtin_registry());
+  ASSERT_TRUE(inherited.crane.has_value());
+  EXPECT_EQ(inherited.crane->instance, "crane");
+  // Without the entry there is no crane to draw, whatever the instances.
+  EXPECT_FALSE(load_scenario(kSource + "/scenarios/gunnerus_dp.json", models::builtin_registry()).crane.has_value());
+  EXPECT_FALSE(load_scenario(kSource + "/scenarios/examples/crane_slew.json", models::builtin_registry()).crane.has_value());
+}
+
+TEST_F(Scene, CraneErrorsNameTheJsonPathAndTheMissingVariable) {
+  EXPECT_NE(error_of(gunnerus_with_scene(R"({"crane": {"instance": "jib"}})")).find("/scene/crane/instance: no instance 'jib'"),
+            std::string::npos);
+  EXPECT_NE(error_of(gunnerus_with_scene(R"({"crane": {"instance": "dpController"}})"))
+                .find("/scene/crane/instance: instance 'dpController' has no variable 'slewAngle'"),
+            std::string::npos);
+  EXPECT_NE(error_of(gunnerus_with_scene(R"({"crane": {"instance": "vesselModel", "size": 2}})")).find("size"),
+            std::string::npos);
+  EXPECT_NE(error_of(gunnerus_with_scene(R"({"crane": {}})")).find("/scene/crane"), std::string::npos);
+}
+
 }  // namespace marops
+

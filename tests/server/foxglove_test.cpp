@@ -216,10 +216,15 @@ TEST(FoxgloveFrames, ChainPlacesTheTipWhereTheCraneKinematicsDoAndThePayloadAtIt
     c.values[19 + k] = load_ned[k];
   }
   const protocol::Catalogue catalogue(c.variables);
-  const fg::FrameTree tree(catalogue, "");
+  // Without the scene's crane entry there is only the vessel: no crane is found by its variables.
+  const fg::FrameTree vessel_only(catalogue, "");
+  EXPECT_TRUE(vessel_only.cranes().empty());
+  EXPECT_EQ(vessel_only.transforms(c.values).size(), 1u);
+  const fg::FrameTree tree(catalogue, "", {"k"});
   ASSERT_FALSE(tree.empty());
   EXPECT_EQ(tree.vessel_frame(), "v");
   ASSERT_EQ(tree.cranes(), std::vector<std::string>{"k"});
+  EXPECT_TRUE(fg::FrameTree(catalogue, "", {"v"}).cranes().empty()) << "an instance without the crane's variables";
   const auto transforms = tree.transforms(c.values);
   ASSERT_EQ(transforms.size(), 7u);  // world->v, base, slew, main, outer, tip, payload
   // Rounding only: a few operations on metre-sized numbers (1e-9 m is far below any motion).
@@ -237,7 +242,7 @@ TEST(FoxgloveFrames, ChainPlacesTheTipWhereTheCraneKinematicsDoAndThePayloadAtIt
 TEST(FoxgloveScene, HullOnceAsTrianglesInTheVesselFrameAndCraneLinksInTheirFrames) {
   CraneCase c = crane_case(0.0, 0.0, 0.0);
   const protocol::Catalogue catalogue(c.variables);
-  const fg::FrameTree tree(catalogue, "v");
+  const fg::FrameTree tree(catalogue, "v", {"k"});
   SceneHull hull;
   hull.instance = "v";
   hull.vertices = {{{0, 0, 0}}, {{1, 2, 3}}, {{0, 1, 0}}};
@@ -267,6 +272,13 @@ TEST(FoxgloveScene, HullOnceAsTrianglesInTheVesselFrameAndCraneLinksInTheirFrame
   // Another instance's hull is not drawn in this vessel's frame.
   hull.instance = "other";
   EXPECT_EQ(json::parse(fg::SceneBuilder(tree, hull).encode(c.values, 5, true))["entities"].size(), 4u);
+  // A scenario without scene.crane: the hull, no crane primitives.
+  hull.instance = "v";
+  const fg::FrameTree no_crane(catalogue, "v");
+  const json hull_only = json::parse(fg::SceneBuilder(no_crane, hull).encode(c.values, 5, true));
+  ASSERT_EQ(hull_only["entities"].size(), 1u);
+  EXPECT_EQ(hull_only["entities"][0]["id"], "hull");
+  EXPECT_TRUE(json::parse(fg::SceneBuilder(no_crane, hull).encode(c.values, 6, false))["entities"].empty());
 }
 
 TEST(FoxgloveFrames, NoVesselNoTree) {

@@ -82,8 +82,8 @@ FileParameterTest file_parameter_test(const ComponentRegistry& registry) {
 }
 
 // Top-level scalars (name, description, steps, duration, seed, tolerance), recording and operator_inputs replace the
-// base's; connections and events are appended; components, environment and alarms merge as above; scene replaces the
-// base's. The base's parameter_set paths, FMU files, file-valued parameters and its scene hull's offsets file are rewritten
+// base's; connections and events are appended; components, environment and alarms merge as above; scene merges key by
+// key (an extending file's scene.hull or scene.crane replaces the base's, the others stay). The base's parameter_set paths, FMU files, file-valued parameters and its scene hull's offsets file are rewritten
 // relative to the extending file. Chains are allowed, cycles are errors.
 json resolve_extends(const json& document, const std::string& file, std::vector<std::string>& chain,
                      const FileParameterTest& is_file_parameter) {
@@ -139,6 +139,8 @@ json resolve_extends(const json& document, const std::string& file, std::vector<
       merge_environment(merged, root.at(key));
     } else if (key == "alarms") {
       merge_alarms(merged, root.at(key));
+    } else if (key == "scene" && value.is_object() && merged.contains("scene") && merged["scene"].is_object()) {
+      for (const auto& [entry, section] : value.items()) merged["scene"][entry] = section;
     } else if (key == "connections" || key == "events") {
       root.at(key).require_array();
       if (!merged.contains(key)) merged[key] = json::array();

@@ -329,8 +329,9 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
   if (const auto env = root.find("environment")) s.environment = config::parse_environment(*env, assembled);
   if (const auto alarms = root.find("alarms")) s.alarms = config::parse_alarms(*alarms, assembled);
   if (const auto scene = root.find("scene")) {
-    scene->allow_keys({"hull", "description"});
+    scene->allow_keys({"hull", "crane", "description"});
     if (const auto hull = scene->find("hull")) s.hull = config::parse_scene_hull(*hull, *execution, directory.string());
+    if (const auto crane = scene->find("crane")) s.crane = config::parse_scene_crane(*crane, assembled);
   }
 
   s.resolved = std::move(resolved);

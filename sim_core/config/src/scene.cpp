@@ -93,4 +93,22 @@ SceneHull parse_scene_hull(const JsonReader& section, const Execution& execution
   return out;
 }
 
+SceneCrane parse_scene_crane(const JsonReader& section, const System& system) {
+  section.allow_keys({"instance", "description"});
+  SceneCrane out;
+  const JsonReader instance = section.at("instance");
+  out.instance = instance.string("the crane instance the server draws");
+  if (!system.has_instance(out.instance)) instance.fail("no instance '" + out.instance + "'");
+  for (const char* name : scene_crane_variables) {
+    try {
+      system.resolve(out.instance + "." + name);
+    } catch (const Error&) {
+      instance.fail("instance '" + out.instance + "' has no variable '" + name +
+                    "' (a scene crane is drawn from its joints, mount, tip and payload positions and link dimensions: "
+                    "docs/models/crane.md, \"Kinematics\")");
+    }
+  }
+  return out;
+}
+
 }  // namespace marops::config

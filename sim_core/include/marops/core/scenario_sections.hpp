@@ -36,4 +36,10 @@ struct SceneHull {
   std::vector<std::array<int, 3>> triangles;  // (b - a) x (c - a) points out of the hull
 };
 
+// The scene's crane (`scene.crane`): the instance whose joints, tip and payload the server draws (its frames and
+// links, docs/foxglove.md); checked at load to have every variable that drawing reads (config/scene.hpp).
+struct SceneCrane {
+  std::string instance;  // e.g. "crane"
+};
+
 }  // namespace marops

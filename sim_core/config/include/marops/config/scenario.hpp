@@ -57,6 +57,7 @@ struct Scenario {
   std::vector<EnvironmentBinding> environment;    // environment field -> the variable it sets
   std::vector<AlarmSpec> alarms;
   std::optional<SceneHull> hull;                  // scene.hull: the mesh the server serves for drawing
+  std::optional<SceneCrane> crane;                // scene.crane: the crane the server draws
   std::unique_ptr<Execution> execution;      // set up, parameters applied, events added; not yet initialized
   // Where each value given before initialization came from, by "instance.variable" (array elements "name[2]"): the
   // file and JSON path of the scenario or parameter set entry, or the origin of an override; later sources win.
