@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "console.hpp"
+#include "foxglove_session.hpp"
 #include "marops/core/pacer.hpp"
 #include "realtime.hpp"
 #include "marops/core/error.hpp"
@@ -63,6 +64,7 @@ struct ServeArgs {
   std::size_t max_clients = 64;
   std::size_t max_message_bytes = 64 * 1024;
   double max_rate = 200.0;
+  double foxglove_rate_hz = server::foxglove::default_rate_hz;
   int rt_priority = 0;  // 0: normal scheduling
   int spin_us = 0;
 };
@@ -112,6 +114,7 @@ int run_serve(const ServeArgs& a) {
   options.limits.max_message_bytes = a.max_message_bytes;
   options.limits.max_messages_per_s = a.max_rate;
   options.limits.message_burst = 2 * a.max_rate;
+  options.foxglove_rate_hz = a.foxglove_rate_hz;
   try {
     server::WsServer server(host, options);
     server.start();
@@ -175,6 +178,11 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   serve->add_option("--max-clients", serve_args->max_clients, "Maximum clients")->check(CLI::Range(1, 10000))->capture_default_str();
   serve->add_option("--max-message", serve_args->max_message_bytes, "Maximum message size, bytes")->check(CLI::Range(1024, 16 * 1024 * 1024))->capture_default_str();
   serve->add_option("--max-rate", serve_args->max_rate, "Maximum messages per second per client")->check(CLI::Range(1.0, 100000.0))->capture_default_str();
+  serve->add_option("--foxglove-rate-hz", serve_args->foxglove_rate_hz,
+                    "Publication rate of the Foxglove channels (foxglove.websocket.v1, docs/foxglove.md), Hz: every "
+                    "round(step rate / rate)-th step; at or above the step rate, every step")
+      ->check(CLI::Range(server::foxglove::min_rate_hz, server::foxglove::max_rate_hz))
+      ->capture_default_str();
   serve->callback([serve_args, &exit_code] { exit_code = run_serve(*serve_args); });
 
   // ---- console ----

@@ -24,7 +24,27 @@ std::optional<std::uint32_t> id_of(const json& value) {
   return static_cast<std::uint32_t>(v);
 }
 
+// The id at `key` of an object of a client operation, or nullopt (not an object, absent, not an id).
+std::optional<std::uint32_t> id_field(const json& object, const char* key) {
+  return object.is_object() && object.contains(key) ? id_of(object[key]) : std::nullopt;
+}
+
+// The string at `key` of an object, or "".
+std::string string_field(const json& object, const char* key) {
+  return object.is_object() && object.contains(key) && object[key].is_string() ? object[key].get<std::string>() : "";
+}
+
+// A marops.v1 error as the status text a Foxglove user reads: "code: message (field)".
+std::string error_text(const std::string& code, const std::string& message, const std::string& field) {
+  return code + ": " + message + (field.empty() ? "" : " (" + field + ")");
+}
+
 }  // namespace
+
+const std::vector<std::string>& capabilities() {
+  static const std::vector<std::string> list{"time", "clientPublish", "services", "parameters"};
+  return list;
+}
 
 const std::string& log_schema() {
   static const std::string text =
@@ -100,10 +120,11 @@ void FoxgloveSession::set_scenario(std::shared_ptr<const LoadedScenario> scenari
   channels_.clear();
   tree_ = FrameTree();
   scene_ = SceneBuilder();
+  parameters_ = ParameterTable();
   if (scenario_) {
     const auto& catalogue = scenario_->catalogue;
     const double step_rate = scenario_->info.step_rate_hz();
-    decimation_ = std::max(1, static_cast<int>(std::lround(step_rate / std::max(config_.rate_hz, 1e-3))));
+    decimation_ = std::max(1, static_cast<int>(std::lround(step_rate / std::max(config_.rate_hz, min_rate_hz))));
     for (const auto& instance : instance_outputs(catalogue)) {
       Channel c;
       c.kind = ChannelKind::component;
@@ -115,6 +136,7 @@ void FoxgloveSession::set_scenario(std::shared_ptr<const LoadedScenario> scenari
     std::vector<std::string> cranes;
     if (scenario_->crane) cranes.push_back(scenario_->crane->instance);
     tree_ = FrameTree(catalogue, scenario_->hull ? scenario_->hull->instance : std::string(), cranes);
+    parameters_ = ParameterTable(catalogue);
     if (!tree_.empty()) {
       Channel c;
       c.kind = ChannelKind::transforms;
@@ -151,7 +173,7 @@ std::optional<ClientId> FoxgloveSession::open(const std::optional<std::string>& 
     return std::nullopt;
   }
   clients_.emplace(*id, Client{});
-  out.messages.push_back({*id, server_info(config_.server_name, {"time", "clientPublish", "services"}, config_.session_id), false, false});
+  out.messages.push_back({*id, server_info(config_.server_name, capabilities(), config_.session_id), false, false});
   std::vector<ChannelAdvert> adverts;
   for (const auto& c : channels_) adverts.push_back(c.advert);
   out.messages.push_back({*id, advertise(adverts), false, false});
@@ -168,15 +190,20 @@ void FoxgloveSession::close(ClientId id, SessionOutput& session_out) {
   session_.close(id, session_out);
 }
 
+const json* FoxgloveSession::array_of(ClientId id, const json& message, const char* key, const char* shape,
+                                      Output& out) const {
+  const auto list = message.find(key);
+  if (list != message.end() && list->is_array()) return &*list;
+  status_to(id, Level::error, message["op"].get<std::string>() + ": expected \"" + key + "\": " + shape, out);
+  return nullptr;
+}
+
 void FoxgloveSession::subscribe(ClientId id, Client& c, const json& message, Output& out) {
-  const auto list = message.find("subscriptions");
-  if (list == message.end() || !list->is_array()) {
-    status_to(id, Level::error, "subscribe: expected \"subscriptions\": [{\"id\", \"channelId\"}, ..]", out);
-    return;
-  }
+  const json* list = array_of(id, message, "subscriptions", "[{\"id\", \"channelId\"}, ..]", out);
+  if (!list) return;
   for (const auto& s : *list) {
-    const auto sub = s.is_object() && s.contains("id") ? id_of(s["id"]) : std::nullopt;
-    const auto ch = s.is_object() && s.contains("channelId") ? id_of(s["channelId"]) : std::nullopt;
+    const auto sub = id_field(s, "id");
+    const auto ch = id_field(s, "channelId");
     if (!sub || !ch) {
       status_to(id, Level::error, "subscribe: each subscription needs an integer id and channelId in [0, 2^32)", out);
       continue;
@@ -200,12 +227,9 @@ void FoxgloveSession::subscribe(ClientId id, Client& c, const json& message, Out
   }
 }
 
-void FoxgloveSession::unsubscribe(Client& c, const json& message, Output& out, ClientId id) {
-  const auto list = message.find("subscriptionIds");
-  if (list == message.end() || !list->is_array()) {
-    status_to(id, Level::error, "unsubscribe: expected \"subscriptionIds\": [..]", out);
-    return;
-  }
+void FoxgloveSession::unsubscribe(ClientId id, Client& c, const json& message, Output& out) {
+  const json* list = array_of(id, message, "subscriptionIds", "[..]", out);
+  if (!list) return;
   for (const auto& s : *list) {
     const auto sub = id_of(s);
     if (!sub) continue;
@@ -215,15 +239,11 @@ void FoxgloveSession::unsubscribe(Client& c, const json& message, Output& out, C
 }
 
 void FoxgloveSession::client_advertise(ClientId id, Client& c, const json& message, Output& out) {
-  const auto list = message.find("channels");
-  if (list == message.end() || !list->is_array()) {
-    status_to(id, Level::error, "advertise: expected \"channels\": [{\"id\", \"topic\", \"encoding\"}, ..]", out);
-    return;
-  }
+  const json* list = array_of(id, message, "channels", "[{\"id\", \"topic\", \"encoding\"}, ..]", out);
+  if (!list) return;
   for (const auto& ch : *list) {
-    const auto cid = ch.is_object() && ch.contains("id") ? id_of(ch["id"]) : std::nullopt;
-    const std::string topic = ch.is_object() && ch.contains("topic") && ch["topic"].is_string() ? ch["topic"].get<std::string>() : "";
-    const std::string encoding = ch.is_object() && ch.contains("encoding") && ch["encoding"].is_string() ? ch["encoding"].get<std::string>() : "";
+    const auto cid = id_field(ch, "id");
+    const std::string topic = string_field(ch, "topic"), encoding = string_field(ch, "encoding");
     const auto& topics = publish_topics();
     const auto known = std::find_if(topics.begin(), topics.end(), [&](const auto& t) { return t.first == topic; });
     const std::uint32_t channel_id = cid.value_or(0);
@@ -235,6 +255,73 @@ void FoxgloveSession::client_advertise(ClientId id, Client& c, const json& messa
       continue;
     }
     c.published[channel_id] = known->second;
+  }
+}
+
+void FoxgloveSession::client_unadvertise(ClientId id, Client& c, const json& message, Output& out) {
+  const json* list = array_of(id, message, "channelIds", "[..]", out);
+  if (!list) return;
+  for (const auto& ch : *list) {
+    if (const auto cid = id_of(ch)) c.published.erase(*cid);
+  }
+}
+
+void FoxgloveSession::get_parameters(ClientId id, const json& message, Output& out) {
+  std::vector<std::string> names;
+  if (message.contains("parameterNames")) {
+    const json* list = array_of(id, message, "parameterNames", "[..] (empty: every parameter)", out);
+    if (!list) return;
+    for (const auto& n : *list) {
+      if (!n.is_string()) continue;
+      names.push_back(n);
+      if (!parameters_.find(names.back())) {
+        status_to(id, Level::warning,
+                  "getParameters: no parameter '" + names.back() +
+                      "' (the parameters are the scenario's operator inputs and environment fields)",
+                  out);
+      }
+    }
+    // Only unknown names: answer with none rather than with every parameter.
+    if (!list->empty() && std::none_of(names.begin(), names.end(), [&](const auto& n) { return parameters_.find(n); })) {
+      names.assign(1, std::string());
+    }
+  }
+  out.messages.push_back({id, parameters_.values_message(names, message.contains("id") ? message["id"] : json()), false, false});
+}
+
+void FoxgloveSession::set_parameters(ClientId id, const json& message, SessionOutput& session_out, Output& out) {
+  ParameterTable::Split split;
+  try {
+    split = parameters_.split(message);
+  } catch (const std::invalid_argument& e) {
+    status_to(id, Level::error, e.what(), out);
+    return;
+  }
+  for (const auto& problem : split.problems) status_to(id, Level::error, problem, out);
+  // Each part is one marops.v1 message, handled as a marops.v1 client's (the Foxglove message passed the rate limit
+  // once already): decoded, then the session's rules; applied or refused as a whole.
+  for (const json* part : {&split.setpoint, &split.environment}) {
+    if (part->is_null()) continue;
+    try {
+      session_.handle(id, protocol::decode_client_message(part->dump()), session_out);
+    } catch (const protocol::ProtocolError& e) {
+      status_to(id, Level::error, "setParameters: " + error_text(protocol::to_string(e.code()), e.what(), e.field()), out);
+      continue;
+    }
+    if (part == &split.setpoint) {
+      for (const auto& [name, value] : (*part)["values"].items()) parameters_.assume(name, value);
+    } else {
+      for (const auto& p : parameters_.parameters()) {
+        if (!p.environment_field.empty() && part->contains(p.environment_field)) {
+          parameters_.assume(p.name, (*part)[p.environment_field]);
+        }
+      }
+    }
+  }
+  // The answer (when asked for, by an id): each parameter named, with its value now (refused: the one in force).
+  if (message.contains("id")) {
+    if (split.names.empty()) split.names.assign(1, std::string());  // none named: an empty list, not every one
+    out.messages.push_back({id, parameters_.values_message(split.names, message["id"]), false, false});
   }
 }
 
@@ -320,14 +407,15 @@ void FoxgloveSession::receive(ClientId id, std::string_view data, bool binary, S
   }
   const std::string op = message["op"];
   if (op == "subscribe") subscribe(id, it->second, message, out);
-  else if (op == "unsubscribe") unsubscribe(it->second, message, out, id);
+  else if (op == "unsubscribe") unsubscribe(id, it->second, message, out);
   else if (op == "advertise") client_advertise(id, it->second, message, out);
-  else if (op == "unadvertise" && message.contains("channelIds") && message["channelIds"].is_array()) {
-    for (const auto& ch : message["channelIds"]) {
-      if (const auto cid = id_of(ch)) it->second.published.erase(*cid);
-    }
-  } else {
-    status_to(id, Level::warning, "op \"" + op + "\" is not offered (capabilities: time, clientPublish, services)", out);
+  else if (op == "unadvertise") client_unadvertise(id, it->second, message, out);
+  else if (op == "getParameters") get_parameters(id, message, out);
+  else if (op == "setParameters") set_parameters(id, message, session_out, out);
+  else {
+    std::string offered;
+    for (const auto& c : capabilities()) offered += (offered.empty() ? "" : ", ") + c;
+    status_to(id, Level::warning, "op \"" + op + "\" is not offered (capabilities: " + offered + ")", out);
   }
 }
 
@@ -339,11 +427,11 @@ void FoxgloveSession::from_session(ClientId id, const std::string& text, Output&
   if (service_reply(id, m, text, out)) return;
   const std::string type = m.value("type", "");
   if (type == "error") {
-    std::string what = m.value("code", "error") + ": " + m.value("message", "");
-    if (m.contains("field") && m["field"].is_string() && !m["field"].get<std::string>().empty()) {
-      what += " (" + m["field"].get<std::string>() + ")";
-    }
-    status_to(id, Level::error, what, out);
+    const auto field = m.find("field");
+    status_to(id, Level::error,
+              error_text(m.value("code", "error"), m.value("message", ""),
+                         field != m.end() && field->is_string() ? field->get<std::string>() : std::string()),
+              out);
   } else if (type == "control") {
     const auto holder = m.find("holder");
     status_to(id, Level::info,
@@ -373,8 +461,9 @@ void FoxgloveSession::from_session(ClientId id, const std::string& text, Output&
 }
 
 void FoxgloveSession::frame(const Frame& frame, Output& out) {
-  if (!scenario_ || frame.generation != scenario_->generation || frame.step % decimation_ != 0) return;
-  if (clients_.empty()) return;
+  if (!scenario_ || frame.generation != scenario_->generation) return;
+  parameters_.update(frame.values);  // getParameters answers the last step's values
+  if (frame.step % decimation_ != 0 || clients_.empty()) return;
   const std::uint64_t t = frame.time > 0 ? static_cast<std::uint64_t>(frame.time) : 0u;
   const std::string time_text = time_frame(t);
   for (const auto& [id, c] : clients_) out.messages.push_back({id, time_text, true, true});

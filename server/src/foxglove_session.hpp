@@ -8,13 +8,17 @@
 //     messages, alarms to foxglove.Log messages.
 //   - Channels: one per component (foxglove_component.hpp), the frame tree (foxglove_transforms.hpp), the scene
 //     (foxglove_scene.hpp), the log.
-//   - On connecting: serverInfo (capability `time`), then one advertise of every channel of the scenario; a new
+//   - On connecting: serverInfo (capabilities()), then one advertise of every channel of the scenario; a new
 //     scenario unadvertises the old channels and advertises the new ones (fresh ids; subscriptions end).
 //   - clientPublish: a client channel on /marops/setpoint or /marops/environment carries the body of the marops.v1
 //     setpoint or environment message; each message goes to the Session as that message (lease, dead-man, operator
 //     inputs, range checks: the one path). services: /marops/control_acquire, /marops/control_release and /marops/sim
 //     take the body of the marops.v1 message of that type; the Session's reply is the response (an error: a
 //     serviceCallFailure).
+//   - parameters (foxglove_parameters.hpp): getParameters answers parameterValues (with the request's id);
+//     setParameters becomes the marops.v1 setpoint and environment messages it carries, handled by the Session (the
+//     one path); a refusal is a status message naming the parameter, the value and the range; the answer, when the
+//     request has an id, is parameterValues of the parameters named.
 //   - subscribe / unsubscribe by subscription id (one subscription per channel and client); a subscribed channel's
 //     message goes out as binary message data, and a time frame precedes each published step, both at the
 //     publication rate (a decimation of the step rate) with the simulation time as the timestamp.
@@ -28,6 +32,7 @@
 #include <vector>
 
 #include "foxglove_component.hpp"
+#include "foxglove_parameters.hpp"
 #include "foxglove_scene.hpp"
 #include "foxglove_transforms.hpp"
 #include "foxglove_wire.hpp"
@@ -35,11 +40,20 @@
 
 namespace marops::server::foxglove {
 
+// The publication rate's default and range (marops serve --foxglove-rate-hz): the messages of a step go out every
+// round(step rate / rate) steps, so a rate at or above the step rate publishes every step.
+inline constexpr double default_rate_hz = 50.0;
+inline constexpr double min_rate_hz = 0.1;
+inline constexpr double max_rate_hz = 1000.0;
+
 struct Config {
-  std::string server_name;  // serverInfo.name
-  double rate_hz = 50.0;    // publication rate, at most the step rate
-  std::string session_id;   // serverInfo.sessionId: tells a reconnecting client whether the server restarted
+  std::string server_name;          // serverInfo.name
+  double rate_hz = default_rate_hz;  // publication rate, in [min_rate_hz, max_rate_hz]
+  std::string session_id;           // serverInfo.sessionId: tells a reconnecting client whether the server restarted
 };
+
+// serverInfo.capabilities.
+const std::vector<std::string>& capabilities();
 
 struct Output {
   struct Message {
@@ -84,9 +98,15 @@ class FoxgloveSession {
     std::map<std::uint32_t, bool> hull_sent;                 // scene subscriptions that have had the hull
     std::map<std::uint32_t, std::string> published;          // client channel id -> the marops.v1 message type
   };
+  // The array `key` of a client operation, or nullptr after an error status naming the shape expected.
+  const nlohmann::json* array_of(ClientId id, const nlohmann::json& message, const char* key, const char* shape,
+                                 Output& out) const;
   void subscribe(ClientId id, Client& c, const nlohmann::json& message, Output& out);
-  void unsubscribe(Client& c, const nlohmann::json& message, Output& out, ClientId id);
+  void unsubscribe(ClientId id, Client& c, const nlohmann::json& message, Output& out);
   void client_advertise(ClientId id, Client& c, const nlohmann::json& message, Output& out);
+  void client_unadvertise(ClientId id, Client& c, const nlohmann::json& message, Output& out);
+  void get_parameters(ClientId id, const nlohmann::json& message, Output& out);
+  void set_parameters(ClientId id, const nlohmann::json& message, SessionOutput& session_out, Output& out);
   void publish(ClientId id, Client& c, const ClientBinary& frame, SessionOutput& session_out, Output& out);
   void call_service(ClientId id, const ClientBinary& frame, SessionOutput& session_out, Output& out);
   bool service_reply(ClientId id, const nlohmann::json& message, const std::string& text, Output& out);
@@ -99,6 +119,7 @@ class FoxgloveSession {
   std::vector<Channel> channels_;
   FrameTree tree_;
   SceneBuilder scene_;  // refers to tree_
+  ParameterTable parameters_;
   std::uint32_t next_channel_id_ = 1;
   int decimation_ = 1;
   std::map<ClientId, Client> clients_;

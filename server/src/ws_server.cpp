@@ -50,7 +50,7 @@ class WsServer::Impl {
         options_(std::move(options)),
         session_(SessionConfig{std::string("marops ") + version_string, options_.token, options_.limits}, clock_,
                  host.inbox(), [&host] { return host.status(); }),
-        foxglove_(foxglove::Config{std::string("marops ") + version_string, 50.0,
+        foxglove_(foxglove::Config{std::string("marops ") + version_string, options_.foxglove_rate_hz,
                                    std::to_string(std::chrono::system_clock::now().time_since_epoch().count())},
                   session_),
         origins_(options_.bind_address, options_.port, options_.allowed_origins) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "foxglove_session.hpp"
 #include "http.hpp"
 #include "sim_host.hpp"
 
@@ -22,6 +23,7 @@ struct ServerOptions {
   // Browser origins besides the server's own that may open the WebSocket (origin.hpp: the Origin and Host rules).
   std::vector<std::string> allowed_origins;
   protocol::Limits limits;
+  double foxglove_rate_hz = foxglove::default_rate_hz;  // the Foxglove channels' publication rate
   bool quiet = false;  // no connection log lines on stderr
 };
 

@@ -26,7 +26,13 @@ std::shared_ptr<LoadedScenario> scenario(std::uint64_t generation) {
   u.operator_input = true;
   u.min = -1.0;
   u.max = 1.0;
-  s->catalogue = protocol::Catalogue(std::vector<protocol::VariableInfo>{variable("plant.y", Causality::output, VariableType::real, "m"), u});
+  protocol::VariableInfo h = variable("plant.wave_height", Causality::input, VariableType::real, "m");
+  h.min = 0.0;
+  h.max = 30.0;
+  h.start = 1.5;
+  s->catalogue = protocol::Catalogue(
+      std::vector<protocol::VariableInfo>{variable("plant.y", Causality::output, VariableType::real, "m"), u, h});
+  s->catalogue.set_environment({{"wave_height_m", "plant.wave_height"}});
   return s;
 }
 
@@ -86,7 +92,7 @@ class FoxgloveSessionTest : public ::testing::Test {
     f.generation = 1;
     f.step = step;
     f.time = step * 10000000;
-    f.values = {0.25 * static_cast<double>(step), 0.0};
+    f.values = {0.25 * static_cast<double>(step), 0.0, 1.5};
     return f;
   }
 
@@ -102,7 +108,7 @@ TEST_F(FoxgloveSessionTest, ConnectingSendsServerInfoThenEveryChannel) {
   const auto t = texts(out);
   ASSERT_GE(t.size(), 2u);
   EXPECT_EQ(t[0]["op"], "serverInfo");
-  EXPECT_EQ(t[0]["capabilities"], json::array({"time", "clientPublish", "services"}));
+  EXPECT_EQ(t[0]["capabilities"], json::array({"time", "clientPublish", "services", "parameters"}));
   EXPECT_EQ(t[0]["sessionId"], "s1");
   EXPECT_EQ(t[1]["op"], "advertise");
   std::vector<std::string> topics;
@@ -252,7 +258,7 @@ TEST_F(FoxgloveSessionTest, BadSubscriptionsAreRefusedWithAStatus) {
   send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 2}, {"channelId", plant}}}}}, out);  // channel twice
   send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", 3}, {"channelId", 999}}}}}, out);
   send(id, {{"op", "subscribe"}, {"subscriptions", {{{"id", -1}, {"channelId", plant}}}}}, out);
-  send(id, {{"op", "getParameters"}, {"parameterNames", json::array()}}, out);
+  send(id, {{"op", "subscribeParameterUpdates"}, {"parameterNames", json::array()}}, out);  // not offered
   const auto t = texts(out);
   ASSERT_EQ(t.size(), 5u);
   for (const auto& m : t) EXPECT_EQ(m["op"], "status");
@@ -260,7 +266,8 @@ TEST_F(FoxgloveSessionTest, BadSubscriptionsAreRefusedWithAStatus) {
   EXPECT_NE(t[0]["message"].get<std::string>().find("in use"), std::string::npos);
   EXPECT_NE(t[1]["message"].get<std::string>().find("subscribed already"), std::string::npos);
   EXPECT_EQ(t[2]["level"], 1);
-  EXPECT_NE(t[4]["message"].get<std::string>().find("getParameters"), std::string::npos);
+  EXPECT_NE(t[4]["message"].get<std::string>().find("subscribeParameterUpdates"), std::string::npos);
+  EXPECT_NE(t[4]["message"].get<std::string>().find("parameters"), std::string::npos);
   SessionOutput session_out;
   fox_.receive(id, "not json", false, session_out, out);
   fox_.receive(id, std::string("\x07", 1), true, session_out, out);
@@ -319,6 +326,139 @@ TEST_F(FoxgloveSessionTest, ANewScenarioReadvertisesWithFreshIdsAndEndsSubscript
   f.generation = 2;
   fox_.frame(f, out);
   EXPECT_EQ(out.messages.size(), 1u);  // time only
+}
+
+// ---- parameters ----
+
+TEST_F(FoxgloveSessionTest, GetParametersAnswersTheOperatorInputsAndEnvironmentFieldsWithTheRequestId) {
+  fg::Output out;
+  const ClientId id = open(out);
+  out.messages.clear();
+  send(id, {{"op", "getParameters"}, {"parameterNames", json::array()}, {"id", "r1"}}, out);
+  auto t = texts(out);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0]["op"], "parameterValues");
+  EXPECT_EQ(t[0]["id"], "r1");
+  // The catalogue's operator input by its variable, the environment field by its name, at their start values.
+  EXPECT_EQ(t[0]["parameters"], (json{{{"name", "plant.u"}, {"value", 0.0}, {"type", "float64"}},
+                                      {{"name", "wave_height_m"}, {"value", 1.5}, {"type", "float64"}}}));
+  // The values of the last published step; unknown names get a warning; no id, no id in the answer.
+  Frame f = frame(3);
+  f.values = {0.0, -0.25, 4.0};
+  fox_.frame(f, out);
+  out.messages.clear();
+  send(id, {{"op", "getParameters"}, {"parameterNames", {"wave_height_m", "plant.nope"}}}, out);
+  t = texts(out);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0]["op"], "status");
+  EXPECT_NE(t[0]["message"].get<std::string>().find("plant.nope"), std::string::npos);
+  EXPECT_EQ(t[1]["parameters"], (json{{{"name", "wave_height_m"}, {"value", 4.0}, {"type", "float64"}}}));
+  EXPECT_FALSE(t[1].contains("id"));
+  out.messages.clear();
+  send(id, {{"op", "getParameters"}, {"parameterNames", {"plant.y"}}, {"id", "r2"}}, out);  // an output: none
+  t = texts(out);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1]["parameters"], json::array());
+  EXPECT_EQ(t[1]["id"], "r2");
+}
+
+TEST_F(FoxgloveSessionTest, SetParametersTakesTheMaropsPathLeaseRangeChecksAndDeadman) {
+  fg::Output out;
+  const ClientId id = open(out);
+  const auto drain = [&] {
+    std::vector<Command> commands;
+    inbox_.drain(commands);
+    return commands;
+  };
+  const auto message_of = [](const json& m) { return m["message"].get<std::string>(); };
+  out.messages.clear();
+  const json both{{"op", "setParameters"},
+                  {"parameters", {{{"name", "plant.u"}, {"value", 0.5}}, {{"name", "wave_height_m"}, {"value", 2.0}}}},
+                  {"id", "s1"}};
+  send(id, both, out);  // no lease: both parts refused, the answer holds the values in force
+  auto t = texts(out);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_NE(message_of(t[0]).find("not_controller"), std::string::npos);
+  EXPECT_NE(message_of(t[1]).find("not_controller"), std::string::npos);
+  EXPECT_EQ(t[2]["op"], "parameterValues");
+  EXPECT_EQ(t[2]["id"], "s1");
+  EXPECT_EQ(t[2]["parameters"][0]["value"], 0.0);
+  EXPECT_TRUE(drain().empty());
+
+  SessionOutput session_out;
+  fox_.receive(id, call_frame(1, 1, json::object()), true, session_out, out);  // /marops/control_acquire
+  route(session_out, out);
+  out.messages.clear();
+  send(id, both, out);
+  t = texts(out);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0]["parameters"], (json{{{"name", "plant.u"}, {"value", 0.5}, {"type", "float64"}},
+                                      {{"name", "wave_height_m"}, {"value", 2.0}, {"type", "float64"}}}));
+  auto commands = drain();
+  ASSERT_EQ(commands.size(), 2u);
+  EXPECT_EQ(commands[0].variable, "plant.u");
+  EXPECT_EQ(commands[0].real_value, 0.5);
+  EXPECT_EQ(commands[1].variable, "plant.wave_height");
+  EXPECT_EQ(commands[1].real_value, 2.0);
+
+  // Out of range: a status naming the parameter, the value and the range; nothing applied; the connection stays.
+  out.messages.clear();
+  send(id, {{"op", "setParameters"}, {"parameters", {{{"name", "plant.u"}, {"value", 3.0}}}}}, out);
+  send(id, {{"op", "setParameters"}, {"parameters", {{{"name", "wave_height_m"}, {"value", 31}}}}}, out);
+  send(id, {{"op", "setParameters"}, {"parameters", {{{"name", "plant.u"}}, {{"name", "plant.y"}, {"value", 1}}}}}, out);
+  t = texts(out);
+  ASSERT_EQ(t.size(), 4u);
+  for (const auto& m : t) EXPECT_EQ(m["level"], 2);
+  EXPECT_NE(message_of(t[0]).find("setParameters: out_of_range: plant.u = 3 is outside its range [-1, 1]"), std::string::npos)
+      << message_of(t[0]);
+  EXPECT_NE(message_of(t[1]).find("'wave_height_m' = 31 is outside the range [0, 30] m"), std::string::npos) << message_of(t[1]);
+  EXPECT_NE(message_of(t[2]).find("plant.u cannot be unset"), std::string::npos) << message_of(t[2]);
+  EXPECT_NE(message_of(t[3]).find("not_operator_input"), std::string::npos) << message_of(t[3]);
+  EXPECT_TRUE(drain().empty());
+  EXPECT_TRUE(fox_.has(id));
+
+  // A set-point set as a parameter is a set-point: not refreshed, the dead-man sets it back to zero.
+  clock_.advance(std::chrono::seconds(1));
+  session_out = SessionOutput();
+  session_.tick(session_out);
+  commands = drain();
+  ASSERT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands[0].variable, "plant.u");
+  EXPECT_EQ(commands[0].real_value, 0.0);
+}
+
+// ---- the publication rate ----
+
+TEST(FoxglovePublicationRate, ALowerRatePublishesFewerStepsOfTheSameSimulatedSecond) {
+  FakeClock clock;
+  CommandInbox inbox;
+  inbox.open(1);
+  Session session(SessionConfig{}, clock, inbox, [] { return HostStatus{}; });
+  SessionOutput session_out;
+  session.set_scenario(scenario(1), session_out);
+  const auto published = [&](double rate_hz) {
+    fg::FoxgloveSession fox(fg::Config{"marops test", rate_hz, "s"}, session);
+    fg::Output out;
+    fox.set_scenario(scenario(1), out);
+    std::string refusal;
+    const auto id = fox.open(std::nullopt, refusal, session_out, out);
+    EXPECT_TRUE(id.has_value());
+    out.messages.clear();
+    for (std::int64_t step = 1; step <= 100; ++step) {  // one simulated second at 100 Hz
+      Frame f;
+      f.generation = 1;
+      f.step = step;
+      f.time = step * 10000000;
+      f.values = {0.0, 0.0, 0.0};
+      fox.frame(f, out);
+    }
+    fox.close(*id, session_out);
+    return out.messages.size();  // time frames (no subscription)
+  };
+  EXPECT_EQ(published(fg::default_rate_hz), 50u);
+  EXPECT_EQ(published(10.0), 10u);
+  EXPECT_EQ(published(fg::min_rate_hz), 0u);  // one every 1000 steps
+  EXPECT_EQ(published(fg::max_rate_hz), 100u);  // above the step rate: every step
 }
 
 }  // namespace
