@@ -8,6 +8,30 @@ function(marops_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# marops_add_node_test(NAME SCRIPT script.mjs LABEL label [ENVIRONMENT VAR=value...]) registers a Node test of a real
+# `marops serve` (tests/common/serve.mjs starts it): node runs SCRIPT from the source tree with MAROPS_BIN set, one
+# such test at a time; exit code 77 is a skip. Without the marops target there is nothing to test against; without
+# node the test is registered as skipped.
+function(marops_add_node_test name)
+  cmake_parse_arguments(ARG "" "SCRIPT;LABEL" "ENVIRONMENT" ${ARGN})
+  if(NOT TARGET marops)
+    return()
+  endif()
+  find_program(MAROPS_NODE node)
+  if(MAROPS_NODE)
+    add_test(NAME ${name} COMMAND ${MAROPS_NODE} ${ARG_SCRIPT} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME ${name} COMMAND sh -c "echo 'SKIP: node not found'; exit 77")
+  endif()
+  set(environment "MAROPS_BIN=$<TARGET_FILE:marops>" ${ARG_ENVIRONMENT})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "${environment}"
+    LABELS ${ARG_LABEL}
+    SKIP_RETURN_CODE 77
+    TIMEOUT 300
+    RUN_SERIAL TRUE)
+endfunction()
+
 file(GLOB test_areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_areas)
   get_filename_component(area ${dir} NAME)

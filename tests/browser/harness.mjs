@@ -1,15 +1,16 @@
-// Helpers of the browser tests: a free loopback port, a real `marops serve` child process, Debian's headless chromium
-// through playwright-core, console-error collection and screenshots.
-import { spawn } from 'node:child_process';
+// Helpers of the browser tests: a real `marops serve` child process with the panel (tests/common/serve.mjs), Debian's
+// headless chromium through playwright-core, console-error collection and screenshots.
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
-import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
+import { SOURCE_DIR, sleep, start_marops } from '../common/serve.mjs';
+
+export { SOURCE_DIR };
+
 export const HERE = path.dirname(fileURLToPath(import.meta.url));
-export const SOURCE_DIR = path.resolve(HERE, '..', '..');
 export const WEB_DIR = path.join(SOURCE_DIR, 'web_client');
 export const CHROMIUM = process.env.MAROPS_CHROMIUM || '/usr/bin/chromium';
 export const ARTIFACTS = process.env.MAROPS_BROWSER_ARTIFACTS || path.join(HERE, 'artifacts');
@@ -18,65 +19,10 @@ export const ARTIFACTS = process.env.MAROPS_BROWSER_ARTIFACTS || path.join(HERE,
 const require = createRequire(path.join(WEB_DIR, 'package.json'));
 const { chromium } = require('playwright-core');
 
-export function marops_bin() {
-  const candidates = [process.env.MAROPS_BIN && path.resolve(process.env.MAROPS_BIN), path.join(SOURCE_DIR, 'build', 'server', 'marops'),
-    path.join(SOURCE_DIR, 'build-web', 'server', 'marops')].filter(Boolean);
-  const found = candidates.find((p) => fs.existsSync(p));
-  if (!found || (process.env.MAROPS_BIN && found !== candidates[0])) throw new Error(`marops binary not found (set MAROPS_BIN); tried ${candidates.join(', ')}`);
-  return found;
-}
-
-export function free_port() {
-  return new Promise((resolve, reject) => {
-    const server = net.createServer();
-    server.unref();
-    server.on('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-// Starts `marops serve` on a free port with the given scenario (undefined: the server's default) and waits until
-// /healthz answers. Returns {url, port, process, log(), stop()}.
-export async function start_server({ scenario, extra_args = [] } = {}) {
-  const port = await free_port();
-  const runs = fs.mkdtempSync(path.join(os.tmpdir(), 'marops-browser-runs-'));
-  const args = ['serve', ...(scenario ? [scenario] : []), '--port', String(port), '--web', path.join(WEB_DIR, 'dist'),
-    '--runs', runs, ...extra_args];
-  const child = spawn(marops_bin(), args, { cwd: SOURCE_DIR, stdio: ['ignore', 'pipe', 'pipe'] });
-  let output = '';
-  child.stdout.on('data', (d) => { output += d; });
-  child.stderr.on('data', (d) => { output += d; });
-  let exited = null;
-  child.on('exit', (code, signal) => { exited = { code, signal }; });
-  child.on('error', (e) => { exited = { error: e.message }; });
-  const url = `http://127.0.0.1:${port}`;
-  const deadline = Date.now() + 30000;
-  for (;;) {
-    if (exited) throw new Error(`marops serve exited (${JSON.stringify(exited)}) before answering /healthz:\n${output}`);
-    try {
-      const r = await fetch(`${url}/healthz`);
-      if (r.ok) break;
-    } catch (e) { /* not up yet */ }
-    if (Date.now() > deadline) { child.kill('SIGKILL'); throw new Error(`marops serve did not answer /healthz in 30 s:\n${output}`); }
-    await sleep(100);
-  }
-  return {
-    url, port, process: child, log: () => output,
-    async stop() {
-      if (exited) return;
-      const done = new Promise((r) => child.once('exit', r));
-      child.kill('SIGTERM');
-      const timer = setTimeout(() => child.kill('SIGKILL'), 5000);
-      await done;
-      clearTimeout(timer);
-      fs.rmSync(runs, { recursive: true, force: true });
-    },
-  };
+// Starts `marops serve` on a free port with the given scenario (undefined: the server's default) and the panel's
+// files, and waits until /healthz answers (tests/common/serve.mjs). Returns {url, port, process, log(), stop()}.
+export function start_server({ scenario, extra_args = [] } = {}) {
+  return start_marops({ scenario, extra_args: ['--web', path.join(WEB_DIR, 'dist'), ...extra_args] });
 }
 
 // Headless chromium with a fresh profile. SwiftShader gives WebGL without a GPU.

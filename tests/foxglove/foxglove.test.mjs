@@ -5,12 +5,10 @@ import { after, before, test } from 'node:test';
 import { createRequire } from 'node:module';
 
 import WebSocket from 'ws';
-import ws_protocol from '@foxglove/ws-protocol';
 import Ajv from 'ajv';
 
-import { start_marops } from './server.mjs';
-
-const { FoxgloveClient } = ws_protocol;
+import { start_marops } from '../common/serve.mjs';
+import { by_topic, collect, foxglove_client as connect } from './client.mjs';
 
 const require = createRequire(import.meta.url);
 const official = require('@foxglove/schemas/jsonschema');
@@ -20,58 +18,7 @@ before(async () => { server = await start_marops({ scenario: 'scenarios/gunnerus
 after(async () => { if (server) await server.stop(); });
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-// A connected Foxglove client with its serverInfo and advertised channels.
-async function foxglove_client(query = '') {
-  const ws = new WebSocket(`ws://127.0.0.1:${server.port}/${query}`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
-  const client = new FoxgloveClient({ ws });
-  const channels = new Map();
-  const statuses = [];
-  const services = new Map();
-  client.on('status', (s) => statuses.push(s));
-  client.on('advertiseServices', (list) => { for (const s of list) services.set(s.name, s); });
-  const info = new Promise((resolve, reject) => {
-    client.on('serverInfo', resolve);
-    client.on('error', reject);
-  });
-  const advertised = new Promise((resolve) => {
-    client.on('advertise', (list) => { for (const c of list) channels.set(c.id, c); resolve(); });
-  });
-  const server_info = await info;
-  await advertised;
-  return { client, ws, channels, services, statuses, server_info, close: () => client.close() };
-}
-
-function by_topic(channels, topic) {
-  const c = [...channels.values()].find((ch) => ch.topic === topic);
-  assert.ok(c, `channel ${topic} advertised (have ${[...channels.values()].map((ch) => ch.topic).join(', ')})`);
-  return c;
-}
-
-// Collects the messages of the given channels until each has `count`.
-function collect(fox, topics, count, timeout_ms = 20000) {
-  const wanted = new Map();
-  const got = new Map();
-  for (const t of topics) {
-    const ch = by_topic(fox.channels, t);
-    wanted.set(fox.client.subscribe(ch.id), t);
-    got.set(t, []);
-  }
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`timed out waiting for ${topics.join(', ')}`)), timeout_ms);
-    fox.client.on('message', ({ subscriptionId, timestamp, data }) => {
-      const topic = wanted.get(subscriptionId);
-      if (!topic) return;
-      const text = new TextDecoder().decode(data);
-      got.get(topic).push({ timestamp, message: JSON.parse(text) });
-      if ([...got.values()].every((list) => list.length >= count)) {
-        clearTimeout(timer);
-        for (const id of wanted.keys()) fox.client.unsubscribe(id);
-        resolve(got);
-      }
-    });
-  });
-}
+const foxglove_client = (query = '') => connect(server.port, query);
 
 // A marops.v1 client: hello, then the telemetry of `variables` (frames by step).
 async function marops_client(variables) {
@@ -335,10 +282,112 @@ test('refusals come back as status messages', async () => {
   const fox = await foxglove_client();
   try {
     fox.ws.send(JSON.stringify({ op: 'subscribe', subscriptions: [{ id: 1, channelId: 999999 }] }));
-    fox.ws.send(JSON.stringify({ op: 'setParameters', parameters: [] }));  // parameters: not offered
+    fox.ws.send(JSON.stringify({ op: 'subscribeParameterUpdates', parameterNames: [] }));  // not offered
     const deadline = Date.now() + 5000;
     while (fox.statuses.length < 2 && Date.now() < deadline) await sleep(20);
     assert.ok(fox.statuses.some((s) => /no channel 999999/.test(s.message)), JSON.stringify(fox.statuses));
-    assert.ok(fox.statuses.some((s) => /setParameters/.test(s.message)), JSON.stringify(fox.statuses));
+    assert.ok(fox.statuses.some((s) => /subscribeParameterUpdates.*parameters/.test(s.message)), JSON.stringify(fox.statuses));
+  } finally { fox.close(); }
+});
+
+// ---- parameters ----
+
+// Sends getParameters or setParameters with a fresh id; resolves with the parameterValues answering it.
+let next_request = 1;
+function parameters(fox, op, body) {
+  const id = `req-${next_request++}`;
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no parameterValues for ${id}`)), 10000);
+    fox.client.on('parameterValues', (m) => {
+      if (m.id !== id) return;
+      clearTimeout(timer);
+      resolve(new Map(m.parameters.map((p) => [p.name, p])));
+    });
+    fox.ws.send(JSON.stringify({ op, ...body, id }));
+  });
+}
+
+// A number as the server's messages print it (12 significant digits).
+const text = (x) => String(Number(x.toPrecision(12)));
+
+// The marops.v1 welcome of a fresh client: the catalogue the parameters must agree with.
+async function welcome() {
+  const ws = new WebSocket(`ws://127.0.0.1:${server.port}/ws`, ['marops.v1']);
+  await new Promise((resolve, reject) => { ws.once('open', resolve); ws.once('error', reject); });
+  const got = new Promise((resolve) => ws.on('message', (raw) => {
+    const m = JSON.parse(raw.toString());
+    if (m.type === 'welcome') resolve(m);
+  }));
+  ws.send(JSON.stringify({ type: 'hello', protocol: 'marops.v1', client: 'foxglove-test' }));
+  const w = await got;
+  ws.close();
+  return w;
+}
+
+test('the parameters capability lists the operator inputs and environment fields of the catalogue', async () => {
+  const fox = await foxglove_client();
+  try {
+    assert.ok(fox.server_info.capabilities.includes('parameters'));
+    const w = await welcome();
+    const all = await parameters(fox, 'getParameters', { parameterNames: [] });
+    const expected = [...w.operator_inputs, ...Object.keys(w.environment)].sort();
+    assert.deepEqual([...all.keys()].sort(), expected);
+    const slew = all.get('crane.craneSetPoint1[1]');
+    assert.equal(slew.type, 'float64');
+    assert.equal(typeof slew.value, 'number');
+    const some = await parameters(fox, 'getParameters', { parameterNames: ['wave_height_m', 'no.such'] });
+    assert.deepEqual([...some.keys()], ['wave_height_m']);
+    assert.ok(fox.statuses.some((s) => /no parameter 'no.such'/.test(s.message)), JSON.stringify(fox.statuses));
+  } finally { fox.close(); }
+});
+
+test('setParameters takes the marops.v1 path: the lease, the catalogue range (named in the refusal), the dead-man', async () => {
+  const fox = await foxglove_client();
+  try {
+    const w = await welcome();
+    const info = w.variables.find((v) => v.name === 'crane.craneSetPoint1[1]');
+    assert.ok(info && Number.isFinite(info.max), JSON.stringify(info));
+    const height = w.variables.find((v) => v.name === w.environment.wave_height_m);
+    const slew = { name: 'crane.craneSetPoint1[1]', value: info.max / 2 };
+
+    let answer = await parameters(fox, 'setParameters', { parameters: [slew] });
+    assert.equal(answer.get(slew.name).value, 0, 'without the lease nothing is set');
+    assert.ok(fox.statuses.some((s) => /setParameters: not_controller/.test(s.message)), JSON.stringify(fox.statuses.slice(-3)));
+
+    const acquire = fox.services.get('/marops/control_acquire');
+    const granted = new Promise((resolve) => fox.client.on('serviceCallResponse', (r) => { if (r.callId === 901) resolve(); }));
+    fox.client.sendServiceCallRequest({ serviceId: acquire.id, callId: 901, encoding: 'json', data: new TextEncoder().encode('{}') });
+    await granted;
+
+    answer = await parameters(fox, 'setParameters', { parameters: [slew, { name: 'wave_height_m', value: 1.25 }] });
+    assert.equal(answer.get(slew.name).value, slew.value);
+    assert.equal(answer.get('wave_height_m').value, 1.25);
+
+    // Beyond the catalogue's max: refused, the refusal names the parameter, the value and the range; the connection
+    // stays and answers.
+    const before_refusal = fox.statuses.length;
+    const too_much = info.max * 10;
+    answer = await parameters(fox, 'setParameters', { parameters: [{ name: slew.name, value: too_much }] });
+    const refusal = fox.statuses.slice(before_refusal).find((s) => /out_of_range/.test(s.message));
+    assert.ok(refusal, JSON.stringify(fox.statuses.slice(before_refusal)));
+    assert.ok(refusal.message.includes(slew.name) && refusal.message.includes(`= ${text(too_much)} `) &&
+      refusal.message.includes(`, ${text(info.max)}]`), refusal.message);
+    assert.notEqual(answer.get(slew.name).value, too_much);
+    const high = height.max + 1;
+    await parameters(fox, 'setParameters', { parameters: [{ name: 'wave_height_m', value: high }] });
+    assert.ok(fox.statuses.some((s) => s.message.includes(`'wave_height_m' = ${high} is outside the range`) &&
+      s.message.includes(`, ${text(height.max)}]`)), JSON.stringify(fox.statuses.slice(-3)));
+    assert.equal(fox.ws.readyState, WebSocket.OPEN);
+
+    // A set-point set once falls back to zero after the dead-man timeout (0.5 s), and says so on /log's alarm.
+    const deadline = Date.now() + 10000;
+    let now;
+    do {
+      await sleep(200);
+      now = (await parameters(fox, 'getParameters', { parameterNames: [slew.name] })).get(slew.name).value;
+    } while (now !== 0 && Date.now() < deadline);
+    assert.equal(now, 0, 'the dead-man set the slew set-point back to zero');
+    // Environment values are not set-points: they stay.
+    assert.equal((await parameters(fox, 'getParameters', { parameterNames: ['wave_height_m'] })).get('wave_height_m').value, 1.25);
   } finally { fox.close(); }
 });
