@@ -33,8 +33,9 @@ test('a lower publication rate yields fewer messages over the same simulated sec
   const slow = await timestamps(10, 12);
   const per_second = { fast: in_first_second(fast), slow: in_first_second(slow) };
   console.log(`messages in one simulated second: ${JSON.stringify(per_second)}`);
-  assert.equal(per_second.fast, 50);
-  assert.equal(per_second.slow, 10);
+  // At most one message per period; a client whose send buffer is full may miss one (droppable message data).
+  assert.ok(per_second.fast <= 50 && per_second.fast >= 45, `50 Hz: ${per_second.fast} in a simulated second`);
+  assert.ok(per_second.slow <= 10 && per_second.slow >= 9, `10 Hz: ${per_second.slow} in a simulated second`);
   // Consecutive messages are whole publication periods apart (a multiple: a full send buffer may drop one).
   for (const [ts, period] of [[fast, 20000000n], [slow, 100000000n]]) {
     for (let k = 1; k < ts.length; ++k) {
