@@ -2,7 +2,8 @@
 # The two set-up commands of the README:
 #   scripts/marops.sh run    install what is missing, build (Release), start `marops serve` (panel on http://127.0.0.1:8080/)
 #   scripts/marops.sh test   install what is missing, build with tests, run every test (C++ and browser)
-# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror.
+# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and builds the libraries and
+# applications as unity builds (CMAKE_UNITY_BUILD: a clean build in less time; off otherwise, where edits rebuild less).
 # Extra arguments after `run` go to `marops serve` (e.g. scripts/marops.sh run --port 8081).
 set -euo pipefail
 
@@ -51,9 +52,10 @@ build_web() {
 }
 
 configure_and_build() {
-  local werror=OFF
-  [ "${CI:-}" = "true" ] && werror=ON
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAROPS_WERROR="$werror" "$@" >/dev/null
+  local werror=OFF unity=OFF
+  [ "${CI:-}" = "true" ] && werror=ON && unity=ON
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAROPS_WERROR="$werror" \
+    -DCMAKE_UNITY_BUILD="$unity" "$@" >/dev/null
   if [ -t 1 ]; then
     ninja -C "$build_dir" -j "$jobs"  # ninja shows one progress line on a terminal
   else

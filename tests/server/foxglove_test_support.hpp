@@ -3,19 +3,12 @@
 #include <chrono>
 #include <string>
 
-#include "clock.hpp"
+#include "fake_clock.hpp"
 #include "marops/protocol/catalogue.hpp"
 
 namespace marops::server::foxglove_test {
 
-class FakeClock : public Clock {
- public:
-  time_point now() const override { return now_; }
-  void advance(std::chrono::nanoseconds d) { now_ += d; }
-
- private:
-  time_point now_{std::chrono::seconds(1000)};
-};
+using marops::server::FakeClock;
 
 inline protocol::VariableInfo variable(const std::string& name, Causality causality, VariableType type = VariableType::real,
                                 const std::string& unit = "") {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fake_clock.hpp"
 #include "session.hpp"
 
 namespace marops::server {
@@ -11,15 +12,6 @@ namespace {
 
 using nlohmann::json;
 using namespace std::chrono_literals;
-
-class FakeClock : public Clock {
- public:
-  time_point now() const override { return now_; }
-  void advance(std::chrono::nanoseconds d) { now_ += d; }
-
- private:
-  time_point now_{std::chrono::seconds(1000)};
-};
 
 protocol::VariableInfo variable(const std::string& name, bool operator_input, value_ref reference) {
   protocol::VariableInfo v;

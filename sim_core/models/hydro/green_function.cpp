@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include "marops/core/math/constants.hpp"
 #include "marops/models/hydro/special_functions.hpp"
 
 namespace marops::models::hydro {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
 double x_log_x2(double x, double h2) {
@@ -32,10 +32,10 @@ GreenValue green_regular_part(double K, double y, double z, double eta, double z
   }
   const double sgn = x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
   GreenValue g;
-  g.value = 2.0 * std::log(K) - 2.0 * R.real() + 2.0 * kPi * eKY * cd(s, c);
+  g.value = 2.0 * std::log(K) - 2.0 * R.real() + 2.0 * math::pi * eKY * cd(s, c);
   // d/dy Re[F + ln Z] = Re[F i K sgn] (since (e^Z E1)' = e^Z E1 - 1/Z); d/dz Re[F + ln Z] = K Re F.
-  g.dy = 2.0 * K * sgn * F.imag() + 2.0 * kPi * K * eKY * cd(sgn * c, -sgn * s);
-  g.dz = -2.0 * K * F.real() + 2.0 * kPi * K * eKY * cd(s, c);
+  g.dy = 2.0 * K * sgn * F.imag() + 2.0 * math::pi * K * eKY * cd(sgn * c, -sgn * s);
+  g.dz = -2.0 * K * F.real() + 2.0 * math::pi * K * eKY * cd(s, c);
   return g;
 }
 

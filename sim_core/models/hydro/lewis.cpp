@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 
 namespace marops::models::hydro {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector2d lewis_point(const LewisSection& l, double theta) {
   return {l.scale * ((1.0 + l.a1) * std::sin(theta) - l.a3 * std::sin(3.0 * theta)),
@@ -36,7 +36,7 @@ LewisSection lewis_section(double half_beam, double draft, double area) {
   const double H = half_beam / draft;
   const double sigma = area / (2.0 * half_beam * draft);
   const double r = (H - 1.0) / (H + 1.0);
-  const double c1 = 3.0 + 4.0 * sigma / kPi + (1.0 - 4.0 * sigma / kPi) * r * r;
+  const double c1 = 3.0 + 4.0 * sigma / math::pi + (1.0 - 4.0 * sigma / math::pi) * r * r;
   if (9.0 - 2.0 * c1 < 0.0) {
     throw_config(what.str() + ": area coefficient A / (2 b T) = " + std::to_string(sigma) +
                  " is too full for a Lewis form (needs 9 - 2 C1 >= 0)");
@@ -46,7 +46,7 @@ LewisSection lewis_section(double half_beam, double draft, double area) {
   LewisSection l = lewis_from_coefficients(half_beam, a1, a3);
   // A conventional (non-looping) form has y >= 0 and z <= 0 along the half contour.
   for (int k = 0; k <= 200; ++k) {
-    const Eigen::Vector2d p = lewis_point(l, 0.5 * kPi * k / 200.0);
+    const Eigen::Vector2d p = lewis_point(l, 0.5 * math::pi * k / 200.0);
     if (p.x() < -1e-12 * half_beam || p.y() > 1e-12 * draft) {
       throw_config(what.str() + ": area coefficient " + std::to_string(sigma) +
                    " gives a looping Lewis contour (a1 = " + std::to_string(a1) + ", a3 = " + std::to_string(a3) + ")");
@@ -58,7 +58,7 @@ LewisSection lewis_section(double half_beam, double draft, double area) {
 SectionContour lewis_contour(const LewisSection& lewis, int panels) {
   if (panels < 1) throw_usage("lewis_contour: needs at least one panel, got " + std::to_string(panels));
   std::vector<Eigen::Vector2d> pts;
-  for (int k = 0; k <= panels; ++k) pts.push_back(lewis_point(lewis, 0.5 * kPi * k / panels));
+  for (int k = 0; k <= panels; ++k) pts.push_back(lewis_point(lewis, 0.5 * math::pi * k / panels));
   pts.front().x() = 0.0;
   pts.back().y() = 0.0;
   return SectionContour(pts);

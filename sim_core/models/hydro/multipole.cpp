@@ -6,14 +6,14 @@
 #include <Eigen/QR>
 
 #include "marops/core/error.hpp"
+#include "marops/models/hydro/special_functions.hpp"
+#include "marops/core/math/constants.hpp"
 
 namespace marops::models::hydro {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kGamma = 0.57721566490153286061;
 using cd = std::complex<double>;
-constexpr cd kI(0.0, 1.0);
 
 // e^Z E1(Z) by its power series alone (A&S 5.1.11); the multipole method only needs |Z| up to a few.
 cd exp_e1_power_series(cd Z) {
@@ -47,13 +47,13 @@ Field wave_singularity(double K, double y, double z, bool dipole) {
   const double c = std::cos(K * y);
   Field f;
   if (!dipole) {
-    f.value = -2.0 * (F.real() - kPi * e * s) + 2.0 * kPi * kI * e * c;
-    f.dy = -2.0 * (-K * F1.imag() - kPi * K * e * c) - 2.0 * kPi * kI * K * e * s;
-    f.dz = -2.0 * (K * F1.real() - kPi * K * e * s) + 2.0 * kPi * kI * K * e * c;
+    f.value = -2.0 * (F.real() - math::pi * e * s) + 2.0 * math::pi * kI * e * c;
+    f.dy = -2.0 * (-K * F1.imag() - math::pi * K * e * c) - 2.0 * math::pi * kI * K * e * s;
+    f.dz = -2.0 * (K * F1.real() - math::pi * K * e * s) + 2.0 * math::pi * kI * K * e * c;
   } else {
-    f.value = -2.0 * (-K * F1.imag() - kPi * K * e * c) - 2.0 * kPi * kI * K * e * s;
-    f.dy = -2.0 * (-K * K * F2.real() + kPi * K * K * e * s) - 2.0 * kPi * kI * K * K * e * c;
-    f.dz = -2.0 * (-K * K * F2.imag() - kPi * K * K * e * c) - 2.0 * kPi * kI * K * K * e * s;
+    f.value = -2.0 * (-K * F1.imag() - math::pi * K * e * c) - 2.0 * math::pi * kI * K * e * s;
+    f.dy = -2.0 * (-K * K * F2.real() + math::pi * K * K * e * s) - 2.0 * math::pi * kI * K * K * e * c;
+    f.dz = -2.0 * (-K * K * F2.imag() - math::pi * K * K * e * c) - 2.0 * math::pi * kI * K * K * e * s;
   }
   return f;
 }
@@ -135,7 +135,7 @@ MultipoleSolution lewis_multipole(const LewisSection& l, double omega, double rh
     const double w12[6] = {0.2491470458134028, 0.2334925365383548, 0.2031674267230659,
                            0.1600783285433462, 0.1069393259953184, 0.0471753363865118};
     const int sub = 8;
-    const double h = 0.5 * kPi / sub;
+    const double h = 0.5 * math::pi / sub;
     for (int s = 0; s < sub; ++s) {
       const double c = (s + 0.5) * h;
       for (int k = 0; k < 6; ++k) {
@@ -151,7 +151,7 @@ MultipoleSolution lewis_multipole(const LewisSection& l, double omega, double rh
     Eigen::MatrixXcd a(nc, nt + 1);
     Eigen::MatrixXcd rhs(nc, static_cast<Eigen::Index>(modes.size()));
     for (int k = 0; k < nc; ++k) {
-      const BodyPoint b = body(0.5 * kPi * (k + 0.5) / nc);
+      const BodyPoint b = body(0.5 * math::pi * (k + 0.5) / nc);
       for (int j = 0; j <= nt; ++j) a(k, j) = basis(b, j, symmetric).second;
       const Eigen::Vector3d n(b.normal.real(), b.normal.imag(), b.y * b.normal.imag() - b.z * b.normal.real());
       for (std::size_t c = 0; c < modes.size(); ++c) rhs(k, static_cast<Eigen::Index>(c)) = n(modes[c]);
@@ -176,8 +176,8 @@ MultipoleSolution lewis_multipole(const LewisSection& l, double omega, double rh
     // Far field of the wave term: source 2 pi i e^{Kz} e^{-iK|y|}; dipole its y-derivative.
     for (std::size_t c = 0; c < modes.size(); ++c) {
       const cd c0 = coef(0, static_cast<Eigen::Index>(c));
-      out.far_field(modes[c], 0) = symmetric ? 2.0 * kPi * kI * c0 : 2.0 * kPi * K * c0;
-      out.far_field(modes[c], 1) = symmetric ? 2.0 * kPi * kI * c0 : -2.0 * kPi * K * c0;
+      out.far_field(modes[c], 0) = symmetric ? 2.0 * math::pi * kI * c0 : 2.0 * math::pi * K * c0;
+      out.far_field(modes[c], 1) = symmetric ? 2.0 * math::pi * kI * c0 : -2.0 * math::pi * K * c0;
     }
   }
   return out;

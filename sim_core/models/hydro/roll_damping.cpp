@@ -13,9 +13,8 @@ namespace marops::models::hydro {
 
 namespace {
 
-constexpr double kPi = math::pi;
 // Kato's Reynolds number of roll, 3.22 r^2 phi_a^2 / (T nu) with T = 2 pi / w: 3.22 / (2 pi) = 0.512.
-constexpr double kKatoReynolds = 3.22 / (2.0 * kPi);
+constexpr double kKatoReynolds = 3.22 / (2.0 * math::pi);
 
 // The Lewis form of the section, or, when none has its area coefficient (too full or too fine for the map at this
 // beam-draught ratio), the one nearest to it: bisection on sigma towards the ellipse sigma = pi / 4, which every
@@ -34,7 +33,7 @@ LewisSection nearest_lewis(double b, double d, double sigma, double& used_sigma)
     used_sigma = sigma;
     return l;
   }
-  double bad = sigma, good = 0.25 * kPi;
+  double bad = sigma, good = 0.25 * math::pi;
   if (!attempt(good, l)) throw_config("roll damping: no Lewis form for half-beam " + std::to_string(b) + " m, draft " +
                                       std::to_string(d) + " m");
   for (int i = 0; i < 60; ++i) {
@@ -91,7 +90,7 @@ SectionEddy section_eddy(double half_beam_m, double draft_m, double area_m2, dou
 
   // Bilge radius of the section with a vertical side, a flat bottom and a quarter-circle bilge of the same area:
   // 2 b d - (4 - pi) R^2 / 2 = A, limited by the draught (H0 >= 1) or the half-beam.
-  const double r_bilge = sigma < 1.0 ? 2.0 * d * std::sqrt(h0 * (sigma - 1.0) / (kPi - 4.0)) : 0.0;
+  const double r_bilge = sigma < 1.0 ? 2.0 * d * std::sqrt(h0 * (sigma - 1.0) / (math::pi - 4.0)) : 0.0;
   s.bilge_radius_m = (r_bilge < d && r_bilge < b) ? r_bilge : (h0 >= 1.0 ? d : b);
 
   // The point of the Lewis contour farthest from the origin: the keel (psi = 0) or the turn of the bilge.
@@ -120,13 +119,13 @@ SectionEddy section_eddy(double half_beam_m, double draft_m, double area_m2, dou
   const double h0p = h0 / (1.0 - og_d);
   const double sigma_p = std::max((sigma - og_d) / (1.0 - og_d), 1e-9);
   const double f3 = 1.0 + 4.0 * std::exp(-1.65e5 * (1.0 - sigma) * (1.0 - sigma));
-  s.velocity_ratio = std::sqrt(kPi) * f3 * (s.r_max_m + 2.0 * l.scale / h * std::hypot(a, bb)) /
+  s.velocity_ratio = std::sqrt(math::pi) * f3 * (s.r_max_m + 2.0 * l.scale / h * std::hypot(a, bb)) /
                      (2.0 * d * (1.0 - og_d) * std::sqrt(h0p * sigma_p));
   const double g = s.velocity_ratio;
   s.pressure_coefficient = 0.5 * (0.87 * std::exp(-g) - 4.0 * std::exp(-0.187 * g) + 3.0);
   const double f1 = 0.5 * (1.0 + std::tanh(20.0 * (sigma - 0.7)));
-  const double sp = std::sin(kPi * sigma);
-  const double f2 = 0.5 * (1.0 - std::cos(kPi * sigma)) - 1.5 * (1.0 - std::exp(-5.0 * (1.0 - sigma))) * sp * sp;
+  const double sp = std::sin(math::pi * sigma);
+  const double f2 = 0.5 * (1.0 - std::cos(math::pi * sigma)) - 1.5 * (1.0 - std::exp(-5.0 * (1.0 - sigma))) * sp * sp;
   const double rd = s.bilge_radius_m / d;
   const double lever = (1.0 - f1 * rd) * (1.0 - og_d - f1 * rd) + f2 * (h0 - f1 * rd) * (h0 - f1 * rd);
   // The fit of C_P goes slightly negative for gamma < 1 (no separation): the coefficient is then zero.
@@ -147,11 +146,11 @@ double RollDamping::friction(double omega, double roll_amplitude) const {
     }
     sum += v * ds;
   }
-  return 4.0 / (3.0 * kPi) * rho * sum;
+  return 4.0 / (3.0 * math::pi) * rho * sum;
 }
 
 double RollDamping::eddy(double omega, double roll_amplitude) const {
-  return 8.0 / (3.0 * kPi) * omega * roll_amplitude * eddy_quadratic_kg_m2;
+  return 8.0 / (3.0 * math::pi) * omega * roll_amplitude * eddy_quadratic_kg_m2;
 }
 
 RollDamping ikeda_roll_damping(const RollDampingInput& in) {

@@ -6,15 +6,14 @@
 #include <Eigen/LU>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/models/hydro/green_function.hpp"
 #include "marops/models/hydro/special_functions.hpp"
 
 namespace marops::models::hydro {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
-constexpr cd kI(0.0, 1.0);
 
 // Gauss points of the rule on a panel: (y, z, weight * length).
 std::vector<Eigen::Vector3d> panel_gauss(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int points) {
@@ -101,10 +100,10 @@ SectionBem::SectionBem(SectionContour contour, double rho, double g, BemOptions 
   }
   // Self terms: on the contour the limit from the fluid side of the normal derivative of the single layer; on the lid
   // the limit from below (inside the section) of d/dz, where source and image coincide (-pi each).
-  for (int i = 0; i < n_body_; ++i) log1_normal_[0](i, i) = kPi;
+  for (int i = 0; i < n_body_; ++i) log1_normal_[0](i, i) = math::pi;
   for (int i = n_body_; i < n_all_; ++i) {
-    log1_normal_[0](i, i) = -kPi;
-    log2_normal_[0](i, i) = -kPi;
+    log1_normal_[0](i, i) = -math::pi;
+    log2_normal_[0](i, i) = -math::pi;
   }
 }
 
@@ -201,12 +200,12 @@ RadiationSolution SectionBem::solve(double omega) const {
         minus += q.z() * std::exp(cd(K * q.y(), -K * q.x()));
       }
       const double anti = m == 0 ? 1.0 : -1.0;
-      out.far_field(kHeave, 0) += 2.0 * kPi * kI * sigma_sym(j) * plus;
-      out.far_field(kHeave, 1) += 2.0 * kPi * kI * sigma_sym(j) * minus;
+      out.far_field(kHeave, 0) += 2.0 * math::pi * kI * sigma_sym(j) * plus;
+      out.far_field(kHeave, 1) += 2.0 * math::pi * kI * sigma_sym(j) * minus;
       for (int c = 0; c < 2; ++c) {
         const int mode = c == 0 ? kSway : kRoll;
-        out.far_field(mode, 0) += 2.0 * kPi * kI * anti * sigma_anti(j, c) * plus;
-        out.far_field(mode, 1) += 2.0 * kPi * kI * anti * sigma_anti(j, c) * minus;
+        out.far_field(mode, 0) += 2.0 * math::pi * kI * anti * sigma_anti(j, c) * plus;
+        out.far_field(mode, 1) += 2.0 * math::pi * kI * anti * sigma_anti(j, c) * minus;
       }
     }
   }

@@ -5,13 +5,14 @@
 
 #include "marops/core/error.hpp"
 #include "marops/core/math/constants.hpp"
+#include "marops/core/math/uniform.hpp"
 
 namespace marops::models::ocean {
 
 using math::pi;
 
 namespace {
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+using math::uniform01;
 }  // namespace
 
 std::vector<DirectionalComponent> discretise_directional_window(const DirectionalSpectrumTable& table,

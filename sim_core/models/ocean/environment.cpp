@@ -6,6 +6,7 @@
 
 #include "marops/core/error.hpp"
 #include "marops/core/math/constants.hpp"
+#include "marops/core/math/uniform.hpp"
 
 namespace marops::models::ocean {
 
@@ -13,8 +14,7 @@ namespace {
 using math::pi;
 constexpr double gust_f_min_hz = 0.001, gust_f_max_hz = 0.5;
 
-// Uniform in [0, 1) from the top 53 bits: the same on every platform (std::uniform_real_distribution is not).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+using math::uniform01;
 
 double gust_density(GustSpectrum kind, double f_hz, double u10, double z_m) {
   if (u10 <= 0.0 || f_hz <= 0.0) return 0.0;

@@ -6,14 +6,14 @@
 
 #include "marops/core/error.hpp"
 #include "marops/core/math/constants.hpp"
+#include "marops/core/math/uniform.hpp"
 
 namespace marops::models::ocean {
 
 namespace {
 using math::pi;
 
-// Uniform in [0, 1) from the top 53 bits: the same on every platform (std::uniform_real_distribution is not).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+using math::uniform01;
 
 // Integral of f over [lo, lo + 16 h] by Simpson's rule on 16 intervals.
 template <class F>

@@ -8,13 +8,14 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/core/number_text.hpp"
 #include "marops/models/seakeeping/hydro_database_io.hpp"
 
 namespace marops::models::seakeeping {
 namespace {
 
-constexpr double two_pi = 6.283185307179586;
+using math::two_pi;
 constexpr double deg = 3.14159265358979323846 / 180.0;
 const double axis_sign[6] = {1.0, -1.0, -1.0, 1.0, -1.0, -1.0};
 

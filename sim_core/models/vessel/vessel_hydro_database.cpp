@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/models/seakeeping/hydro_database_io.hpp"
 #include "marops/models/seakeeping/motion_rao.hpp"
 #include "marops/models/seakeeping/radiation_fit.hpp"
@@ -14,7 +15,7 @@
 namespace marops::models {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using math::pi;
 }
 
 seakeeping::Matrix6d VesselModel::rigid_body_mass() const {

@@ -155,6 +155,10 @@ VesselModel::VesselModel()
   real("wave_max_frequency", &wave_max_frequency_, Causality::parameter, "rad/s",
        "upper end of the frequency grid (all wave systems)")
       .max(20.0);
+  // The data files: each read once at initialization, relative to the file that sets it.
+  const auto data_file = [this](const std::string& name, std::string* member, const std::string& holds) {
+    string(name, member, Causality::parameter, holds + " (relative to the file that sets it)").file_path();
+  };
   for (int k = 0; k < ocean::max_wave_systems; ++k) {
     const std::string prefix = k == 0 ? "wave_" : "wave" + std::to_string(k + 1) + "_";
     const std::string system = k == 0 ? "" : " (wave system " + std::to_string(k + 1) + ")";
@@ -174,17 +178,13 @@ VesselModel::VesselModel()
         .range(0.5, 100.0);
     real(prefix + "spreading_n", &w.spreading_n, Causality::parameter, "", "cos^n spreading exponent n" + system)
         .range(1.0, 100.0);
-    string(k == 0 ? "spectrum_file" : prefix + "spectrum_file", &w.spectrum_file, Causality::parameter,
-           "CSV omega_rad_s, density_m2s_per_rad for " + prefix + "spectrum 4 (relative to the file that sets it)")
-        .file_path();
+    data_file(k == 0 ? "spectrum_file" : prefix + "spectrum_file", &w.spectrum_file,
+              "CSV omega_rad_s, density_m2s_per_rad for " + prefix + "spectrum 4");
   }
-  string("wave_series_file", &wave_series_file_, Causality::parameter,
-         "CSV time_s, elevation_m (even steps) for wave_spectrum 5 (relative to the file that sets it)")
-      .file_path();
-  string("directional_spectrum_file", &directional_spectrum_file_, Causality::parameter,
-         "CSV start_s, frequency_hz, from_north_<deg>... (or from_heading_<deg>) in m2/(Hz.deg), one block of rows per "
-         "time window, for wave_spectrum 7 (relative to the file that sets it)")
-      .file_path();
+  data_file("wave_series_file", &wave_series_file_, "CSV time_s, elevation_m (even steps) for wave_spectrum 5");
+  data_file("directional_spectrum_file", &directional_spectrum_file_,
+            "CSV start_s, frequency_hz, from_north_<deg>... (or from_heading_<deg>) in m2/(Hz.deg), one block of rows "
+            "per time window, for wave_spectrum 7");
   integer("directional_components_per_cell", &directional_components_per_cell_, Causality::parameter,
           "wave components per cell (frequency x direction) of the directional spectrum, each sqrt(2 E / K)")
       .range(1, 64);
@@ -192,13 +192,10 @@ VesselModel::VesselModel()
        "heading the directions of a from_heading_ directional spectrum are measured from (the ship's heading while "
        "the table was measured)")
       .range(-math::two_pi, math::two_pi);
-  string("rao_file", &rao_file_, Causality::parameter,
-         "force RAO CSV (relative to the file that sets it); empty: the built-in equivalent-box Froude-Krylov table")
-      .file_path();
-  string("hydro_database", &hydro_database_file_, Causality::parameter,
-         "hydrodynamic database (own format, relative to the file that sets it); empty: the manoeuvring model with "
-         "rao_file; set: Cummins' equation with its A(inf), fluid memory, restoring, excitation and drift")
-      .file_path();
+  data_file("rao_file", &rao_file_, "force RAO CSV; empty: the built-in equivalent-box Froude-Krylov table");
+  data_file("hydro_database", &hydro_database_file_,
+            "hydrodynamic database (own format); empty: the manoeuvring model with rao_file; set: Cummins' equation "
+            "with its A(inf), fluid memory, restoring, excitation and drift");
   real("wave_force_scale", &wave_force_scale_, Causality::parameter, "", "factor on the first-order wave forces").range(0.0, 10.0);
   real("wave_drift_scale", &wave_drift_scale_, Causality::parameter, "", "factor on the mean wave drift").range(0.0, 10.0);
   real("environment_ramp_time", &environment_ramp_time_, Causality::parameter, "s",

@@ -5,6 +5,9 @@
 
 namespace marops::models::hydro {
 
+// The imaginary unit.
+constexpr std::complex<double> kI{0.0, 1.0};
+
 // Euler-Mascheroni constant.
 inline constexpr double kEulerGamma = 0.57721566490153286061;
 
