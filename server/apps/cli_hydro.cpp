@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "marops/config/json_reader.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/config/scene.hpp"
 #include "marops/core/error.hpp"
 #include "marops/models/seakeeping/hull_offsets.hpp"
@@ -23,7 +24,6 @@ namespace hy = models::hydro;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 bool is_rotation(int dof) { return dof >= 3; }
 
@@ -49,7 +49,7 @@ std::vector<std::size_t> plotted_headings(const sk::HydroDatabase& db) {
   std::vector<std::size_t> out;
   for (double want : {0.0, 45.0, 90.0, 135.0, 180.0, 270.0}) {
     for (std::size_t h = 0; h < db.heading_count(); ++h) {
-      if (std::abs(db.headings_rad[h] * 180.0 / kPi - want) < 1e-6) out.push_back(h);
+      if (std::abs(db.headings_rad[h] * 180.0 / math::pi - want) < 1e-6) out.push_back(h);
     }
   }
   if (out.size() < 2) {
@@ -62,7 +62,7 @@ std::vector<std::size_t> plotted_headings(const sk::HydroDatabase& db) {
 
 std::string heading_name(double rad) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g deg", rad * 180.0 / kPi);
+  std::snprintf(buf, sizeof buf, "%g deg", rad * 180.0 / math::pi);
   return buf;
 }
 
@@ -99,7 +99,7 @@ std::vector<plot::LinePanel> vector_panels(const sk::HydroDatabase& db, const st
     for (std::size_t h : plotted_headings(db)) {
       plot::LineSeries s{heading_name(db.headings_rad[h]), db.frequencies_rad_s, {}, false};
       for (std::size_t f = 0; f < db.frequency_count(); ++f) {
-        const double scale = rao && is_rotation(d) ? 180.0 / kPi : 1.0;
+        const double scale = rao && is_rotation(d) ? 180.0 / math::pi : 1.0;
         s.y.push_back(std::abs(values[db.at(h, f)](d)) * scale);
         largest = std::max(largest, s.y.back());
       }
@@ -136,7 +136,7 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
   s.hull_bytes = sk::read_file_bytes(o.hull, "hull offsets");
   s.hull = sk::parse_hull_offsets_csv(s.hull_bytes, o.hull);
   s.frequencies_rad_s = hy::HullDatabaseSettings::linear_frequencies(o.frequencies, o.omega_min, o.omega_max);
-  s.headings_rad = hy::HullDatabaseSettings::headings_every(o.heading_step_deg * kPi / 180.0);
+  s.headings_rad = hy::HullDatabaseSettings::headings_every(o.heading_step_deg * math::pi / 180.0);
   s.panels_per_section = o.panels;
   s.forward_speed_m_s = o.forward_speed_m_s;
   if (!o.parameters.empty()) {
@@ -157,7 +157,7 @@ hy::HullDatabaseSettings hydro_settings(const HydroOptions& o) {
     s.radii_of_gyration_m =
         Eigen::Vector3d(number_at(params, "radius_of_gyration_roll"), number_at(params, "radius_of_gyration_pitch"),
                         number_at(params, "radius_of_gyration_yaw"));
-    s.roll_damping = hy::RollDampingSettings{o.kinematic_viscosity_m2_s, o.roll_amplitude_deg * kPi / 180.0};
+    s.roll_damping = hy::RollDampingSettings{o.kinematic_viscosity_m2_s, o.roll_amplitude_deg * math::pi / 180.0};
   } else {
     if (!o.draught_m || !o.kg_m)
       throw_config("marops hydro: --draught and --kg are required without --scale-to-parameters");

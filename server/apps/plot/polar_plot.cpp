@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 #include "plot/svg.hpp"
 
 namespace marops::app::plot {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using math::pi;
 
 double wrapped(double deg) {
   const double a = std::fmod(deg, 360.0);

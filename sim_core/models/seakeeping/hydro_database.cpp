@@ -1,4 +1,5 @@
 #include "marops/models/seakeeping/hydro_database.hpp"
+#include "marops/core/math/constants.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -9,7 +10,7 @@
 namespace marops::models::seakeeping {
 namespace {
 
-constexpr double two_pi = 6.283185307179586;
+using math::two_pi;
 
 bool finite(const Matrix6d& m) { return m.allFinite(); }
 bool finite_complex(const Vector6cd& v) { return v.real().allFinite() && v.imag().allFinite(); }

@@ -1,11 +1,12 @@
 #include "marops/models/seakeeping/reference_point.hpp"
+#include "marops/core/math/constants.hpp"
 
 #include <cmath>
 
 namespace marops::models::seakeeping {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using math::pi;
 
 Matrix6d transfer(const Eigen::Vector3d& d) {
   Eigen::Matrix3d s;
