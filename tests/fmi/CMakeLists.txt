@@ -16,12 +16,12 @@ marops_add_test(test_fmi_allocation
 target_compile_definitions(test_fmi_allocation PRIVATE MAROPS_FMU_DIR="${MAROPS_SHARED_DIR}/fmus")
 
 # FMUs built here from the project's own FMI 2.0 declarations (test_fmus/test_fmu.cpp), one per behaviour of doStep:
-# Counter behaves; Segfault, Abort and Hang misbehave from fail_at_s on. Each is a shared library staged with its
+# Counter behaves; Segfault, Abort, Hang and Exit (exit code 3) misbehave from fail_at_s on. Each is a shared library staged with its
 # modelDescription.xml and zipped into <id>.fmu (cmake -E tar --format=zip) at build time. They are built without
 # the sanitizers, like a third party's binary: an intentional crash must reach the kernel as the signal it is.
 set(test_fmu_stage ${CMAKE_CURRENT_BINARY_DIR}/test_fmus)
 set(test_fmu_files)
-foreach(pair IN ITEMS "Counter;0" "Segfault;1" "Abort;2" "Hang;3")
+foreach(pair IN ITEMS "Counter;0" "Segfault;1" "Abort;2" "Hang;3" "Exit;4")
   list(GET pair 0 id)
   list(GET pair 1 behaviour)
   set(MAROPS_TEST_FMU_ID ${id})

@@ -1,5 +1,5 @@
 // Process isolation with the FMUs this folder builds: the well-behaved Counter gives bit-identical values in
-// process and isolated (steps, gets, sets, save and restore); Segfault, Abort and Hang fail their call with a message
+// process and isolated (steps, gets, sets, save and restore); Segfault, Abort, Hang and Exit fail their call with a message
 // naming the instance, the FMU, the call, the simulation time and how the host process ended, the FMU's last log
 // message forwarded, no child left behind, and this process going on.
 #include <cmath>
@@ -106,6 +106,12 @@ TEST(FmuIsolation, AbortFailsTheRunNamingTheSignal) {
   const std::string message = failure_of("Abort");
   expect_names_the_call(message, "Abort");
   EXPECT_NE(message.find("was killed by signal SIGABRT"), std::string::npos) << message;
+}
+
+TEST(FmuIsolation, AnFmuThatExitsFailsTheRunNamingItsExitCode) {
+  const std::string message = failure_of("Exit");
+  expect_names_the_call(message, "Exit");
+  EXPECT_NE(message.find("exited with code 3"), std::string::npos) << message;
 }
 
 TEST(FmuIsolation, EndlessLoopIsKilledAfterTheTimeout) {

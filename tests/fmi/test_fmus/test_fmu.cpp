@@ -1,5 +1,6 @@
 // The FMI 2.0 Co-Simulation FMUs the isolation tests build (tests/fmi/CMakeLists.txt), one binary per behaviour of
-// doStep from t >= fail_at_s on (MAROPS_TEST_FMU_BEHAVIOUR): 0 well-behaved, 1 segfault, 2 abort, 3 endless loop.
+// doStep from t >= fail_at_s on (MAROPS_TEST_FMU_BEHAVIOUR): 0 well-behaved, 1 segfault, 2 abort, 3 endless loop,
+// 4 exit(3) (a library that ends the process it runs in).
 // The model: x' = k sin(x) + u, forward Euler over each communication step, from x(0) = 1; steps counts the steps,
 // odd tells whether that count is odd. Before misbehaving, doStep logs "misbehaving at t = ...". The FMI 2.0
 // functions are declared here from the standard's signatures (FMI 2.0.4, sections 2.1 and 4.2).
@@ -66,6 +67,8 @@ void misbehave() {
   volatile bool forever = true;
   while (forever) {
   }
+#elif MAROPS_TEST_FMU_BEHAVIOUR == 4
+  std::_Exit(3);
 #endif
 }
 
