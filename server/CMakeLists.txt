@@ -3,8 +3,8 @@
 #                           alarms (no CLI, no model by name)
 #   client/  marops_client  the C++ WebSocket client library for marops.v1 (scripts, the console, tests)
 #   apps/    marops         the command-line applications (run, inspect, sweep, plot, hydro, replay, console, serve);
-#                           marops_app is every application but main.cpp (the sweep file reader and cli_common are
-#                           marops_sweep_file, below), so tests link the same code; apps/plot/
+#                           marops_app is every application but main.cpp (the sweep and operation file readers and
+#                           cli_common are marops_campaign_files, below), so tests link the same code; apps/plot/
 #                           is the one SVG writer and the figures (time plots, box plots, line plots)
 file(GLOB marops_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(marops_server STATIC ${marops_server_sources})
@@ -18,17 +18,18 @@ target_include_directories(marops_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/clie
 target_link_libraries(marops_client PUBLIC marops_protocol Boost::headers websocketpp::websocketpp Threads::Threads)
 
 file(GLOB marops_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot/*.cpp)
-# marops_sweep_file: the sweep file reader and the CLI helpers it uses, on the config layer alone (no server, no
-# sockets), so that the sweep file's fuzz harness (tests/fuzz) links it without the rest of the applications.
-set(marops_sweep_file_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_file.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_common.cpp)
-add_library(marops_sweep_file STATIC ${marops_sweep_file_sources})
-target_include_directories(marops_sweep_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(marops_sweep_file PUBLIC marops_config)
-list(REMOVE_ITEM marops_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp ${marops_sweep_file_sources})
+# marops_campaign_files: the readers of the campaign files (sweep and operation files) and the CLI helpers they use,
+# on the config layer alone (no server, no sockets), so that their fuzz harnesses (tests/fuzz) link them without the
+# rest of the applications.
+set(marops_campaign_files_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/operability_file.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_common.cpp)
+add_library(marops_campaign_files STATIC ${marops_campaign_files_sources})
+target_include_directories(marops_campaign_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(marops_campaign_files PUBLIC marops_config)
+list(REMOVE_ITEM marops_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp ${marops_campaign_files_sources})
 add_library(marops_app STATIC ${marops_app_sources})
 target_include_directories(marops_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(marops_app PUBLIC marops_sweep_file marops_server marops_client marops_models CLI11::CLI11)
+target_link_libraries(marops_app PUBLIC marops_campaign_files marops_server marops_client marops_models CLI11::CLI11)
 target_compile_definitions(marops_app PUBLIC MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # MPI is optional: apps/sweep_mpi.cpp, the one file that calls it, refuses --mpi when it is absent.
 if(MAROPS_WITH_MPI)

@@ -141,7 +141,7 @@ HsRange read_hs_range(const Reader& r) {
   return hs;
 }
 
-Operation read_document(const nlohmann::ordered_json& document, const std::string& path) {
+Operation read_operation_document(const nlohmann::ordered_json& document, const std::string& path) {
   const Reader root(document, path);
   root.allow_keys({"description", "scenario", "duration_s", "base_step_s", "statistics_from_s", "set", "sea_state",
                    "grid", "seeds", "confidence", "decide_on", "hs_search", "criteria"});
@@ -226,11 +226,11 @@ Decision decision_from_text(const std::string& text) {
 const char* to_string(Decision d) { return d == Decision::mean ? "mean" : "confidence_bound"; }
 
 Operation read_operation(const std::string& path) {
-  return read_document(config::read_json_file<nlohmann::ordered_json>(path), path);
+  return read_operation_document(config::read_json_file<nlohmann::ordered_json>(path), path);
 }
 
 Operation parse_operation(std::string_view text, const std::string& path) {
-  return read_document(config::parse_json<nlohmann::ordered_json>(text, path), path);
+  return read_operation_document(config::parse_json<nlohmann::ordered_json>(text, path), path);
 }
 
 }  // namespace marops::app

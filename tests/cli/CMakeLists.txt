@@ -25,4 +25,4 @@ marops_add_test(test_hydro_cli SOURCES hydro_database_test.cpp LIBS marops_app L
 marops_add_test(test_console_status SOURCES console_status_test.cpp LIBS marops_app LABELS cli)
 
 # The sweep file reader (server/apps/sweep_file.cpp), on the config layer alone.
-marops_add_test(test_sweep_file SOURCES sweep_file_test.cpp LIBS marops_sweep_file LABELS cli)
+marops_add_test(test_sweep_file SOURCES sweep_file_test.cpp LIBS marops_campaign_files LABELS cli)

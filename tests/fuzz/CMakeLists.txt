@@ -2,10 +2,11 @@
 # only the library it exercises. Seed corpora are in corpus/<name>/; .ci/fuzz builds and runs them for a bounded time,
 # bench/fuzz_long.sh for 10^7 executions each. The harnesses run from the source folder (paths in the inputs, such as a
 # scenario's parameter sets, resolve against it).
-set(marops_fuzzers protocol scenario sweep numeric_table directional_spectrum)
+set(marops_fuzzers protocol scenario sweep operation numeric_table directional_spectrum)
 set(protocol_libs marops_protocol)
 set(scenario_libs marops_config marops_models)
-set(sweep_libs marops_sweep_file)
+set(sweep_libs marops_campaign_files)
+set(operation_libs marops_campaign_files)
 set(numeric_table_libs marops_core)
 set(directional_spectrum_libs marops_models_ocean)
 foreach(name IN LISTS marops_fuzzers)
