@@ -103,9 +103,10 @@ double DirectionalSpectrumTable::mean_direction_rad(std::size_t w, double headin
 }
 
 std::size_t DirectionalSpectrumTable::window_at(double t) const {
-  std::size_t k = 0;
-  while (k + 1 < windows.size() && windows[k + 1].start_s <= t) ++k;
-  return k;
+  // The reader keeps the starts strictly increasing: a binary search (the Environment asks at every step).
+  const auto after = std::upper_bound(windows.begin(), windows.end(), t,
+                                      [](double time, const DirectionalSpectrumWindow& w) { return time < w.start_s; });
+  return after == windows.begin() ? 0 : static_cast<std::size_t>(after - windows.begin()) - 1;
 }
 
 DirectionalSpectrumTable read_directional_spectrum(const std::string& path) {
