@@ -12,6 +12,7 @@ add_library(marops_core
   src/suggest.cpp
   src/command.cpp
   src/observer.cpp
+  src/csv_writer.cpp
   src/pacer.cpp
   src/execution.cpp
   src/registry.cpp

@@ -1,10 +1,10 @@
 #include "marops/core/observer.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
 
+#include "marops/core/csv_writer.hpp"
 #include "marops/core/error.hpp"
 #include "marops/core/execution.hpp"
 
@@ -87,48 +87,39 @@ void VariableReader::read(const System& system, double* values) const {
   }
 }
 
-// ---- CSV recorder ----
+// ---- recorder ----
 
-CsvRecorder::CsvRecorder(std::string path, std::vector<std::string> patterns, int decimation)
-    : path_(std::move(path)), patterns_(std::move(patterns)), decimation_(decimation) {
+Recorder::Recorder(std::unique_ptr<ResultWriter> writer, std::vector<std::string> patterns, int decimation)
+    : writer_(std::move(writer)), patterns_(std::move(patterns)), decimation_(decimation) {
   if (decimation_ < 1) throw_config("recording decimation must be >= 1, got " + std::to_string(decimation_));
+  if (!writer_) throw_usage("Recorder: no writer");
 }
 
-void CsvRecorder::on_start(const Execution& execution) {
+void Recorder::on_start(const Execution& execution) {
   reader_ = VariableReader(execution.system(), expand_patterns(execution.system(), patterns_));
   values_.assign(reader_.size(), 0.0);
-  line_.assign(32 * (reader_.size() + 1) + 16, '\0');
-  out_.open(path_, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!out_) throw Error(ErrorCategory::io, "cannot write '" + path_ + "'");
-  out_ << "time";
-  for (const auto& n : reader_.names()) out_ << ',' << n;
-  out_ << '\n';
+  writer_->open(execution.system(), reader_.names());
+  open_ = true;
   write_row(execution);
 }
 
-void CsvRecorder::on_step(const Execution& execution) {
+void Recorder::on_step(const Execution& execution) {
   if (execution.step_count() % decimation_ == 0) write_row(execution);
 }
 
-void CsvRecorder::write_row(const Execution& execution) {
+void Recorder::write_row(const Execution& execution) {
   reader_.read(execution.system(), values_.data());
-  // Shortest round-trip representation: exact and deterministic, no locale, no allocation.
-  char* p = line_.data();
-  char* end = line_.data() + line_.size();
-  p = std::to_chars(p, end, to_seconds(execution.time())).ptr;
-  for (double v : values_) {
-    *p++ = ',';
-    p = std::to_chars(p, end, v).ptr;
-  }
-  *p++ = '\n';
-  out_.write(line_.data(), p - line_.data());
+  writer_->write_row(execution.time(), values_.data());
   ++rows_;
-  if (rows_ % 1024 == 0) out_.flush();
+  if (rows_ % flush_every == 0) writer_->flush();
 }
 
-void CsvRecorder::on_stop(const Execution&) {
-  if (out_.is_open()) out_.flush();
+void Recorder::on_stop(const Execution&) {
+  if (open_) writer_->flush();
 }
+
+CsvRecorder::CsvRecorder(std::string path, std::vector<std::string> patterns, int decimation)
+    : Recorder(std::make_unique<CsvWriter>(std::move(path)), std::move(patterns), decimation) {}
 
 // ---- last value ----
 

@@ -1,13 +1,13 @@
 #pragma once
-// Observers read a running execution after each step: a CSV recorder and a last-value snapshot. They are the only doors
+// Observers read a running execution after each step: a recorder (CSV or another ResultWriter) and a last-value snapshot. They are the only doors
 // out of a running simulation (commands are the only door in).
 #include <cstdint>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "marops/core/result_writer.hpp"
 #include "marops/core/system.hpp"
 #include "marops/core/time.hpp"
 
@@ -51,27 +51,36 @@ class VariableReader {
 // nothing, listing close names.
 std::vector<std::string> expand_patterns(const System& system, const std::vector<std::string>& patterns);
 
-// Writes `time` then one column per variable (full names in the header), every `decimation` steps, with round-trip
-// exact numbers. Rows are flushed every flush_every rows and at on_stop, so an error keeps what was written.
-class CsvRecorder : public Observer {
+// Records the variables matched by the patterns into a ResultWriter (result_writer.hpp): the initial row at on_start,
+// then a row every `decimation` steps. Rows are flushed every flush_every rows and at on_stop, so an error keeps what
+// was written, whatever the format.
+class Recorder : public Observer {
  public:
-  CsvRecorder(std::string path, std::vector<std::string> patterns, int decimation = 1);
+  static constexpr std::int64_t flush_every = 1024;
+  Recorder(std::unique_ptr<ResultWriter> writer, std::vector<std::string> patterns, int decimation = 1);
   void on_start(const Execution& execution) override;
   void on_step(const Execution& execution) override;
   void on_stop(const Execution& execution) override;
   const std::vector<std::string>& columns() const { return reader_.names(); }
   std::int64_t rows_written() const { return rows_; }
+  const std::string& path() const { return writer_->path(); }
 
  private:
   void write_row(const Execution& execution);
-  std::string path_;
+  std::unique_ptr<ResultWriter> writer_;
   std::vector<std::string> patterns_;
   int decimation_;
   VariableReader reader_;
   std::vector<double> values_;
-  std::vector<char> line_;
-  std::ofstream out_;
+  bool open_ = false;
   std::int64_t rows_ = 0;
+};
+
+// The recorder of results.csv: `time` then one column per variable (full names in the header), every `decimation`
+// steps, with round-trip exact numbers (CsvWriter).
+class CsvRecorder : public Recorder {
+ public:
+  CsvRecorder(std::string path, std::vector<std::string> patterns, int decimation = 1);
 };
 
 // Keeps the latest values of selected variables: the one place a running simulation publishes its values to other
