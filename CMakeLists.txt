@@ -17,6 +17,10 @@ option(MAROPS_BUILD_TESTS "Build the tests" ON)
 option(MAROPS_BUILD_BENCH "Build the benchmarks" ON)
 option(MAROPS_BUILD_SERVER "Build protocol/ and server/ (the marops executable)" ON)
 option(MAROPS_WITH_MPI "Build `marops sweep --mpi` when CMake finds an MPI (built without it otherwise)" ON)
+option(MAROPS_WITH_HDF5 "Build `--format hdf5` (marops run, marops sweep) when CMake finds HDF5 (built without it otherwise)" ON)
+if(MAROPS_WITH_HDF5 AND MAROPS_BUILD_SERVER)
+  enable_language(C)  # FindHDF5 (server/CMakeLists.txt) probes HDF5's C compiler wrapper; no marops source is C
+endif()
 option(MAROPS_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; build the target marops_fuzzers)" OFF)
 set(MAROPS_TEST_AREAS "" CACHE STRING "Test folders to build (empty: every folder under tests/)")
 

@@ -45,5 +45,22 @@ else()
 endif()
 set(MAROPS_HAVE_MPI ${MPI_CXX_FOUND} CACHE INTERNAL "marops was built with MPI")
 
+# HDF5 is optional too: apps/hdf5/ (the only files that include it) writes `--format hdf5`; without it
+# apps/result_format.cpp refuses that format.
+if(MAROPS_WITH_HDF5)
+  find_package(HDF5 COMPONENTS C)
+endif()
+if(HDF5_FOUND)
+  file(GLOB marops_hdf5_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hdf5/*.cpp)
+  target_sources(marops_app PRIVATE ${marops_hdf5_sources})
+  target_include_directories(marops_app SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(marops_app PRIVATE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(marops_app PRIVATE MAROPS_HAVE_HDF5 ${HDF5_C_DEFINITIONS})
+  message(STATUS "marops --format hdf5: with HDF5 ${HDF5_VERSION}")
+else()
+  message(STATUS "marops --format hdf5: without HDF5 (none found, or MAROPS_WITH_HDF5=OFF)")
+endif()
+set(MAROPS_HAVE_HDF5 ${HDF5_FOUND} CACHE INTERNAL "marops was built with HDF5")
+
 add_executable(marops apps/main.cpp)
 target_link_libraries(marops PRIVATE marops_app)

@@ -12,6 +12,7 @@
 #include "cli_common.hpp"
 #include "cli_plot.hpp"
 #include "plot_columns.hpp"
+#include "result_format.hpp"
 #include "marops/config/scenario.hpp"
 #include "marops/models/register.hpp"
 
@@ -29,6 +30,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::vector<std::string> record;
   std::string out = "out";
+  std::string format = "csv";
   std::string realtime;  // "" off; "1" default factor when given without value
   bool realtime_given = false;
   bool quiet = false;
@@ -57,8 +59,8 @@ void print_profile(const Execution& e) {
   }
 }
 
-void print_summary(const Scenario& s, const Execution& e, double wall_s, const RealTimePacer* pacer, const fs::path& out,
-                   std::int64_t rows, bool failed) {
+void print_summary(const Scenario& s, const Execution& e, double wall_s, const RealTimePacer* pacer,
+                   const std::string& results, std::int64_t rows, bool failed) {
   const double sim_s = to_seconds(e.time() - e.start_time());
   std::cout << (failed ? "run stopped early" : "run complete") << ": " << s.name << "\n"
             << "  simulated time   " << std::fixed << std::setprecision(3) << sim_s << " s (" << e.step_count()
@@ -71,7 +73,7 @@ void print_summary(const Scenario& s, const Execution& e, double wall_s, const R
               << p.lateness_p50_s * 1e3 << " ms, p99 " << p.lateness_p99_s * 1e3 << " ms, max " << p.lateness_max_s * 1e3
               << " ms, overruns " << p.overruns << "\n";
   }
-  std::cout << "  results          " << (out / "results.csv").string() << " (" << rows << " rows)\n";
+  std::cout << "  results          " << results << " (" << rows << " rows)\n";
   bool header = false;
   const System& system = e.system();
   for (std::size_t i = 0; i < system.size(); ++i) {
@@ -95,6 +97,8 @@ void print_summary(const Scenario& s, const Execution& e, double wall_s, const R
 }
 
 int run_scenario(const RunOptions& o) {
+  const ResultFormat format = result_format(o.format);
+  if (o.plot && format != ResultFormat::csv) throw_usage("--plot reads results.csv: it combines with --format csv only");
   ScenarioOverrides overrides;
   if (o.duration_s) overrides.duration_s = seconds_option("--duration", *o.duration_s);
   if (o.step_s) overrides.base_step_s = seconds_option("--step", *o.step_s);
@@ -133,8 +137,10 @@ int run_scenario(const RunOptions& o) {
   }
 
   Execution& e = *scenario.execution;
-  auto recorder = std::make_shared<CsvRecorder>((out / "results.csv").string(), scenario.record_patterns,
-                                                scenario.record_decimation);
+  const RunInfo info{scenario.name, o.scenario, scenario.seed, to_seconds(scenario.start_time),
+                     to_seconds(scenario.start_time + scenario.duration)};
+  auto recorder = std::make_shared<Recorder>(result_writer(format, (out / results_file(format)).string(), info),
+                                             scenario.record_patterns, scenario.record_decimation);
   e.add_observer(recorder);
   // Causality and unit of each recorded column, for marops plot (plot_columns.hpp).
   config::write_column_infos(e.system(), expand_patterns(e.system(), scenario.record_patterns), (out / "variables.json").string());
@@ -168,9 +174,9 @@ int run_scenario(const RunOptions& o) {
     e.terminate();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::cerr << "marops run: " << to_string(err.category()) << ": " << err.what() << "\n";
-    print_summary(scenario, e, wall_s, pacer.get(), out, recorder->rows_written(), true);
+    print_summary(scenario, e, wall_s, pacer.get(), recorder->path(), recorder->rows_written(), true);
     if (recorder->rows_written() > 0) {
-      std::cerr << "results up to the failure are kept in " << (out / "results.csv").string() << "\n";
+      std::cerr << "results up to the failure are kept in " << recorder->path() << "\n";
     } else {
       std::cerr << "no results were recorded before the failure\n";
     }
@@ -179,7 +185,7 @@ int run_scenario(const RunOptions& o) {
   bar.finish();
   e.terminate();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (!o.quiet) print_summary(scenario, e, wall_s, pacer.get(), out, recorder->rows_written(), false);
+  if (!o.quiet) print_summary(scenario, e, wall_s, pacer.get(), recorder->path(), recorder->rows_written(), false);
   if (o.plot) {
     PlotRequest request;
     request.patterns = scenario.record_patterns;  // what was asked for: a glob plots outputs, a name any column
@@ -207,7 +213,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_option("--record", options->record,
                   "Variables to record: names or glob patterns (crane.*), comma-separated or repeated; "
                   "replaces the scenario's recording list");
-  run->add_option("--out", options->out, "Output folder for results.csv, variables.json and scenario.json")
+  run->add_option("--out", options->out, "Output folder for results.csv (or results.h5), variables.json and scenario.json")
+      ->capture_default_str();
+  run->add_option("--format", options->format,
+                  std::string("Format of the results: csv (results.csv) or hdf5 (results.h5, docs/results.md)") +
+                      (hdf5_available() ? "" : "; this marops was built without HDF5: hdf5 is refused"))
       ->capture_default_str();
   auto* rt = run->add_option("--realtime", options->realtime,
                              "Pace to the wall clock at this real-time factor (default 1 when given without a value; 0 = "
