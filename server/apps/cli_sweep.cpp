@@ -14,6 +14,7 @@
 #include "marops/core/error.hpp"
 #include "sweep_design.hpp"
 #include "sweep_file.hpp"
+#include "result_format.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_results.hpp"
 #include "sweep_run.hpp"
@@ -51,7 +52,7 @@ std::string file_text(const std::string& path) {
 }
 
 int run_sweep(const std::string& path, const std::string& out_dir, int jobs, bool quiet, bool keep_runs,
-              const Shard& shard, bool sharded) {
+              const Shard& shard, bool sharded, ResultFormat format) {
   const std::string text = file_text(path);
   const Sweep sweep = parse_sweep(text, path);
   const SweepDesign design = design_sweep(sweep);
@@ -79,7 +80,7 @@ int run_sweep(const std::string& path, const std::string& out_dir, int jobs, boo
   for (auto& t : pool) t.join();
   bar.finish();
 
-  if (!sharded) return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet) == 0 ? 0 : 1;
+  if (!sharded) return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet, format) == 0 ? 0 : 1;
   write_shard(out_dir, path, text, shard.index, shard.count, layout, results);
   std::size_t failed = 0;
   for (std::size_t c : mine) {
@@ -103,6 +104,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     bool keep_runs = false, mpi = false;
     std::vector<std::string> merge_dirs;
     std::string merge_out = "out/sweep";
+    std::string format = "csv", merge_format = "csv";
   };
   auto o = std::make_shared<Options>();
   CLI::App* sweep = app.add_subcommand(
@@ -111,6 +113,10 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   add_campaign_options(*sweep, *o, "SWEEP", "Sweep file (JSON; see docs/campaigns.md)",
                        "Output folder: sweep.csv, sweep_seeds.csv (with seeds), boxplot.svg; shard.json with --shard",
                        "Runs in parallel (default: the number of cores; with --mpi, 1 per rank)");
+  const std::string format_help = std::string("Format of the statistics: csv (sweep.csv) or hdf5 (sweep.h5 in its place, "
+                                              "docs/results.md); sweep_seeds.csv and boxplot.svg either way") +
+                                  (hdf5_available() ? "" : "; this marops was built without HDF5: hdf5 is refused");
+  sweep->add_option("--format", o->format, format_help)->capture_default_str();
   sweep->add_flag("--keep-runs", o->keep_runs, "Keep each case's time series in OUT/runs/case_N/ (results.csv, "
                                                "variables.json, scenario.json)");
   sweep->add_option("--shard", o->shard, "Run only the cases c with c mod N = K (K/N, 0 <= K < N) and write shard.json "
@@ -121,20 +127,27 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   merge->add_option("DIR", o->merge_dirs, "Shard folders (each holding shard.json)")->required();
   merge->add_option("--out", o->merge_out, "Output folder")->capture_default_str();
   merge->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  merge->add_option("--format", o->merge_format, format_help)->capture_default_str();
   merge->callback([o, &exit_code] {
-    exit_code = guarded("sweep merge", [&] { return merge_shards(o->merge_dirs, o->merge_out, o->quiet) == 0 ? 0 : 1; });
+    exit_code = guarded("sweep merge", [&] {
+      return merge_shards(o->merge_dirs, o->merge_out, o->quiet, result_format(o->merge_format)) == 0 ? 0 : 1;
+    });
   });
   sweep->callback([o, merge, &exit_code] {
     if (merge->parsed()) return;
     exit_code = guarded("sweep", [&] {
       if (o->file.empty()) throw_usage("give a sweep file (marops sweep SWEEP.json) or merge shards (marops sweep merge DIR...)");
+      const ResultFormat format = result_format(o->format);
+      if (!o->shard.empty() && format != ResultFormat::csv) {
+        throw_usage("--format with --shard: a shard writes shard.json; give --format to `marops sweep merge`");
+      }
       if (o->mpi) {
         if (!o->shard.empty()) throw_usage("--mpi and --shard do not combine: MPI already spreads the cases over its ranks");
-        return run_sweep_mpi(o->file, o->out, o->quiet, o->keep_runs);
+        return run_sweep_mpi(o->file, o->out, o->quiet, o->keep_runs, format);
       }
       const bool sharded = !o->shard.empty();
       const Shard shard = sharded ? shard_option(o->shard) : Shard{};
-      return run_sweep(o->file, o->out, o->jobs_or_cores(), o->quiet, o->keep_runs, shard, sharded);
+      return run_sweep(o->file, o->out, o->jobs_or_cores(), o->quiet, o->keep_runs, shard, sharded, format);
     });
   });
 }

@@ -4,6 +4,7 @@
 #include "marops/core/error.hpp"
 #ifdef MAROPS_HAVE_HDF5
 #include "hdf5/hdf5_run_writer.hpp"
+#include "hdf5/hdf5_table_writer.hpp"
 #endif
 
 namespace marops::app {
@@ -40,6 +41,16 @@ std::unique_ptr<ResultWriter> result_writer(ResultFormat format, const std::stri
   if (format == ResultFormat::hdf5) result_format("hdf5");  // refused
 #endif
   return std::make_unique<CsvWriter>(path);
+}
+
+void write_hdf5_table(const std::string& path, const ResultTable& table) {
+#ifdef MAROPS_HAVE_HDF5
+  hdf5::write_table(path, table);
+#else
+  (void)path;
+  (void)table;
+  result_format("hdf5");  // refused
+#endif
 }
 
 }  // namespace marops::app

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "marops/core/result_writer.hpp"
+#include "result_table.hpp"
 
 namespace marops::app {
 
@@ -33,5 +34,8 @@ struct RunInfo {
 
 // The writer of a run's results file at path.
 std::unique_ptr<ResultWriter> result_writer(ResultFormat format, const std::string& path, const RunInfo& info);
+
+// Writes a table (sweep.h5) as HDF5; refused (Error usage) when this marops was built without HDF5.
+void write_hdf5_table(const std::string& path, const ResultTable& table);
 
 }  // namespace marops::app

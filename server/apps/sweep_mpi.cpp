@@ -29,7 +29,7 @@ namespace marops::app {
 
 bool mpi_available() { return false; }
 
-int run_sweep_mpi(const std::string&, const std::string&, bool, bool) {
+int run_sweep_mpi(const std::string&, const std::string&, bool, bool, ResultFormat) {
   throw_usage("--mpi: this marops was built without MPI (install an MPI, e.g. Debian's libopenmpi-dev, and rebuild "
               "with -DMAROPS_WITH_MPI=ON); --shard K/N runs a sweep in parts without it");
 }
@@ -104,7 +104,7 @@ void worker(const Sweep& sweep, const SweepDesign& design, const SweepLayout& la
 
 bool mpi_available() { return true; }
 
-int run_sweep_mpi(const std::string& path, const std::string& out_dir, bool quiet, bool keep_runs) {
+int run_sweep_mpi(const std::string& path, const std::string& out_dir, bool quiet, bool keep_runs, ResultFormat format) {
   MpiSession mpi;
   const bool root = mpi.rank == 0;
   // Every rank reads the sweep and checks the first case: deterministic, so all of them agree; only rank 0 reports.
@@ -169,7 +169,7 @@ int run_sweep_mpi(const std::string& path, const std::string& out_dir, bool quie
   }
   local.join();
   bar.finish();
-  return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet) == 0 ? 0 : 1;
+  return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet, format) == 0 ? 0 : 1;
 }
 
 #endif

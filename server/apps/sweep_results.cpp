@@ -12,6 +12,7 @@
 #include "marops/core/error.hpp"
 #include "plot/box_plot.hpp"
 #include "sweep_statistics.hpp"
+#include "sweep_table.hpp"
 
 namespace marops::app {
 
@@ -97,6 +98,28 @@ void write_seed_summary(const Sweep& sweep, const SweepDesign& design, const std
   }
 }
 
+// sweep.csv: one row per case, its design columns, every statistic column and the error.
+void write_sweep_csv(const Sweep& sweep, const SweepDesign& design, const std::vector<std::string>& columns,
+                     const std::vector<CaseResult>& results, const fs::path& csv_path) {
+  const auto& cases = design.cases;
+  std::ofstream csv(csv_path);
+  if (!csv) throw Error(ErrorCategory::io, "cannot write '" + csv_path.string() + "'");
+  csv << "case";
+  design_header(csv, sweep, true);
+  for (const auto& n : columns) csv << "," << n;
+  csv << ",error\n" << std::setprecision(10);
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const CaseResult& r = results[c];
+    csv << c;
+    design_cells(csv, sweep, design, cases[c], true);
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (r.error.empty()) cell(csv, r.values[k]);
+      else csv << ",";
+    }
+    csv << "," << (r.error.empty() ? "" : csv_quoted("failed: " + r.error)) << "\n";
+  }
+}
+
 }  // namespace
 
 nlohmann::json case_to_json(std::size_t index, const CaseResult& r) {
@@ -121,31 +144,19 @@ std::pair<std::size_t, CaseResult> case_from_json(const nlohmann::json& j) {
 }
 
 std::size_t write_sweep_outputs(const Sweep& sweep, const SweepDesign& design, const SweepLayout& layout,
-                                const std::vector<CaseResult>& results, const std::string& out_dir, bool quiet) {
+                                const std::vector<CaseResult>& results, const std::string& out_dir, bool quiet,
+                                ResultFormat format) {
   const auto& cases = design.cases;
   const auto columns = column_names(sweep, layout);
   fs::create_directories(out_dir);
-  const fs::path csv_path = fs::path(out_dir) / "sweep.csv";
-  std::ofstream csv(csv_path);
-  if (!csv) throw Error(ErrorCategory::io, "cannot write '" + csv_path.string() + "'");
-  csv << "case";
-  design_header(csv, sweep, true);
-  for (const auto& n : columns) csv << "," << n;
-  csv << ",error\n" << std::setprecision(10);
+  const fs::path table_path = fs::path(out_dir) / sweep_statistics_file(format);
+  if (format == ResultFormat::hdf5) write_hdf5_table(table_path.string(), sweep_table(sweep, design, layout, results));
+  else write_sweep_csv(sweep, design, columns, results, table_path);
   std::size_t failed = 0;
   for (std::size_t c = 0; c < cases.size(); ++c) {
-    const CaseResult& r = results[c];
-    csv << c;
-    design_cells(csv, sweep, design, cases[c], true);
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      if (r.error.empty()) cell(csv, r.values[k]);
-      else csv << ",";
-    }
-    csv << "," << (r.error.empty() ? "" : csv_quoted("failed: " + r.error)) << "\n";
-    if (!r.error.empty()) {
-      ++failed;
-      std::cerr << "case " << c << " (" << cases[c].label << ") failed: " << r.error << "\n";
-    }
+    if (results[c].error.empty()) continue;
+    ++failed;
+    std::cerr << "case " << c << " (" << cases[c].label << ") failed: " << results[c].error << "\n";
   }
   if (!sweep.seeds.empty()) write_seed_summary(sweep, design, columns, results, fs::path(out_dir) / "sweep_seeds.csv");
   // The box plot shows every case that ran; a failed case keeps its place, marked "failed".
@@ -175,7 +186,7 @@ std::size_t write_sweep_outputs(const Sweep& sweep, const SweepDesign& design, c
   }
   if (!quiet) {
     std::cout << "sweep: " << cases.size() << " cases, " << failed << " failed\n"
-              << "  " << csv_path.string() << "\n";
+              << "  " << table_path.string() << "\n";
     if (!sweep.seeds.empty()) std::cout << "  " << (fs::path(out_dir) / "sweep_seeds.csv").string() << "\n";
     if (plotted) std::cout << "  " << (fs::path(out_dir) / "boxplot.svg").string() << "\n";
     for (std::size_t c = 0; c < cases.size(); ++c) {
@@ -208,7 +219,7 @@ void write_shard(const std::string& out_dir, const std::string& sweep_path, cons
   out << j.dump() << "\n";
 }
 
-std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir, bool quiet) {
+std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir, bool quiet, ResultFormat format) {
   if (dirs.empty()) throw_usage("sweep merge: no shard folders given");
   nlohmann::json first;
   std::vector<CaseResult> results;
@@ -257,7 +268,7 @@ std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string
   const SweepDesign design = design_sweep(sweep);
   SweepLayout layout{first.at("variables").get<std::vector<std::string>>(), first.at("specs").get<std::vector<std::size_t>>()};
   if (design.cases.size() != results.size()) throw_usage("sweep merge: the shards' case count does not match their sweep file");
-  return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet);
+  return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet, format);
 }
 
 }  // namespace marops::app

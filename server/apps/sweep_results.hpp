@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "result_format.hpp"
 #include "sweep_design.hpp"
 #include "sweep_file.hpp"
 
@@ -31,10 +32,11 @@ struct SweepLayout {
 nlohmann::json case_to_json(std::size_t index, const CaseResult& r);
 std::pair<std::size_t, CaseResult> case_from_json(const nlohmann::json& j);
 
-// Writes sweep.csv, sweep_seeds.csv (when the sweep has seeds) and boxplot.svg into out_dir and prints the summary
-// unless quiet. Returns the number of failed cases.
+// Writes sweep.csv (sweep.h5 with ResultFormat::hdf5, docs/results.md), sweep_seeds.csv (when the sweep has seeds) and
+// boxplot.svg into out_dir and prints the summary unless quiet. Returns the number of failed cases.
 std::size_t write_sweep_outputs(const Sweep& sweep, const SweepDesign& design, const SweepLayout& layout,
-                                const std::vector<CaseResult>& results, const std::string& out_dir, bool quiet);
+                                const std::vector<CaseResult>& results, const std::string& out_dir, bool quiet,
+                                ResultFormat format = ResultFormat::csv);
 
 // A shard's output (shard.json in out_dir): the sweep file's path and text, the shard, the layout and its cases.
 void write_shard(const std::string& out_dir, const std::string& sweep_path, const std::string& sweep_text,
@@ -42,6 +44,7 @@ void write_shard(const std::string& out_dir, const std::string& sweep_path, cons
 
 // `marops sweep merge DIR...`: joins the shards' results (every case exactly once, every shard of the same sweep file
 // and layout), copies their runs/ folders and writes what the unsharded sweep writes. Returns the number of failed cases.
-std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir, bool quiet);
+std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir, bool quiet,
+                         ResultFormat format = ResultFormat::csv);
 
 }  // namespace marops::app

@@ -112,6 +112,10 @@ Handle write_dataset(hid_t parent, const std::string& name, const std::vector<st
   return whole(parent, name, H5T_NATIVE_INT64, values.size(), values.data(), path);
 }
 
+Handle write_dataset(hid_t parent, const std::string& name, const std::vector<std::uint64_t>& values, const std::string& path) {
+  return whole(parent, name, H5T_NATIVE_UINT64, values.size(), values.data(), path);
+}
+
 Handle write_dataset(hid_t parent, const std::string& name, const std::vector<std::string>& values, const std::string& path) {
   const Handle t = text_type(path);
   const auto p = c_strings(values);

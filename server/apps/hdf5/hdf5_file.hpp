@@ -47,6 +47,7 @@ void attribute(hid_t object, const std::string& name, const std::vector<std::str
 // Whole one-dimensional datasets.
 Handle write_dataset(hid_t parent, const std::string& name, const std::vector<double>& values, const std::string& path);
 Handle write_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& values, const std::string& path);
+Handle write_dataset(hid_t parent, const std::string& name, const std::vector<std::uint64_t>& values, const std::string& path);
 Handle write_dataset(hid_t parent, const std::string& name, const std::vector<std::string>& values, const std::string& path);
 
 // A float64 dataset of unlimited length, chunked by chunk_rows, empty at first; append() extends it.
