@@ -38,9 +38,13 @@ TableColumn column(std::vector<std::string> path, std::vector<TableAttribute> at
 
 ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const SweepLayout& layout,
                         const std::vector<CaseResult>& results) {
-  const Scenario s = load_scenario(sweep.scenario, models::builtin_registry(), case_overrides(sweep, design, design.cases.front()));
+  const Scenario s =
+      load_scenario(sweep.scenario, models::builtin_registry(), case_overrides(sweep, design, design.cases.front()));
   const System& system = s.execution->system();
-  const auto info = [&](const std::string& name) -> const VariableDescription& { return system.variable(system.resolve(name)); };
+  const auto info = [&](const std::string& name) -> const VariableDescription& {
+    return system.variable(system.resolve(name));
+  };
+  const auto text = [](const char* t) { return std::string(t); };
   const auto& cases = design.cases;
   const std::size_t n = cases.size();
 
@@ -59,7 +63,7 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
 
   std::vector<std::int64_t> index(n);
   for (std::size_t c = 0; c < n; ++c) index[c] = static_cast<std::int64_t>(c);
-  t.columns.push_back(column({"case"}, {{"unit", std::string("1")}, {"description", std::string("case number (sweep.csv: case)")}}, index));
+  t.columns.push_back(column({"case"}, {{"unit", text("1")}, {"description", text("case number (sweep.csv: case)")}}, index));
 
   for (std::size_t f = 0; f < sweep.factors.size(); ++f) {
     const Factor& factor = sweep.factors[f];
@@ -68,8 +72,10 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
     std::vector<std::string> units;
     for (const auto& v : factor.variables) units.push_back(info(v).unit);
     t.columns.push_back(column({"factors", factor.name, "level"},
-                               {{"name", factor.name}, {"description", "level of factor " + factor.name + " (sweep.csv: " + factor.name + ")"},
-                                {"variables", factor.variables}, {"units", units}},
+                               {{"name", factor.name},
+                                {"description", "level of factor " + factor.name + " (sweep.csv: " + factor.name + ")"},
+                                {"variables", factor.variables},
+                                {"units", units}},
                                labels));
     for (std::size_t k = 0; k < factor.variables.size(); ++k) {
       std::vector<double> values(n);
@@ -85,7 +91,8 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
   if (sweep.sampling) {
     std::vector<std::int64_t> sample(n);
     for (std::size_t c = 0; c < n; ++c) sample[c] = static_cast<std::int64_t>(cases[c].sample);
-    t.columns.push_back(column({"sample"}, {{"unit", std::string("1")}, {"description", std::string("sample number (sweep.csv: sample)")}}, sample));
+    t.columns.push_back(
+        column({"sample"}, {{"unit", text("1")}, {"description", text("sample number (sweep.csv: sample)")}}, sample));
     const auto& vars = sweep.sampling->variables;
     for (std::size_t k = 0; k < vars.size(); ++k) {
       std::vector<double> values(n);
@@ -93,16 +100,21 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
       std::vector<std::string> units;
       for (const auto& v : vars[k].variables) units.push_back(info(v).unit);
       t.columns.push_back(column({"samples", vars[k].name},
-                                 {{"name", vars[k].name}, {"unit", vars[k].scale == 1.0 ? units.front() : std::string("")},
-                                  {"description", "sampled value in the sweep file's unit; each variable gets it times scale"},
-                                  {"scale", vars[k].scale}, {"variables", vars[k].variables}, {"units", units}},
+                                 {{"name", vars[k].name},
+                                  {"unit", vars[k].scale == 1.0 ? units.front() : text("")},
+                                  {"description", text("sampled value in the sweep file's unit; each variable gets it "
+                                                       "times scale")},
+                                  {"scale", vars[k].scale},
+                                  {"variables", vars[k].variables},
+                                  {"units", units}},
                                  values));
     }
   }
   if (!sweep.seeds.empty()) {
     std::vector<std::uint64_t> seed(n);
     for (std::size_t c = 0; c < n; ++c) seed[c] = sweep.seeds[cases[c].seed_index];
-    t.columns.push_back(column({"seed"}, {{"unit", std::string("1")}, {"description", std::string("the case's random seed (sweep.csv: seed)")}}, seed));
+    t.columns.push_back(
+        column({"seed"}, {{"unit", text("1")}, {"description", text("the case's random seed (sweep.csv: seed)")}}, seed));
   }
 
   std::size_t k = 0;
@@ -126,7 +138,7 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
   }
   std::vector<std::string> errors(n);
   for (std::size_t c = 0; c < n; ++c) errors[c] = results[c].error.empty() ? "" : "failed: " + results[c].error;
-  t.columns.push_back(column({"error"}, {{"description", std::string("empty, or why the case failed (sweep.csv: error)")}}, errors));
+  t.columns.push_back(column({"error"}, {{"description", text("empty, or why the case failed (sweep.csv: error)")}}, errors));
   return t;
 }
 

@@ -127,6 +127,12 @@ Handle create_extendible(hid_t parent, const std::string& name, hsize_t chunk_ro
   Handle s(check(H5Screate_simple(1, &zero, &unlimited), "creating a dataspace", path), H5Sclose);
   Handle plist(check(H5Pcreate(H5P_DATASET_CREATE), "creating a property list", path), H5Pclose);
   check(H5Pset_chunk(plist.get(), 1, &chunk_rows), "setting the chunk size", path);
+  // Byte shuffle and deflate (zlib, level 1), which h5py, MATLAB and every HDF5 build read: constant and slowly varying
+  // columns shrink to a fraction; left out where this HDF5 has no deflate.
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+    check(H5Pset_shuffle(plist.get()), "setting the shuffle filter", path);
+    check(H5Pset_deflate(plist.get(), 1), "setting the deflate filter", path);
+  }
   return Handle(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, s.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
                       "creating dataset " + name, path),
                 H5Dclose);
