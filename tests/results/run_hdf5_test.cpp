@@ -24,6 +24,8 @@ namespace fs = std::filesystem;
 
 const std::string msd = source("scenarios/examples/mass_spring_damper.json");
 
+#ifdef MAROPS_HAVE_HDF5
+
 // A scenario whose run fails at t = 5 s: a force of 1e308 N stops CVODE's corrector (exit code 1, rows kept). Every
 // step is recorded, so the 5001 rows span several flushes (every 1024 rows).
 const char* failing_scenario = R"({
@@ -63,8 +65,6 @@ std::size_t bit_differences(const std::vector<double>& a, const std::vector<doub
   for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(double)) == 0 ? 0 : 1;
   return n;
 }
-
-#ifdef MAROPS_HAVE_HDF5
 
 // results.csv and results.h5 of the same scenario and options, each in its own folder.
 void run_both(const std::string& args, const fs::path& dir, int expected_exit) {
