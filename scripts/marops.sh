@@ -18,11 +18,13 @@ jobs="${JOBS:-$(nproc)}"
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libsundials-dev libboost-dev libboost-system-dev nlohmann-json3-dev libwebsocketpp-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-jsonschema chromium
-          libpugixml-dev libzip-dev zipcmp zipmerge ziptool)
-# (FMU import: pugixml reads modelDescription.xml, libzip unzips; libzip's CMake config needs its three tools.)
+          libpugixml-dev libzip-dev zipcmp zipmerge ziptool libhdf5-dev)
+# (FMU import: pugixml reads modelDescription.xml, libzip unzips; libzip's CMake config needs its three tools. HDF5's C
+# library writes `--format hdf5`; CMake builds without it when it is absent, and then refuses that format.)
 # Only for the tests: clang and libFuzzer build the fuzz harnesses of tests/fuzz (.ci/fuzz); Open MPI builds and tests
 # `marops sweep --mpi` (optional: without it marops builds without MPI and the MPI test is skipped).
-test_packages=(clang-14 libfuzzer-14-dev openmpi-bin libopenmpi-dev)
+# python3-h5py reads results.h5 in a test of tests/results (skipped without it).
+test_packages=(clang-14 libfuzzer-14-dev openmpi-bin libopenmpi-dev python3-h5py)
 
 install_missing() {
   local missing=()
