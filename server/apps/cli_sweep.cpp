@@ -111,7 +111,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "sweep", "Run a scenario for every case of a sweep file (factor levels x random samples x seeds) and summarize "
                "outputs (docs/campaigns.md)");
   add_campaign_options(*sweep, *o, "SWEEP", "Sweep file (JSON; see docs/campaigns.md)",
-                       "Output folder: sweep.csv, sweep_seeds.csv (with seeds), boxplot.svg; shard.json with --shard",
+                       "Output folder: sweep.csv (or sweep.h5), sweep_seeds.csv (with seeds), boxplot.svg; shard.json "
+                       "with --shard",
                        "Runs in parallel (default: the number of cores; with --mpi, 1 per rank)");
   const std::string format_help = std::string("Format of the statistics: csv (sweep.csv) or hdf5 (sweep.h5 in its place, "
                                               "docs/results.md); sweep_seeds.csv and boxplot.svg either way") +

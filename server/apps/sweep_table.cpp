@@ -101,7 +101,7 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
       for (const auto& v : vars[k].variables) units.push_back(info(v).unit);
       t.columns.push_back(column({"samples", vars[k].name},
                                  {{"name", vars[k].name},
-                                  {"unit", vars[k].scale == 1.0 ? units.front() : text("")},
+                                  {"unit", vars[k].scale == 1.0 && !units.empty() ? units.front() : text("")},
                                   {"description", text("sampled value in the sweep file's unit; each variable gets it "
                                                        "times scale")},
                                   {"scale", vars[k].scale},

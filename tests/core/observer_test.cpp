@@ -51,6 +51,44 @@ TEST(CsvRecorder, WritesHeaderRowsAndDecimation) {
   EXPECT_EQ(recorder->rows_written(), 3);
 }
 
+// A writer that counts what the Recorder hands it: any format sees the same rows and the same flush points.
+class CountingWriter : public ResultWriter {
+ public:
+  struct Counts {
+    std::size_t columns = 0, rows = 0;
+    std::vector<std::size_t> flushed_at;  // rows written at each flush
+    double last_value = -1;
+  };
+  explicit CountingWriter(Counts& counts) : counts_(counts) {}
+  void open(const System&, const std::vector<std::string>& columns) override { counts_.columns = columns.size(); }
+  void write_row(time_ns, const double* values) override {
+    ++counts_.rows;
+    counts_.last_value = values[0];
+  }
+  void flush() override { counts_.flushed_at.push_back(counts_.rows); }
+  const std::string& path() const override { return path_; }
+
+ private:
+  Counts& counts_;
+  std::string path_ = "(counting)";
+};
+
+TEST(Recorder, HandsRowsToItsWriterAndFlushesEvery1024RowsAndAtTheEnd) {
+  auto e = clock_and_gain();
+  CountingWriter::Counts counts;
+  auto recorder = std::make_shared<Recorder>(std::make_unique<CountingWriter>(counts), std::vector<std::string>{"clock.t"});
+  e->add_observer(recorder);
+  e->initialize();
+  for (int k = 0; k < 2500; ++k) e->step();
+  e->terminate();
+  EXPECT_EQ(counts.columns, 1u);
+  EXPECT_EQ(counts.rows, 2501u);  // the initial row and one per step
+  EXPECT_EQ(recorder->rows_written(), 2501);
+  EXPECT_EQ(counts.flushed_at, (std::vector<std::size_t>{1024, 2048, 2501}));
+  EXPECT_EQ(counts.last_value, 625.0);  // clock.t after 2500 steps of 0.25 s
+  EXPECT_EQ(recorder->path(), "(counting)");
+}
+
 TEST(CsvRecorder, PatternMatchingNothingIsAnError) {
   auto e = clock_and_gain();
   auto recorder = std::make_shared<CsvRecorder>("/tmp/unused.csv", std::vector<std::string>{"crane.*"});
