@@ -23,12 +23,18 @@ cmake_minimum_required(VERSION 3.25)
 # the same either way) and the crane's CVODE from 2.11 to 1.14 steps per macro step (docs/models/crane.md).
 # With ship_motion_extrapolation 2 the crane's old extrapolation is kept, not its old bits. The pins below are of both
 # changes together (the roll damping and the speed-up were made side by side and merged).
+# Re-pinned for issue 12 (the crane's error-test failures in two seas): the vessel's force RAO is interpolated in
+# heading by a periodic cubic Hermite (Catmull-Rom tangents) instead of linearly, and each component's coefficient is
+# carried from its look-up heading to the state's heading to second order inside every right-hand-side call, so the
+# wave load no longer jumps at a look-up (docs/models/vessel.md, "First-order wave forces"). Against the same 60 s at
+# a 1 ms base step the wire tension's worst deviation over 10-60 s is 0.25 N (was 0.31 N); the frequency-domain
+# comparison of tests/vessel/vessel_cummins_test.cpp at 45 deg roll moved from +3.5 % to -0.2 %.
 # Usage: cmake -DMAROPS_BIN=... -DSOURCE_DIR=... -DWORK_DIR=... -P pinned_results.cmake
 file(STRINGS ${SOURCE_DIR}/tests/cli/data/pinned_outputs.txt outputs)
 list(JOIN outputs "," record)
 set(cases
-  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|991f90e9791faee52fc8761a8e9c48db0a24163be55829497a25f86e6800e475"
-  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||b3ca2cd03a41d20a222f43f544dd53ec332278f267a6a5491e483afeff541973")
+  "gunnerus_crane_120s|scenarios/gunnerus_crane.json|--duration,120|75e858bc29fe931b7bb5eeb4ed4b850ba91ae92547ff19fd31f1d75f4676f2e2"
+  "case2_crane_operations|scenarios/case_studies/case2_crane_operations.json||2a95995077f98fb04bbe3f17529bffe90a7195765ab34be0a61f92d7745459b6")
 set(failed 0)
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")

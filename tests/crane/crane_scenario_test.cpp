@@ -1,5 +1,6 @@
 // The crane's example scenarios load through the scenario loader and do what they say.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -65,11 +66,12 @@ struct CraneSolverLoad {
 // The crane's CVODE in the full ship chain of gunnerus_crane.json (vessel in 100 wave components, DP on at 50 s, the
 // crane taking the ship's motion and loading it): internal steps and error-test failures per macro step over the
 // first `duration_s` (the counters are deterministic, so this is not a timing test).
-CraneSolverLoad coupled_crane_solver_load(double duration_s, const std::string& extrapolation_order) {
+CraneSolverLoad coupled_crane_solver_load(double duration_s, const std::string& extrapolation_order,
+                                          const std::string& scenario = "gunnerus_crane.json") {
   marops::ScenarioOverrides overrides;
   overrides.duration_s = duration_s;
   overrides.sets.emplace_back("crane.ship_motion_extrapolation", extrapolation_order, "test");
-  auto s = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_crane.json",
+  auto s = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/" + scenario,
                                  marops::models::builtin_registry(), overrides);
   auto& e = *s.execution;
   e.initialize();
@@ -97,4 +99,17 @@ TEST(CraneScenario, CoupledCraneSolverStaysUnderIssue12StepAndFailureBounds) {
   const CraneSolverLoad second = coupled_crane_solver_load(120.0, "2");
   EXPECT_GT(second.failures_per_macro, 0.1) << "steps " << second.steps_per_macro;
   EXPECT_GT(second.failures_per_macro, 5.0 * third.failures_per_macro);
+}
+
+// The same bounds in the trial's day (scenarios/examples/two_seas.json: two spread seas, boom out to starboard). The
+// wave-frequency yaw there renews the vessel's RAO look-up about twice a second; before the look-up carried its
+// heading derivatives, every renewal made the wave load jump (docs/models/vessel.md, "First-order wave forces") and
+// the payload's Adams method failed its error test there: 1.75 internal steps and 0.124 failures per macro step over
+// 600 s. Measured now: 1.01 and 0.001.
+TEST(CraneScenario, CoupledCraneSolverStaysUnderIssue12BoundsInTwoSpreadSeas) {
+  const CraneSolverLoad load = coupled_crane_solver_load(120.0, "3", "examples/two_seas.json");
+  EXPECT_LT(load.steps_per_macro, 1.5);
+  EXPECT_LT(load.failures_per_macro, 0.1);
+  std::printf("two_seas: %.4f internal steps, %.5f error-test failures per macro step\n", load.steps_per_macro,
+              load.failures_per_macro);
 }

@@ -63,7 +63,7 @@ TEST(ForceRao, PortAndStarboardSeasAreMirrorImages) {
   }
 }
 
-TEST(ForceRao, InterpolationIsBilinearAndPeriodicInHeading) {
+TEST(ForceRao, InterpolationIsLinearInFrequencyAndCubicPeriodicInHeading) {
   ForceRaoTable t;
   t.omegas = {1.0, 2.0};
   t.headings = {0.0, 0.5 * pi, pi, 1.5 * pi};
@@ -71,14 +71,54 @@ TEST(ForceRao, InterpolationIsBilinearAndPeriodicInHeading) {
   for (std::size_t iw = 0; iw < 2; ++iw)
     for (std::size_t ih = 0; ih < 4; ++ih) t.re(iw, ih, 2) = 10.0 * iw + ih;
   double out[12];
+  // At omega 1.5 the nodes are 5 + ih. Midway in (0, pi/2): the Hermite cubic through y0 = 5, y1 = 6 with the
+  // Catmull-Rom tangents m0 = (6 - 8) / pi (the node before is ih 3, wrapped to -pi/2) and m1 = (7 - 5) / pi gives
+  // (y0 + y1) / 2 + (pi/2) (m0 - m1) / 8 = 5.5 - 0.25.
   t.interpolate(1.5, 0.25 * pi, out);
-  EXPECT_NEAR(out[4], 5.5, 1e-12);
-  t.interpolate(1.0, 1.75 * pi, out);  // between 3 pi/2 (3) and 2 pi = 0 (0)
+  EXPECT_NEAR(out[4], 5.25, 1e-12);
+  t.interpolate(1.5, pi, out);  // at a node: the node's value
+  EXPECT_NEAR(out[4], 7.0, 1e-12);
+  // Midway in the wrapping interval (3 pi/2, 2 pi): y0 = 3, y1 = 0 (ih 0), m0 = (0 - 2) / pi, m1 = (1 - 3) / pi: 1.5.
+  t.interpolate(1.0, 1.75 * pi, out);
   EXPECT_NEAR(out[4], 1.5, 1e-12);
   t.interpolate(1.0, -0.25 * pi, out);  // the same heading, wrapped
   EXPECT_NEAR(out[4], 1.5, 1e-12);
   t.interpolate(5.0, 0.0, out);  // clamped in frequency
   EXPECT_NEAR(out[4], 10.0, 1e-12);
+}
+
+TEST(ForceRao, HeadingSlopeCarriesTheInterpolationInsideItsInterval) {
+  // The vessel evaluates its wave coefficients at its own heading as value + slope (beta' - beta). Data linear in the
+  // heading over the four nodes around the interval are interpolated exactly (Catmull-Rom tangents are then the
+  // line's slope), so that is the interpolation at beta' to rounding, and the slope is the line's (here d/dbeta of
+  // 10 iw + ih (1 + iw) over pi/2 per heading step, blended in omega).
+  ForceRaoTable t;
+  t.omegas = {1.0, 2.0};
+  t.headings = {0.0, 0.5 * pi, pi, 1.5 * pi};
+  t.resize(2, 4);
+  for (std::size_t iw = 0; iw < 2; ++iw)
+    for (std::size_t ih = 0; ih < 4; ++ih) {
+      t.re(iw, ih, 2) = 10.0 * iw + ih * (1.0 + iw);
+      t.im(iw, ih, 5) = -3.0 * ih + iw;
+    }
+  double value[12], slope[12], moved[12];
+  const double beta = 0.6 * pi, delta = 0.3;  // both inside (pi/2, pi)
+  t.interpolate(1.25, beta, value, slope);
+  t.interpolate(1.25, beta + delta, moved);
+  for (int k = 0; k < 12; ++k) EXPECT_NEAR(value[k] + slope[k] * delta, moved[k], 1e-12) << k;
+  EXPECT_NEAR(slope[4], (0.75 * 1.0 + 0.25 * 2.0) / (0.5 * pi), 1e-12);
+  EXPECT_NEAR(slope[11], -3.0 / (0.5 * pi), 1e-12);
+  // Midway in the wrapping interval (3 pi/2, 2 pi), omega 1: y0 = 3, y1 = 0, span m0 = span m1 = -1; the cubic's
+  // derivative there is (3/2 (y1 - y0) - (span m0 + span m1) / 4) / span = (-4.5 + 0.5) / (pi/2).
+  t.interpolate(1.0, 1.75 * pi, value, slope);
+  EXPECT_NEAR(slope[4], -4.0 / (0.5 * pi), 1e-12);
+  // The slope is the derivative: a central difference of the values agrees to its O(d^2) error.
+  double plus[12], minus[12];
+  const double d = 1e-5;
+  t.interpolate(1.0, 1.6 * pi + d, plus);
+  t.interpolate(1.0, 1.6 * pi - d, minus);
+  t.interpolate(1.0, 1.6 * pi, value, slope);
+  EXPECT_NEAR(slope[4], (plus[4] - minus[4]) / (2.0 * d), 1e-7);
 }
 
 TEST(ForceRao, CsvRoundTripAndErrors) {

@@ -41,8 +41,8 @@ void configure(Harness& h, bool linear) {
   }
 }
 
-// Linear interpolation of the database in frequency, and of the excitation also in heading (bilinear in the real and
-// imaginary parts, as the model's tables do).
+// Linear interpolation of the database in frequency; the excitation in heading by the periodic cubic Hermite with
+// Catmull-Rom tangents, in the real and imaginary parts, as the model's tables do (written out here again).
 struct FrequencyPoint {
   sk::Matrix6d a, b;
   sk::Vector6cd x;
@@ -53,19 +53,26 @@ FrequencyPoint at_frequency(const sk::HydroDatabase& db, double w, double beta) 
   while (i + 2 < f.size() && f[i + 1] < w) ++i;
   const double s = std::clamp((w - f[i]) / (f[i + 1] - f[i]), 0.0, 1.0);
   const auto& h = db.headings_rad;
-  std::size_t j = h.size() - 1;
-  for (std::size_t k = 0; k < h.size(); ++k)
-    if (h[k] <= beta + 1e-12) j = k;
-  const std::size_t j1 = (j + 1) % h.size();
-  const double h1 = j1 == 0 ? h[0] + 2 * pi : h[j1];
-  const double u = std::clamp((beta - h[j]) / (h1 - h[j]), 0.0, 1.0);
+  const int n = static_cast<int>(h.size());
+  const double b = std::fmod(std::fmod(beta, 2 * pi) + 2 * pi, 2 * pi);
+  int j = -1;  // the node at or below b; -1 wraps to the last heading minus 2 pi
+  for (int k = 0; k < n; ++k)
+    if (h[static_cast<std::size_t>(k)] <= b) j = k;
+  // Node k (any integer): heading h[k mod n] plus 2 pi per wrap.
+  const auto node = [&](int k) { return static_cast<std::size_t>(((k % n) + n) % n); };
+  const auto angle = [&](int k) { return h[node(k)] + 2 * pi * std::floor(static_cast<double>(k) / n); };
   FrequencyPoint p;
   p.a = (1 - s) * db.added_mass[i] + s * db.added_mass[i + 1];
   p.b = (1 - s) * db.damping[i] + s * db.damping[i + 1];
-  auto x_at = [&](std::size_t hh) {
-    return (1 - s) * db.excitation[db.at(hh, i)] + s * db.excitation[db.at(hh, i + 1)];
+  auto x_at = [&](int k) {
+    return ((1 - s) * db.excitation[db.at(node(k), i)] + s * db.excitation[db.at(node(k), i + 1)]).eval();
   };
-  p.x = (1 - u) * x_at(j) + u * x_at(j1);
+  const double span = angle(j + 1) - angle(j), u = (b - angle(j)) / span;
+  const sk::Vector6cd m0 = (x_at(j + 1) - x_at(j - 1)) / (angle(j + 1) - angle(j - 1));
+  const sk::Vector6cd m1 = (x_at(j + 2) - x_at(j)) / (angle(j + 2) - angle(j));
+  const double u2 = u * u, u3 = u2 * u;
+  p.x = (2 * u3 - 3 * u2 + 1) * x_at(j) + (u3 - 2 * u2 + u) * span * m0 + (3 * u2 - 2 * u3) * x_at(j + 1) +
+        (u3 - u2) * span * m1;
   return p;
 }
 

@@ -2,6 +2,11 @@
 // single-DOF amplitude; ramps without force jumps; determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <vector>
+
 #include "vessel_harness.hpp"
 
 using namespace vessel_test;
@@ -115,6 +120,49 @@ TEST(VesselWaves, SeaStateChangeRampsWithoutForceJump) {
   EXPECT_GT(before, 0.0);
   EXPECT_LT(after_hs, 3.0 * before);
   EXPECT_LT(after_dir, 3.0 * 3.0 * before);  // after the Hs ramp the sea is 3x higher
+}
+
+TEST(VesselWaves, WaveLoadStaysSmoothWhileTheHeadingSweepsThroughCoefficientRefreshes) {
+  // The RAO coefficients are rebuilt whenever the heading has moved 0.002 rad; between rebuilds their heading slope
+  // carries them to the instantaneous heading, so a rebuild must not show in the load. A yaw moment (a sway force
+  // 20 m forward of the CG) turns the hull through > 0.2 rad, i.e. > 100 rebuilds, in a spread sea. Measure: the
+  // third difference of the heave and pitch loads per 0.01 s step. The loads are narrow-band Gaussian, so is their
+  // third difference, and the largest of ~10^4 samples of a Gaussian lies near 4 sigma = 6 times its median
+  // magnitude (measured: 6.1 and 5.0); we allow 10 times. Rebuilds without the heading derivatives jumped the loads
+  // by dF/dbeta 0.002 (measured largest: 5 000 and 13 000 times the median); carried to first order only (and with
+  // a C1 heading interpolation) the rebuild still showed as (1/2) F'' 0.002^2: 17 and 30 times.
+  Harness h;
+  h.set("wave_spectrum", 1);
+  h.set("wave_height", 2.0);
+  h.set("peak_period", 7.0);
+  h.set("wave_direction", 0.5);
+  h.set("wave_spreading", 3);
+  h.set("wave_spreading_n", 4.0);
+  h.set("additionalBodyForce[0].force.sway", 4.0e4);
+  h.set("additionalBodyForce[0].pointOfAttackRel2APAndBL.xpos", h.get("cg_x_rel_ap") + 20.0);
+  h.set("additionalBodyForce[0].pointOfAttackRel2APAndBL.zpos", h.get("cg_z_rel_bl"));
+  h.initialize();
+  const double heading0 = h.get("cgShipMotion.angularDisplacement.yaw");
+  std::vector<double> heave, pitch;
+  h.run(150.0, 0.01, [&](double t) {
+    if (t <= 30.0) return;
+    heave.push_back(h.get("waveForce.heave"));
+    pitch.push_back(h.get("waveForce.pitch"));
+  });
+  const double turned = std::fabs(h.get("cgShipMotion.angularDisplacement.yaw") - heading0);
+  ASSERT_GT(turned, 0.2) << "the hull must sweep through over 100 coefficient rebuilds";
+  for (const auto* series : {&heave, &pitch}) {
+    const std::vector<double>& f = *series;
+    std::vector<double> d3;
+    for (std::size_t i = 3; i < f.size(); ++i) d3.push_back(std::fabs(f[i] - 3.0 * f[i - 1] + 3.0 * f[i - 2] - f[i - 3]));
+    std::vector<double> sorted = d3;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const double largest = *std::max_element(d3.begin(), d3.end());
+    ASSERT_GT(median, 0.0);
+    EXPECT_LT(largest, 10.0 * median) << (series == &heave ? "heave" : "pitch") << ": median " << median;
+    std::printf("%s: largest third difference %.3g, median %.3g (%.1f times)\n", series == &heave ? "heave" : "pitch", largest, median, largest / median);
+  }
 }
 
 TEST(VesselWaves, WaveElevationOutputMatchesTheEnvironmentAtTheCg) {

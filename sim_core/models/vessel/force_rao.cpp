@@ -46,34 +46,56 @@ void ForceRaoTable::interpolate_frequency(double omega, double* out) const {
   for (std::size_t k = 0; k < nh * 12; ++k) out[k] = a[k] + f * (b[k] - a[k]);
 }
 
-void ForceRaoTable::interpolate(double omega, double beta, double* out) const {
+void ForceRaoTable::interpolate(double omega, double beta, double* out, double* slope, double* curvature) const {
   std::size_t iw;
   double fw;
   bracket(omegas, omega, iw, fw);
   const std::size_t iw1 = omegas.size() > 1 ? iw + 1 : iw;
-  // Periodic heading: wrap into [0, 2 pi) and find the interval (the last one wraps to the first heading).
-  const double b = math::wrap_to_two_pi_closed(beta);
   const std::size_t nh = headings.size();
-  std::size_t ih = 0, ih1 = 0;
-  double fh = 0.0;
-  if (nh > 1) {
-    if (b < headings.front() || b >= headings.back()) {
-      ih = nh - 1;
-      ih1 = 0;
-      const double span = headings.front() + two_pi - headings.back();
-      const double d = b >= headings.back() ? b - headings.back() : b + two_pi - headings.back();
-      fh = d / span;
-    } else {
-      ih = static_cast<std::size_t>(std::upper_bound(headings.begin(), headings.end(), b) - headings.begin()) - 1;
-      ih1 = ih + 1;
-      fh = (b - headings[ih]) / (headings[ih1] - headings[ih]);
+  const auto at = [&](std::size_t w, std::size_t h, int k) {
+    return values[(w * nh + h) * 12 + static_cast<std::size_t>(k)];
+  };
+  // Linear in omega first: the value at each heading node used below.
+  const auto node = [&](std::size_t h, int k) { return at(iw, h, k) + fw * (at(iw1, h, k) - at(iw, h, k)); };
+  if (nh == 1) {
+    for (int k = 0; k < 12; ++k) {
+      out[k] = node(0, k);
+      if (slope) slope[k] = 0.0;
+      if (curvature) curvature[k] = 0.0;
     }
+    return;
   }
+  // Periodic heading: the interval [beta_i, beta_i+1) holding beta, unwrapped (node j is headings[j mod nh] plus
+  // 2 pi per wrap), so that the interval after the last heading runs to the first one plus 2 pi.
+  const double b = math::wrap_to_two_pi_closed(beta);
+  const long n = static_cast<long>(nh);
+  long i;
+  double bu = b;
+  if (b < headings.front()) {
+    i = n - 1;
+    bu = b + two_pi;
+  } else {
+    i = static_cast<long>(std::upper_bound(headings.begin(), headings.end(), b) - headings.begin()) - 1;
+  }
+  const auto angle = [&](long j) {
+    const long wraps = j >= 0 ? j / n : -((-j + n - 1) / n);
+    return headings[static_cast<std::size_t>(j - wraps * n)] + two_pi * static_cast<double>(wraps);
+  };
+  const auto index = [&](long j) { return static_cast<std::size_t>(((j % n) + n) % n); };
+  const double b_m = angle(i - 1), b_0 = angle(i), b_1 = angle(i + 1), b_2 = angle(i + 2);
+  const double span = b_1 - b_0, t = (bu - b_0) / span, t2 = t * t, t3 = t2 * t;
+  // Cubic Hermite in heading with Catmull-Rom tangents (the central difference over the two neighbouring nodes):
+  // C1 in beta, so the wave load of a turning hull has no kink at a table heading, and exact for a linear variation.
+  const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = t3 - 2.0 * t2 + t, h01 = 3.0 * t2 - 2.0 * t3, h11 = t3 - t2;
+  const double d00 = 6.0 * t2 - 6.0 * t, d10 = 3.0 * t2 - 4.0 * t + 1.0, d01 = 6.0 * t - 6.0 * t2, d11 = 3.0 * t2 - 2.0 * t;
+  const double e00 = 12.0 * t - 6.0, e10 = 6.0 * t - 4.0, e01 = 6.0 - 12.0 * t, e11 = 6.0 * t - 2.0;
   for (int k = 0; k < 12; ++k) {
-    const auto at = [&](std::size_t w, std::size_t h) { return values[(w * nh + h) * 12 + static_cast<std::size_t>(k)]; };
-    const double lo = at(iw, ih) + fh * (at(iw, ih1) - at(iw, ih));
-    const double hi = at(iw1, ih) + fh * (at(iw1, ih1) - at(iw1, ih));
-    out[k] = lo + fw * (hi - lo);
+    const double y_m = node(index(i - 1), k), y_0 = node(index(i), k), y_1 = node(index(i + 1), k),
+                 y_2 = node(index(i + 2), k);
+    const double m_0 = (y_1 - y_m) / (b_1 - b_m), m_1 = (y_2 - y_0) / (b_2 - b_0);
+    out[k] = h00 * y_0 + h10 * span * m_0 + h01 * y_1 + h11 * span * m_1;
+    if (slope) slope[k] = (d00 * y_0 + d10 * span * m_0 + d01 * y_1 + d11 * span * m_1) / span;
+    if (curvature) curvature[k] = (e00 * y_0 + e10 * span * m_0 + e01 * y_1 + e11 * span * m_1) / (span * span);
   }
 }
 

@@ -157,7 +157,7 @@ void VesselModel::initialize_model() {
   }
 
   // The coefficients of both sets for every component the environment reserved (all systems).
-  for (int set = 0; set < 2; ++set) coefficients_[set].assign(environment_.components(set).capacity() * 12, 0.0);
+  for (int set = 0; set < 2; ++set) coefficients_[set].assign(environment_.components(set).capacity() * coefficient_stride, 0.0);
   xdot_scratch_.assign(state_size(), 0.0);
 
   cg_x_rel_ap_ = hull_.lcg_rel_ap;

@@ -23,15 +23,22 @@ void VesselModel::rebuild_wave_coefficients(double heading) {
     const auto& comps = environment_.components(s);
     double* c = coefficients_[s].data();
     for (std::size_t i = 0; i < comps.size(); ++i) {
-      rao_.interpolate(comps[i].omega, comps[i].direction + pi - heading, c + 12 * i);
-      for (int k = 0; k < 12; ++k) c[12 * i + static_cast<std::size_t>(k)] *= wave_force_scale_;
+      double* ci = c + coefficient_stride * i;
+      rao_.interpolate(comps[i].omega, comps[i].direction + pi - heading, ci, ci + 12, ci + 24);
+      // beta = direction + pi - psi: d/dpsi = -d/dbeta; the curvature is stored halved (the Taylor term's 1/2).
+      for (int k = 0; k < 12; ++k) {
+        ci[k] *= wave_force_scale_;
+        ci[12 + k] *= -wave_force_scale_;
+        ci[24 + k] *= 0.5 * wave_force_scale_;
+      }
     }
   }
 }
 
 void VesselModel::refresh_wave_coefficients(double t_mid, double heading) {
   // Per component: the RAO at its frequency and its heading relative to the bow (propagation direction = coming-from
-  // direction + pi), times the force scale; refreshed when the sets change or the heading moved by > 0.002 rad.
+  // direction + pi) and its heading derivative, times the force scale; refreshed when the sets change or the heading
+  // moved by > 0.002 rad (compute_waves carries them to the state's heading in between, to second order).
   const bool refresh = environment_.generation() != coefficient_generation_ ||
                        std::fabs(heading - coefficient_heading_) > 0.002;
   if (refresh) rebuild_wave_coefficients(heading);
@@ -115,6 +122,7 @@ void VesselModel::compute_waves(double t, const double* x, double* tau) const {
   ocean::WaveBlend blends[ocean::max_wave_systems];
   const int blend_count = environment_.wave_blends(t, blends);
   const double north = x[0], east = x[1];
+  const double heading_offset = x[5] - coefficient_heading_;  // the coefficients' heading slope carries them here
   const auto& a = environment_.components(0);
   const auto& b = environment_.components(1);
   // cos and sin of every component's phase at (t, north, east), rotated from the anchor of this macro step.
@@ -129,15 +137,19 @@ void VesselModel::compute_waves(double t, const double* x, double* tau) const {
                         int set) {
     const double* cs = wave_cos_[set].data();
     const double* sn = wave_sin_[set].data();
-    double sum[6] = {0, 0, 0, 0, 0, 0};
+    double sum[6] = {0, 0, 0, 0, 0, 0}, slope[6] = {0, 0, 0, 0, 0, 0}, curvature[6] = {0, 0, 0, 0, 0, 0};
     for (std::size_t i = begin; i < end; ++i) {
       const auto& c = comps[i];
       const double amplitude = blend ? w_main * c.amplitude + w_blend * (*blend)[blend_begin + i - begin].amplitude : w_main * c.amplitude;
       const double ac = amplitude * cs[i], as = amplitude * sn[i];
-      const double* f = coef + 12 * i;
-      for (int d = 0; d < 6; ++d) sum[d] += f[2 * d] * ac - f[2 * d + 1] * as;
+      const double* f = coef + coefficient_stride * i;
+      for (int d = 0; d < 6; ++d) {
+        sum[d] += f[2 * d] * ac - f[2 * d + 1] * as;
+        slope[d] += f[12 + 2 * d] * ac - f[12 + 2 * d + 1] * as;
+        curvature[d] += f[24 + 2 * d] * ac - f[24 + 2 * d + 1] * as;
+      }
     }
-    for (int d = 0; d < 6; ++d) tau[d] += sum[d];
+    for (int d = 0; d < 6; ++d) tau[d] += sum[d] + heading_offset * (slope[d] + heading_offset * curvature[d]);
   };
   for (int k = 0; k < blend_count; ++k) {
     const ocean::WaveBlend& w = blends[k];

@@ -11,7 +11,8 @@
 //   omega_rad_s, beta_rad, re_surge, im_surge, re_sway, im_sway, re_heave, im_heave, re_roll, im_roll,
 //   re_pitch, im_pitch, re_yaw, im_yaw
 // over a full rectangular grid (every omega with every beta), omega and beta increasing, beta in [0, 2 pi).
-// Interpolation is bilinear in the real and imaginary parts, clamped in omega, periodic in beta.
+// Interpolation of the real and imaginary parts: linear and clamped in omega, cubic Hermite in beta with Catmull-Rom
+// tangents (C1, periodic).
 #include <complex>
 #include <string>
 #include <vector>
@@ -34,8 +35,10 @@ class ForceRaoTable {
   double im(std::size_t iw, std::size_t ih, int dof) const { return values[((iw * headings.size() + ih) * 6 + dof) * 2 + 1]; }
   void resize(std::size_t n_omega, std::size_t n_heading) { values.assign(n_omega * n_heading * 12, 0.0); }
 
-  // Interpolated RAO at (omega, beta): out[2 dof] = re, out[2 dof + 1] = im, for 6 DOF.
-  void interpolate(double omega, double beta, double* out) const;
+  // Interpolated RAO at (omega, beta): out[2 dof] = re, out[2 dof + 1] = im, for 6 DOF. With slope and curvature:
+  // also its first and second derivatives d/d(beta) in the same layout (the slope is continuous in beta; inside a
+  // heading interval value + slope d + curvature d^2 / 2 is the interpolation at beta + d to third order in d).
+  void interpolate(double omega, double beta, double* out, double* slope = nullptr, double* curvature = nullptr) const;
   // Interpolated in omega only, at every tabulated heading: out[ih * 12 + 2 dof + {0,1}] (size headings * 12).
   void interpolate_frequency(double omega, double* out) const;
 };

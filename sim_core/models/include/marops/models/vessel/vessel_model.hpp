@@ -201,14 +201,18 @@ class VesselModel : public ContinuousComponent {
   double external_body_[6] = {0};  // external forces of this macro step, body axes at the CG
   ForceRaoTable rao_;
   ocean::Environment environment_;
-  // Per wave component and set (0: ramp target, 1: ramp origin): force coefficients (re, im) for 6 DOF at the
-  // heading of the current macro step, per unit amplitude (times wave_force_scale).
+  // Per wave component and set (0: ramp target, 1: ramp origin): force coefficients (re, im) for 6 DOF at
+  // coefficient_heading_, per unit amplitude (times wave_force_scale), then their first and second derivatives with
+  // respect to the heading: the right-hand side evaluates them at its own heading psi as c + d dc/dpsi + d^2/2
+  // d2c/dpsi2, d = psi - coefficient_heading_, so the wave load is continuous in time across a refresh
+  // (docs/models/vessel.md, "First-order wave forces").
+  static constexpr std::size_t coefficient_stride = 36;  // [re, im] x 6 DOF, then d/dpsi and d2/dpsi2 of the same
+  std::vector<double> coefficients_[2];
   // Mean drift force (surge, sway, body axes) for this macro step.
-  std::vector<double> coefficients_[2];  // [component][dof][re, im] = 12 per component
   double drift_body_[2] = {0, 0};
   double drift_yaw_ = 0.0;  // mean yaw moment (database drift only)
   // The RAO coefficients are refreshed when the sets change or the heading moved by more than 0.002 rad since the
-  // last refresh (the RAO changes by < 0.2 % of its magnitude over that: below the table's interpolation error).
+  // last refresh; in between the heading slope carries them (exact inside a table interval).
   std::uint64_t coefficient_generation_ = ~std::uint64_t{0};
   double coefficient_heading_ = 0.0;
   bool drift_ramp_was_active_ = false;
