@@ -40,14 +40,7 @@ using SetDebugLoggingFn = int (*)(Instance, Boolean logging_on, std::size_t n, c
 using SetupExperimentFn = int (*)(Instance, Boolean tolerance_defined, double tolerance, double start_time,
                                   Boolean stop_time_defined, double stop_time);
 using InstanceFn = int (*)(Instance);  // enter/exit initialization mode, terminate, reset
-using GetRealFn = int (*)(Instance, const ValueRef refs[], std::size_t n, double values[]);
-using GetIntegerFn = int (*)(Instance, const ValueRef refs[], std::size_t n, int values[]);
-using GetBooleanFn = int (*)(Instance, const ValueRef refs[], std::size_t n, Boolean values[]);
-using GetStringFn = int (*)(Instance, const ValueRef refs[], std::size_t n, String values[]);
-using SetRealFn = int (*)(Instance, const ValueRef refs[], std::size_t n, const double values[]);
-using SetIntegerFn = int (*)(Instance, const ValueRef refs[], std::size_t n, const int values[]);
-using SetBooleanFn = int (*)(Instance, const ValueRef refs[], std::size_t n, const Boolean values[]);
-using SetStringFn = int (*)(Instance, const ValueRef refs[], std::size_t n, const String values[]);
+// The getters and setters of Real, Integer, Boolean and String: scalar_component.hpp.
 using GetStateFn = int (*)(Instance, State* state);
 using SetStateFn = int (*)(Instance, State state);
 using FreeStateFn = int (*)(Instance, State* state);

@@ -56,9 +56,10 @@ std::string accessor_name(int t) {
 }
 
 const StandardNames<std::uint8_t> fmi3_names{
-    "fmi3", "x86_64-linux", "fmi3InstantiateCoSimulation",
+    "x86_64-linux", "fmi3InstantiateCoSimulation", "fmi3ExitInitializationMode", "fmi3Terminate",
     {"fmi3FreeInstance", "fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState", "fmi3SerializedFMUStateSize",
-     "fmi3SerializeFMUState", "fmi3DeserializeFMUState"}};
+     "fmi3SerializeFMUState", "fmi3DeserializeFMUState"},
+    &v3::status_name, "fmi3"};
 
 class Fmi3Component final : public StandardComponent<std::uint8_t, v3::InstantiateFn> {
  public:
@@ -68,7 +69,7 @@ class Fmi3Component final : public StandardComponent<std::uint8_t, v3::Instantia
     library_.bind(do_step_, "fmi3DoStep");
     std::vector<std::string> types;
     for (int t = 0; t < type_count; ++t) types.push_back(accessor_name(t));
-    library_.bind_accessors("fmi3", types, getters_, setters_);
+    library_.bind_accessors(fmi3_names.accessors, types, getters_, setters_);
     library_.bind(get_binary_, "fmi3GetBinary");
     library_.bind(set_binary_, "fmi3SetBinary");
     library_.require_all();
@@ -145,8 +146,6 @@ class Fmi3Component final : public StandardComponent<std::uint8_t, v3::Instantia
     }
     check(set_binary_(instance_, refs, nr, sizes_.data(), binaries_.data(), n), "fmi3SetBinary");
   }
-
-  const char* status_name(int status) const override { return v3::status_name(status); }
 
  private:
   template <class T>

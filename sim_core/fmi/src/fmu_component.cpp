@@ -1,6 +1,7 @@
 #include "fmu_component.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -18,8 +19,8 @@ std::string FmuComponent::seconds_text(double t) {
   return out.str();
 }
 
-FmuComponent::FmuComponent(FmuDescription fmu, std::string folder, LogSink log)
-    : fmu_(std::move(fmu)), folder_(std::move(folder)), log_(std::move(log)),
+FmuComponent::FmuComponent(FmuDescription fmu, std::string folder, LogSink log, StatusNameFn status_name)
+    : fmu_(std::move(fmu)), folder_(std::move(folder)), log_(std::move(log)), status_name_(status_name),
       declared_([this] { return instance_ + " (FMU " + fmu_.model_name + ")"; }) {
   build_description();
   declared_.add("time_ns", &now_, 1);
@@ -99,19 +100,25 @@ void FmuComponent::terminate() {
 }
 
 void FmuComponent::log(int status, const char* category, const char* message) {
-  const LogRecord r{instance_, category ? category : "", status_name(status), message ? message : ""};
+  const LogRecord r{instance_, category ? category : "", status_name_(status), message ? message : ""};
   if (status >= 2) last_error_ = r.message;
   if (log_) log_(r);
   else std::cerr << "fmu " << r.instance << " [" << r.category << "] " << r.status << ": " << r.message << "\n";
 }
 
+void FmuComponent::log_format(int status, const char* category, const char* format, std::va_list args) {
+  char text[2048];
+  std::vsnprintf(text, sizeof text, format ? format : "", args);
+  log(status, category, text);
+}
+
 void FmuComponent::check(int status, const char* function) {
   if (status == 0) return;
   if (status == 1) {
-    log(1, "marops", (std::string(function) + " returned " + status_name(1)).c_str());
+    log(1, "marops", (std::string(function) + " returned " + status_name_(1)).c_str());
     return;
   }
-  fail(std::string(function) + " at t = " + seconds_text(to_seconds(now_)) + " s returned " + status_name(status) +
+  fail(std::string(function) + " at t = " + seconds_text(to_seconds(now_)) + " s returned " + status_name_(status) +
        (last_error_.empty() ? "" : " (the FMU logged: " + last_error_ + ")"));
 }
 
@@ -194,8 +201,10 @@ void FmuComponent::set_boolean(const value_ref* refs, std::size_t n, const bool*
 
 ComponentState FmuComponent::save_state() const {
   if (!fmu_.can_serialize_state) {
-    throw_usage(instance_ + " (FMU " + fmu_.model_name + "): the FMU cannot save its state (its CoSimulation element "
-                "does not declare canGetAndSetFMUstate and canSerializeFMUstate)");
+    throw_usage(instance_ + " (FMU " + fmu_.model_name + "): the FMU cannot save its state (" +
+                (fmu_.version == 1 ? "FMI 1.0 has no functions to get and set an FMU's state"
+                                   : "its CoSimulation element does not declare canGetAndSetFMUstate and "
+                                     "canSerializeFMUstate") + ")");
   }
   require(state_ == LifecycleState::initialized, "save_state");
   ComponentState s;

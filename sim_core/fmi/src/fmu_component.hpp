@@ -1,9 +1,10 @@
 #pragma once
-// What FMI 2 and FMI 3 imports share: the core's model description built from the FMU's variables, the core's value
-// references (per core type, positions in a table of bindings to FMU value references and array elements), batched
-// get/set grouped per FMI type into one FMU call each, the lifecycle order, the FMU's status and logger, and the
-// serialized FMU state as the opaque entry "fmu_state" of the declared state. Fmi2Component and Fmi3Component make
-// the calls of their standard.
+// What the FMI 1.0, 2.0 and 3.0 imports share: the core's model description built from the FMU's variables, the
+// core's value references (per core type, positions in a table of bindings to FMU value references and array
+// elements), batched get/set grouped per FMI type into one FMU call each, the lifecycle order, the FMU's status and
+// logger, and the serialized FMU state as the opaque entry "fmu_state" of the declared state. Fmi1Component,
+// Fmi2Component and Fmi3Component make the calls of their standard.
+#include <cstdarg>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -16,17 +17,24 @@
 
 namespace marops::fmi {
 
+// The name of a standard's status value ("fmi2Error"); a plain function, so that a message logged while the
+// component is being destroyed (an FMU that logs as its instance is freed) is still named.
+using StatusNameFn = const char* (*)(int status);
+
 class FmuComponent : public Component {
  public:
-  FmuComponent(FmuDescription fmu, std::string folder, LogSink log);
+  FmuComponent(FmuDescription fmu, std::string folder, LogSink log, StatusNameFn status_name);
   ~FmuComponent() override = default;
 
   const ModelDescription& description() const final { return description_; }
   LifecycleState lifecycle_state() const final { return state_; }
   MAROPS_COMPONENT_FINAL_OVERRIDES  // the lifecycle, batched get/set, save/restore (component.hpp)
 
-  // The logger's entry point for both standards (status as the standard numbers it).
+  // The logger's entry point for every standard (status as the standard numbers it).
   void log(int status, const char* category, const char* message);
+  // The same for a printf format and its arguments (the loggers of FMI 1.0 and 2.0), formatted with vsnprintf into a
+  // buffer of 2 KiB (a longer message is cut there).
+  void log_format(int status, const char* category, const char* format, std::va_list args);
 
  protected:
   // The standard's calls. Each throws through check() on a status of discard, error or fatal.
@@ -49,7 +57,6 @@ class FmuComponent : public Component {
                      std::size_t n) = 0;
   virtual std::vector<std::uint8_t> fmu_save() = 0;
   virtual void fmu_restore(const std::vector<std::uint8_t>& bytes) = 0;
-  virtual const char* status_name(int status) const = 0;
 
   // Logs a warning; throws Error(model) "<instance> (FMU <model>): <function> at t = <t> s returned <status>" (with
   // the FMU's last error message) for discard, error and fatal, and marks the component failed.
@@ -83,6 +90,7 @@ class FmuComponent : public Component {
   FmuDescription fmu_;
   std::string folder_;
   LogSink log_;
+  StatusNameFn status_name_;
   ModelDescription description_;
   std::vector<Binding> tables_[4];           // per core VariableType
   std::vector<FmiType> scalar_types_[4];     // the FMI types of scalars among each table, for grouping
