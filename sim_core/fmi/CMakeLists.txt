@@ -1,4 +1,4 @@
-# marops_fmi: FMU import (FMI 2.0 and 3.0 Co-Simulation) as a component of the core. It unzips the FMU (libzip),
+# marops_fmi: FMU import (FMI 1.0, 2.0 and 3.0 Co-Simulation) as a component of the core. It unzips the FMU (libzip),
 # reads modelDescription.xml (pugixml) and loads the platform binary (dlopen), in this process or, with process
 # isolation, in the host executable marops-fmu-host (host/), over shared memory. The core knows nothing of FMI; the
 # config layer creates an imported component for a scenario's "type": "fmu".
@@ -7,10 +7,12 @@ find_package(libzip REQUIRED)
 add_library(marops_fmi
   src/archive.cpp
   src/description.cpp
+  src/description_fmi1.cpp
   src/description_rules.cpp
   src/core_description.cpp
   src/library.cpp
   src/fmu_component.cpp
+  src/fmi1_component.cpp
   src/fmi2_component.cpp
   src/fmi3_component.cpp
   src/channel.cpp

@@ -1,36 +1,14 @@
 // Every validation error of an FMU, from malformed FMUs this test writes with libzip: the message names the file
 // (and the line of modelDescription.xml) and says what was expected.
-#include <zip.h>
-
 #include <fstream>
 
-#include "fmu_test_support.hpp"
-#include "marops/core/error.hpp"
+#include "fmu_zip_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-using Entries = std::vector<std::pair<std::string, std::string>>;
-
-// Writes a zip archive of the given entries (name, content) and returns its path.
-std::string write_zip(const std::string& name, const Entries& entries) {
-  const fs::path dir = fs::path(fmu_test::test_cache()) / "inputs";  // removed with the test's cache
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
-  fs::remove(path);
-  int code = 0;
-  zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
-  if (!z) throw std::runtime_error("cannot create " + path);
-  for (const auto& [entry, content] : entries) {
-    zip_source_t* source = zip_source_buffer(z, content.data(), content.size(), 0);  // read at zip_close
-    if (!source || zip_file_add(z, entry.c_str(), source, ZIP_FL_OVERWRITE) < 0) {
-      throw std::runtime_error(std::string("cannot add ") + entry + ": " + zip_strerror(z));
-    }
-  }
-  if (zip_close(z) != 0) throw std::runtime_error("cannot write " + path);
-  return path;
-}
+using fmu_test::import_error;
+using fmu_test::write_zip;
 
 // An FMI 2.0 Co-Simulation model description around the given ScalarVariable elements.
 std::string md2(const std::string& variables, const std::string& interface = "<CoSimulation modelIdentifier=\"m\"/>",
@@ -45,21 +23,6 @@ std::string md3(const std::string& variables) {
          "  </ModelVariables>\n</fmiModelDescription>\n";
 }
 const std::string real_output = "    <ScalarVariable name=\"y\" valueReference=\"1\" causality=\"output\"><Real/></ScalarVariable>\n";
-
-// The message of the Error(config) that importing the FMU throws ("" when it is accepted).
-std::string import_error(const std::string& path) {
-  marops::fmi::ImportOptions options;
-  options.cache_directory = fmu_test::test_cache();
-  try {
-    marops::fmi::import_fmu(path, options);
-  } catch (const marops::Error& e) {
-    EXPECT_EQ(e.category(), marops::ErrorCategory::config) << e.what();
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_MESSAGE(message, part) EXPECT_NE((message).find(part), std::string::npos) << (message)
 
 }  // namespace
 
@@ -90,10 +53,10 @@ TEST(FmuValidation, NoCoSimulationElement) {
 }
 
 TEST(FmuValidation, OtherFmiVersions) {
-  EXPECT_MESSAGE(import_error(write_zip("v1.fmu", {{"modelDescription.xml", md2(real_output, "", "1.0")}})),
-                 "fmiVersion 1.0 is not supported yet");
+  EXPECT_MESSAGE(import_error(write_zip("v11.fmu", {{"modelDescription.xml", md2(real_output, "", "1.1")}})),
+                 "expected fmiVersion 1.0, 2.0 or 3.x, got '1.1'");
   EXPECT_MESSAGE(import_error(write_zip("v4.fmu", {{"modelDescription.xml", md2(real_output, "", "4.0")}})),
-                 "expected fmiVersion 2.0 or 3.x, got '4.0'");
+                 "expected fmiVersion 1.0, 2.0 or 3.x, got '4.0'");
 }
 
 TEST(FmuValidation, NoBinaryForThisPlatformListsWhatTheFmuHas) {

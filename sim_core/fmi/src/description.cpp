@@ -1,81 +1,13 @@
 #include "description.hpp"
 
-#include <pugixml.hpp>
-
-#include <cstdlib>
 #include <map>
 #include <set>
-#include <sstream>
 
-#include "marops/core/error.hpp"
+#include "description_parser.hpp"
 
 namespace marops::fmi {
 
 namespace {
-
-struct Parser {
-  const std::string& xml;
-  FmuDescription& d;
-
-  int line_of(const pugi::xml_node& n) const { return line_at(static_cast<std::size_t>(n.offset_debug())); }
-  int line_at(std::size_t offset) const {
-    int line = 1;
-    for (std::size_t i = 0; i < offset && i < xml.size(); ++i) line += xml[i] == '\n' ? 1 : 0;
-    return line;
-  }
-  [[noreturn]] void fail(int line, const std::string& what) const {
-    throw_config(d.file + ": modelDescription.xml:" + std::to_string(line) + ": " + what);
-  }
-  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const { fail(line_of(n), what); }
-
-  double number(const pugi::xml_node& n, const char* attribute) const {
-    const std::string text = n.attribute(attribute).value();
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') fail(n, std::string("attribute ") + attribute + ": expected a number, got '" + text + "'");
-    return v;
-  }
-  std::uint32_t reference(const pugi::xml_node& n) const {
-    const std::string text = n.attribute("valueReference").value();
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || text[0] == '-' || v > 0xffffffffull) {
-      fail(n, "valueReference: expected an unsigned 32-bit integer, got '" + text + "'");
-    }
-    return static_cast<std::uint32_t>(v);
-  }
-  std::vector<std::uint32_t> reference_list(const pugi::xml_node& n, const char* attribute) const {
-    std::vector<std::uint32_t> out;
-    std::istringstream in(n.attribute(attribute).value());
-    std::string word;
-    while (in >> word) {
-      char* end = nullptr;
-      const unsigned long long v = std::strtoull(word.c_str(), &end, 10);
-      if (*end != '\0' || word[0] == '-' || v > 0xffffffffull) {
-        fail(n, std::string(attribute) + ": expected unsigned integers, got '" + word + "'");
-      }
-      out.push_back(static_cast<std::uint32_t>(v));
-    }
-    return out;
-  }
-
-  // unit, min, max and items of a type definition or a variable (the variable's own attributes win).
-  void ranges(const pugi::xml_node& n, FmiVariable& v) const {
-    if (n.attribute("unit")) v.unit = n.attribute("unit").value();
-    if (n.attribute("min")) v.min = number(n, "min");
-    if (n.attribute("max")) v.max = number(n, "max");
-  }
-  void items(const pugi::xml_node& type, FmiVariable& v) const {
-    for (const auto& item : type.children("Item")) {
-      v.choices.push_back({static_cast<std::int64_t>(number(item, "value")), item.attribute("name").value()});
-    }
-  }
-  void start_words(const std::string& text, FmiVariable& v) const {
-    std::istringstream in(text);
-    std::string word;
-    while (in >> word) v.start.push_back(word);
-  }
-};
 
 const std::map<std::string, FmiType>& fmi3_types() {
   static const std::map<std::string, FmiType> types = {
@@ -228,7 +160,7 @@ void check_all(const Parser& p) {
       p.fail(v.line, "variable name '" + v.name + "' is used twice (first at line " + std::to_string(it->second->line) +
                          "); names must be unique");
     }
-    // FMI 3: one value reference per variable. FMI 2: variables of one base type sharing a reference are aliases.
+    // FMI 3: one value reference per variable. FMI 1 and 2: variables of one base type sharing a reference are aliases.
     const int type_key = p.d.version == 3 ? 0 : static_cast<int>(v.type == FmiType::enumeration ? FmiType::int32 : v.type);
     if (const auto [it, fresh] = references.emplace(std::make_pair(type_key, v.reference), &v); !fresh) {
       const FmiVariable& other = *it->second;
@@ -261,12 +193,17 @@ FmuDescription parse_description(const std::string& xml, const std::string& fmu_
   const pugi::xml_node root = doc.child("fmiModelDescription");
   if (!root) p.fail(1, "expected the root element fmiModelDescription");
   const std::string version = root.attribute("fmiVersion").value();
-  if (version == "2.0") d.version = 2;
+  if (version == "1.0") d.version = 1;
+  else if (version == "2.0") d.version = 2;
   else if (version.rfind("3.", 0) == 0) d.version = 3;
-  else if (version == "1.0") p.fail(root, "fmiVersion 1.0 is not supported yet (expected 2.0 or 3.x)");
-  else p.fail(root, "expected fmiVersion 2.0 or 3.x, got '" + version + "'");
+  else p.fail(root, "expected fmiVersion 1.0, 2.0 or 3.x, got '" + version + "'");
   d.model_name = root.attribute("modelName").value();
   d.description = root.attribute("description").value();
+  if (d.version == 1) {
+    read_fmi1_description(p, root);
+    check_all(p);
+    return d;
+  }
   d.token = root.attribute(d.version == 2 ? "guid" : "instantiationToken").value();
   const pugi::xml_node cs = root.child("CoSimulation");
   if (!cs) {

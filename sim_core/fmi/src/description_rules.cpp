@@ -1,6 +1,8 @@
-// The standard's rules on one variable: which variabilities and initial values a causality allows (FMI 2.0.4
-// section 2.2.7 and its table of causality x variability; FMI 3.0.1 section 2.4.7.4), that a start value is given when
-// the rules need one and absent when they forbid one, and that numeric start values lie within their own min/max.
+// The standard's rules on one variable: for FMI 2 and 3, which variabilities and initial values a causality allows
+// (FMI 2.0.4 section 2.2.7 and its table of causality x variability; FMI 3.0.1 section 2.4.7.4) and that a start value
+// is given when the rules need one and absent when they forbid one; for FMI 1.0 (whose ScalarVariable attributes
+// have no table of combinations), its own causalities and variabilities, continuous only for Real, a constant with
+// its value as start, and no constant input; for all, that numeric start values lie within their own min/max.
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -84,9 +86,8 @@ std::string default_initial(const std::string& causality, const std::string& var
 
 bool numeric(FmiType t) { return t != FmiType::string && t != FmiType::binary && t != FmiType::boolean; }
 
-}  // namespace
-
-std::string check_variable(const FmiVariable& v, int version) {
+// The causality, variability and initial rules of FMI 2 and 3.
+std::string combination_problem(const FmiVariable& v, int version) {
   static const Names causalities2 = {"parameter", "calculatedParameter", "input", "output", "local", "independent"};
   Names causalities = causalities2;
   if (version == 3) causalities.insert("structuralParameter");
@@ -118,6 +119,11 @@ std::string check_variable(const FmiVariable& v, int version) {
       v.type != FmiType::binary) {
     return "initial " + initial + " (causality " + v.causality + ") needs a start value";
   }
+  return "";
+}
+
+// The rules on values, alike in every standard: min <= max, start values that parse and lie within min/max.
+std::string value_problem(const FmiVariable& v) {
   if (v.min && v.max && *v.min > *v.max) return "min is greater than max";
   for (std::size_t i = 0; i < v.start.size(); ++i) {
     const std::string& s = v.start[i];
@@ -135,6 +141,40 @@ std::string check_variable(const FmiVariable& v, int version) {
              (v.max ? std::to_string(*v.max) : "inf") + "]";
     }
   }
+  return "";
+}
+
+}  // namespace
+
+std::string check_variable(const FmiVariable& v, int version) {
+  if (version != 1) {
+    const std::string problem = combination_problem(v, version);
+    if (!problem.empty()) return problem;
+  }
+  return value_problem(v);
+}
+
+std::string fmi1_combination_problem(const std::string& causality, const std::string& variability, FmiType type,
+                                     bool has_start) {
+  static const Names causalities = {"input", "output", "internal", "none"};
+  static const Names variabilities1 = {"constant", "parameter", "discrete", "continuous"};
+  if (!causalities.count(causality)) {
+    return "causality '" + causality + "' is not one of FMI 1.0's " + listed(causalities) +
+           (causality == "parameter" || causality == "local" ? " (an FMI 2 term: FMI 1.0 has variability parameter "
+                                                                "and causality internal)" : "");
+  }
+  if (!variabilities1.count(variability)) {
+    return "variability '" + variability + "' is not one of FMI 1.0's " + listed(variabilities1);
+  }
+  if (variability == "continuous" && type != FmiType::float64) {
+    return std::string("variability continuous is only for Real variables (this one is ") + to_string(type) +
+           "); expected discrete";
+  }
+  if (causality == "input" && variability == "constant") {
+    return "causality input with variability constant is not allowed (an input that never changes: expected "
+           "variability parameter, discrete or continuous)";
+  }
+  if (variability == "constant" && !has_start) return "a constant needs a start value (its value)";
   return "";
 }
 

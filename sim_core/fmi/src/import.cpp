@@ -14,6 +14,7 @@ std::unique_ptr<Component> import_fmu(const std::string& fmu_path, const ImportO
   if (options.isolation == Isolation::process) {
     return std::make_unique<IsolatedComponent>(std::move(fmu), fmu_path, cache, options);
   }
+  if (fmu.version == 1) return make_fmi1_component(std::move(fmu), folder, options.log);
   if (fmu.version == 2) return make_fmi2_component(std::move(fmu), folder, options.log);
   return make_fmi3_component(std::move(fmu), folder, options.log);
 }

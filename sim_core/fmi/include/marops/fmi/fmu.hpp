@@ -1,5 +1,5 @@
 #pragma once
-// FMU import: an FMI 2.0 or 3.0 Co-Simulation FMU as a marops Component, run in this process or, isolated, in a
+// FMU import: an FMI 1.0, 2.0 or 3.0 Co-Simulation FMU as a marops Component, run in this process or, isolated, in a
 // child process of its own (the host executable marops-fmu-host, over shared memory: docs/fmi.md, "Isolation").
 //
 //   auto c = marops::fmi::import_fmu("fmus/Drive.fmu");   // validated, extracted (cached), binary loaded
