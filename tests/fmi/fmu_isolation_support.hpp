@@ -11,7 +11,8 @@
 
 namespace fmu_test {
 
-// <build>/tests/fmi/test_fmus/<id>.fmu: Counter, Segfault, Abort, Hang, Exit.
+// <build>/tests/fmi/test_fmus/<id>.fmu: Counter, Segfault, Abort, Hang, Exit (FMI 2.0); Dahlquist1, Incomplete1
+// (FMI 1.0).
 inline std::string test_fmu(const std::string& id) { return std::string(MAROPS_TEST_FMUS) + "/" + id + ".fmu"; }
 
 // The test binary is not next to the host executable: name it for the imports of this process (scenarios and the
