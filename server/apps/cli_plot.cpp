@@ -8,6 +8,7 @@
 #include "marops/core/numeric_table.hpp"
 #include "marops/core/system.hpp"
 #include "plot/time_plot.hpp"
+#include "plot_events.hpp"
 #include "plot_columns.hpp"
 
 namespace marops::app {
@@ -46,9 +47,12 @@ PlotReport write_svg_plot(const std::string& csv_path, const std::string& svg_pa
       for (double& v : values) v *= factor;
     }
     t.names.push_back(panel_title(names[c], unit));
+    t.units.push_back(unit == "1" ? std::string() : unit);
     t.values.push_back(std::move(values));
   }
+  if (request.events && !t.time.empty()) t.markers = run_markers(fs::path(csv_path).parent_path().string(), t.time.front());
   PlotReport report;
+  report.markers = t.markers.size();
   report.panels = plot::write_time_plot(t, request.title, request.max_panels, svg_path);
   report.matched = chosen.matched;
   report.not_outputs_skipped = chosen.not_outputs_skipped;
@@ -65,6 +69,7 @@ std::string describe_plot(const PlotReport& r) {
   if (r.not_outputs_skipped) {
     text += "; " + std::to_string(r.not_outputs_skipped) + " parameters and inputs left out (a glob plots outputs)";
   }
+  if (r.markers) text += "; " + std::to_string(r.markers) + (r.markers == 1 ? " event or command" : " events and commands") + " marked";
   if (!r.units_known) text += "; no variables.json next to the CSV: no units, parameters not told apart";
   return text;
 }
@@ -85,6 +90,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   plot->add_flag("--deg", o->request.degrees, "Show angles (rad, rad/s, rad/s2) in degrees");
+  plot->add_flag("--no-events", [o](std::int64_t) { o->request.events = false; },
+                 "Leave out the vertical lines of the run's events (scenario.json) and commands (commands.jsonl)");
   plot->add_option("--out", o->out, "SVG file to write (default: next to the CSV, plot.svg)");
   plot->callback([o, &exit_code] {
     exit_code = guarded("plot", [&] {

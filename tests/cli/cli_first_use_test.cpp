@@ -33,7 +33,7 @@ TEST(CliFirstUse, TutorialScenarioRunsAndSettlesWhereTheTutorialSays) {
   write_text(dir / "first.json", scenario);
   const Result r = run("run first.json --out out --plot", dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "(2 panels)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "(2 panels; 1 event or command marked)")) << r.output;  // the push at 2 s
   EXPECT_TRUE(fs::exists(dir / "out" / "plot.svg"));
   // The tutorial's reading of the result: a step force of 4 N on k = 8 N/m settles at F/k = 0.5 m; with zeta = 0.1 and
   // wn = 2 rad/s the overshoot decays as exp(-zeta wn t), 0.5 exp(-0.2 * 8) = 0.10 m at the end (8 s after the step).

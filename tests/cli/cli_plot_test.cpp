@@ -1,5 +1,6 @@
 // `marops plot` and `marops run --plot`: which columns a glob plots (outputs, not parameters or inputs), what is said when the
-// panel limit cuts the selection, units in the titles, angles in degrees with --deg.
+// panel limit cuts the selection, units in the titles, angles in degrees with --deg, the run's events and commands
+// as vertical lines.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -71,5 +72,34 @@ TEST(CliPlot, DegreesForAngles) {
   const Result bare = run("plot " + (dir / "results.csv").string());
   ASSERT_EQ(bare.exit_code, 0) << bare.output;
   EXPECT_TRUE(contains(bare.output, "no variables.json next to the CSV")) << bare.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliPlot, EventsAndCommandsAreMarkedAtTheirTimes) {
+  // A run folder by hand: 0 to 10 s, two scenario events (one with a description) and two logged operator commands
+  // from step 14 of 0.5 s (7 s). The plot is 960 wide with the time axis from x 90 to 940: x = 90 + 85 t.
+  const fs::path dir = temp_dir("plot_events");
+  write_text(dir / "results.csv", "time,push.y\n0,0\n5,1\n10,2\n");
+  write_text(dir / "variables.json", R"({"columns": [{"name": "push.y", "causality": "output", "unit": "N"}]})");
+  write_text(dir / "scenario.json", R"({"base_step_s": 0.5, "events": [
+    {"time_s": 2, "set": "push.offset", "value": 1, "description": "push <on>"},
+    {"time_s": 5, "set": "push.offset", "value": 0}]})");
+  // The second command repeats the value: not a change, not marked.
+  write_text(dir / "commands.jsonl", R"({"step":14,"variable":"push.offset","value":2,"source":"c1"})" "\n"
+                                     R"({"step":15,"variable":"push.offset","value":2,"source":"c1"})" "\n");
+  const Result r = run("plot " + (dir / "results.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "3 events and commands marked")) << r.output;
+  const std::string svg = read_text(dir / "plot.svg");
+  EXPECT_EQ(count_of(svg, "class='event-marker'"), 3u) << svg;
+  for (const char* x : {"<line x1='260' x2='260'", "<line x1='515' x2='515'", "<line x1='685' x2='685'"}) {
+    EXPECT_TRUE(contains(svg, x)) << x << "\n" << svg;
+  }
+  for (const char* label : {">push &lt;on&gt;<", ">push.offset = 0<", ">push.offset = 2 (c1)<", ">[N]<", ">time [s]<"}) {
+    EXPECT_TRUE(contains(svg, label)) << label << "\n" << svg;
+  }
+  const Result without = run("plot " + (dir / "results.csv").string() + " --no-events");
+  ASSERT_EQ(without.exit_code, 0) << without.output;
+  EXPECT_EQ(count_of(read_text(dir / "plot.svg"), "event-marker"), 0u);
   fs::remove_all(dir);
 }
