@@ -109,7 +109,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "sweep", "Run a scenario for every case of a sweep file (factor levels x random samples x seeds) and summarize "
                "outputs (docs/campaigns.md)");
   add_campaign_options(*sweep, *o, "SWEEP", "Sweep file (JSON; see docs/campaigns.md)",
-                       "Output folder: sweep.csv, sweep_seeds.csv (with seeds), boxplot.svg; shard.json with --shard",
+                       "Output folder: sweep.csv, sweep_seeds.csv (with seeds), boxplot.svg, report.html; shard.json with --shard",
                        "Runs in parallel (default: the number of cores; with --mpi, 1 per rank)");
   sweep->add_flag("--keep-runs", o->keep_runs, "Keep each case's time series in OUT/runs/case_N/ (results.csv, "
                                                "variables.json, scenario.json)");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "cli_common.hpp"
@@ -186,10 +187,48 @@ Sampling read_sampling(const config::OrderedJsonReader& r) {
   return s;
 }
 
+// The index of the factor named by r, or a configuration error listing the factors.
+std::size_t factor_named(const config::OrderedJsonReader& r, const std::vector<Factor>& factors) {
+  std::string names;
+  for (const auto& f : factors) names += (names.empty() ? "" : ", ") + f.name;
+  const std::string what = factors.empty() ? "no factor (this sweep has none)" : "the name of a factor (" + names + ")";
+  const std::string name = r.string(what);
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    if (factors[k].name == name) return k;
+  }
+  r.expected(what, config::JsonProblem::out_of_range);
+  return 0;
+}
+
+SweepPlot read_plot(const config::OrderedJsonReader* r, const std::vector<Factor>& factors) {
+  SweepPlot p;
+  if (r) r->allow_keys({"group_by", "colour_by"});
+  const auto group = r ? r->find("group_by") : std::nullopt;
+  if (group) p.group_by = factor_named(*group, factors);
+  else if (!factors.empty()) p.group_by = 0;
+  const auto colours = r ? r->find("colour_by") : std::nullopt;
+  if (!colours) {
+    for (std::size_t k = 0; k < factors.size(); ++k) {
+      if (k != p.group_by) p.colour_by.push_back(k);
+    }
+    return p;
+  }
+  colours->require_array();
+  for (const auto& c : colours->elements()) {
+    const std::size_t k = factor_named(c, factors);
+    if (p.group_by == k) c.expected("a factor other than group_by's", config::JsonProblem::out_of_range);
+    if (std::find(p.colour_by.begin(), p.colour_by.end(), k) != p.colour_by.end()) {
+      c.expected("a factor not named before", config::JsonProblem::out_of_range);
+    }
+    p.colour_by.push_back(k);
+  }
+  return p;
+}
+
 Sweep read_document(const nlohmann::ordered_json& document, const std::string& path) {
   const config::OrderedJsonReader root(document, path);
   root.allow_keys({"scenario", "duration_s", "statistics_from_s", "statistics", "factors", "sampling", "seeds", "seed",
-                   "confidence", "set", "description"});
+                   "confidence", "set", "plot", "description"});
   Sweep s;
   s.file = path;
   s.scenario = (fs::path(path).parent_path() / root.at("scenario").string("the scenario file (a string, relative to this file)")).string();
@@ -222,6 +261,8 @@ Sweep read_document(const nlohmann::ordered_json& document, const std::string& p
     for (const auto& f : factors->elements()) s.factors.push_back(read_factor(f));
     if (s.factors.empty()) factors->expected("a non-empty array of factors", config::JsonProblem::out_of_range);
   }
+  const auto plot = root.find("plot");
+  s.plot = read_plot(plot ? &*plot : nullptr, s.factors);
   return s;
 }
 
@@ -263,11 +304,18 @@ std::vector<ValueOverride> read_fixed_sets(const config::OrderedJsonReader& set)
 
 // Ordered: the levels of a factor are run (and shown) in the order written.
 Sweep read_sweep(const std::string& path) {
-  return read_document(config::read_json_file<nlohmann::ordered_json>(path), path);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  if (in) text << in.rdbuf();
+  Sweep s = read_document(config::read_json_file<nlohmann::ordered_json>(path), path);
+  s.text = text.str();
+  return s;
 }
 
 Sweep parse_sweep(std::string_view text, const std::string& path) {
-  return read_document(config::parse_json<nlohmann::ordered_json>(text, path), path);
+  Sweep s = read_document(config::parse_json<nlohmann::ordered_json>(text, path), path);
+  s.text = std::string(text);
+  return s;
 }
 
 }  // namespace marops::app

@@ -74,6 +74,14 @@ struct CampaignRuns {
   double confidence = 0.95;          // of the interval over seeds
 };
 
+// How boxplot.svg arranges the cases (the sweep file's `plot` block, docs/campaigns.md "Box plot"): the factor whose
+// levels are the groups along the x axis and the factors whose levels give a box its colour. Without the block (or
+// either key): the first factor along the axis, the others as colours. Indices into Sweep::factors.
+struct SweepPlot {
+  std::optional<std::size_t> group_by;  // none for a sweep without factors: one box per case
+  std::vector<std::size_t> colour_by;
+};
+
 // A sweep file as read: every level scaled, every field checked for shape (the variables are checked when the scenario
 // is loaded).
 struct Sweep : CampaignRuns {
@@ -81,6 +89,8 @@ struct Sweep : CampaignRuns {
   std::vector<Factor> factors;
   std::optional<Sampling> sampling;
   std::uint64_t seed = 0;  // the sweep's own seed: draws the samples
+  SweepPlot plot;
+  std::string text;  // the file's text as read (for report.html)
 };
 
 // Reads and checks a sweep file; the scenario path is made relative to the file's folder. Throws config::JsonError

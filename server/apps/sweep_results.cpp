@@ -10,7 +10,8 @@
 
 #include "marops/config/json_reader.hpp"
 #include "marops/core/error.hpp"
-#include "plot/box_plot.hpp"
+#include "sweep_box_plot.hpp"
+#include "sweep_report.hpp"
 #include "sweep_statistics.hpp"
 
 namespace marops::app {
@@ -19,7 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* shard_format = "marops.sweep-shard.v1";
+// v2: the cases carry their boxes (boxplot.svg) and the layout its units.
+constexpr const char* shard_format = "marops.sweep-shard.v2";
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+double number_from(const nlohmann::json& x) { return x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>(); }
 
 // A CSV field: quoted, with quotes doubled and line breaks as spaces.
 std::string csv_quoted(const std::string& text) {
@@ -101,7 +106,17 @@ void write_seed_summary(const Sweep& sweep, const SweepDesign& design, const std
 
 nlohmann::json case_to_json(std::size_t index, const CaseResult& r) {
   nlohmann::json j = {{"case", index}, {"error", r.error}, {"values", nlohmann::json::array()}};
-  for (double x : r.values) j["values"].push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  for (double x : r.values) j["values"].push_back(number_or_null(x));
+  if (!r.boxes.empty()) {
+    j["boxes"] = nlohmann::json::array();
+    for (const auto& b : r.boxes) {
+      nlohmann::json q = nlohmann::json::array();
+      for (double x : {b.p25, b.median, b.p75, b.whisker_low, b.whisker_high}) q.push_back(number_or_null(x));
+      nlohmann::json outliers = nlohmann::json::array();
+      for (double x : b.outliers) outliers.push_back(number_or_null(x));
+      j["boxes"].push_back({{"box", q}, {"outliers", outliers}, {"below", b.outliers_below}, {"above", b.outliers_above}});
+    }
+  }
   if (!r.files.empty()) {
     j["files"] = nlohmann::json::array();
     for (const auto& [path, bytes] : r.files) j["files"].push_back({{"path", path}, {"bytes", bytes}});
@@ -113,7 +128,22 @@ std::pair<std::size_t, CaseResult> case_from_json(const nlohmann::json& j) {
   CaseResult r;
   r.done = true;
   r.error = j.at("error").get<std::string>();
-  for (const auto& x : j.at("values")) r.values.push_back(x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>());
+  for (const auto& x : j.at("values")) r.values.push_back(number_from(x));
+  if (j.contains("boxes")) {
+    for (const auto& e : j.at("boxes")) {
+      plot::BoxSummary b;
+      const auto& q = e.at("box");
+      b.p25 = number_from(q.at(0));
+      b.median = number_from(q.at(1));
+      b.p75 = number_from(q.at(2));
+      b.whisker_low = number_from(q.at(3));
+      b.whisker_high = number_from(q.at(4));
+      for (const auto& x : e.at("outliers")) b.outliers.push_back(number_from(x));
+      b.outliers_below = e.at("below").get<std::size_t>();
+      b.outliers_above = e.at("above").get<std::size_t>();
+      r.boxes.push_back(std::move(b));
+    }
+  }
   if (j.contains("files")) {
     for (const auto& f : j.at("files")) r.files.emplace_back(f.at("path").get<std::string>(), f.at("bytes").get<std::string>());
   }
@@ -147,37 +177,25 @@ std::size_t write_sweep_outputs(const Sweep& sweep, const SweepDesign& design, c
       std::cerr << "case " << c << " (" << cases[c].label << ") failed: " << r.error << "\n";
     }
   }
+  csv.close();  // complete before report.html reads it
+  if (!csv) throw Error(ErrorCategory::io, "cannot write '" + csv_path.string() + "'");
   if (!sweep.seeds.empty()) write_seed_summary(sweep, design, columns, results, fs::path(out_dir) / "sweep_seeds.csv");
-  // The box plot shows every case that ran; a failed case keeps its place, marked "failed".
   std::vector<std::size_t> first_column;  // of each variable
   for (std::size_t v = 0, k = 0; v < layout.variables.size(); ++v) {
     first_column.push_back(k);
     k += statistic_columns(sweep.statistics[layout.spec[v]]).size();
   }
+  // The box plot shows every case that ran; a failed case keeps its place, marked "failed".
   const bool plotted = failed < cases.size();
-  if (plotted) {
-    std::string factor_names;
-    for (const auto& f : sweep.factors) factor_names += (factor_names.empty() ? "" : "/") + f.name;
-    if (sweep.sampling) factor_names += std::string(factor_names.empty() ? "" : "/") + "sample";
-    if (!sweep.seeds.empty()) factor_names += std::string(factor_names.empty() ? "" : "/") + "seed";
-    std::vector<std::string> labels;
-    for (const auto& c : cases) labels.push_back(c.short_label);
-    std::vector<std::vector<plot::BoxSummary>> boxes(cases.size());
-    for (std::size_t c = 0; c < cases.size(); ++c) {
-      if (!results[c].error.empty()) continue;
-      for (std::size_t k : first_column) {
-        const auto& x = results[c].values;
-        boxes[c].push_back({x[k + 2], x[k + 3], x[k + 4], x[k + 5], x[k + 6]});
-      }
-    }
-    plot::write_box_plot((fs::path(out_dir) / "boxplot.svg").string(), fs::path(sweep.file).filename().string(), factor_names,
-                         labels, layout.variables, boxes);
-  }
+  const fs::path box_path = fs::path(out_dir) / "boxplot.svg", report_path = fs::path(out_dir) / "report.html";
+  if (plotted) write_sweep_box_plot(sweep, design, layout, results, box_path.string());
+  write_sweep_report(sweep, out_dir, plotted ? box_path.string() : "", report_path.string());
   if (!quiet) {
     std::cout << "sweep: " << cases.size() << " cases, " << failed << " failed\n"
               << "  " << csv_path.string() << "\n";
     if (!sweep.seeds.empty()) std::cout << "  " << (fs::path(out_dir) / "sweep_seeds.csv").string() << "\n";
-    if (plotted) std::cout << "  " << (fs::path(out_dir) / "boxplot.svg").string() << "\n";
+    if (plotted) std::cout << "  " << box_path.string() << "\n";
+    std::cout << "  " << report_path.string() << "\n";
     for (std::size_t c = 0; c < cases.size(); ++c) {
       std::cout << "  " << std::left << std::setw(40) << cases[c].label << std::right;
       if (!results[c].error.empty()) {
@@ -197,7 +215,7 @@ void write_shard(const std::string& out_dir, const std::string& sweep_path, cons
                  std::size_t shard, std::size_t shards, const SweepLayout& layout, const std::vector<CaseResult>& results) {
   nlohmann::json j = {{"format", shard_format}, {"sweep_file", sweep_path}, {"sweep_text", sweep_text},
                       {"shard", shard},        {"shards", shards},          {"cases", results.size()},
-                      {"variables", layout.variables}, {"specs", layout.spec}, {"results", nlohmann::json::array()}};
+                      {"variables", layout.variables}, {"specs", layout.spec}, {"units", layout.units}, {"results", nlohmann::json::array()}};
   for (std::size_t c = 0; c < results.size(); ++c) {
     if (results[c].done) j["results"].push_back(case_to_json(c, results[c]));
   }
@@ -223,7 +241,7 @@ std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string
       results.resize(r.at("cases").unsigned_integer());
       owner.resize(results.size());
     } else {
-      for (const char* key : {"sweep_file", "sweep_text", "shards", "cases", "variables", "specs"}) {
+      for (const char* key : {"sweep_file", "sweep_text", "shards", "cases", "variables", "specs", "units"}) {
         if (j.at(key) != first.at(key)) {
           r.at(key).fail(std::string("differs from the first shard's (") + dirs.front() + "): not a shard of the same sweep");
         }
@@ -255,7 +273,8 @@ std::size_t merge_shards(const std::vector<std::string>& dirs, const std::string
   }
   const Sweep sweep = parse_sweep(first.at("sweep_text").get<std::string>(), first.at("sweep_file").get<std::string>());
   const SweepDesign design = design_sweep(sweep);
-  SweepLayout layout{first.at("variables").get<std::vector<std::string>>(), first.at("specs").get<std::vector<std::size_t>>()};
+  SweepLayout layout{first.at("variables").get<std::vector<std::string>>(), first.at("specs").get<std::vector<std::size_t>>(),
+                     first.at("units").get<std::vector<std::string>>()};
   if (design.cases.size() != results.size()) throw_usage("sweep merge: the shards' case count does not match their sweep file");
   return write_sweep_outputs(sweep, design, layout, results, out_dir, quiet);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // What a sweep's cases produce and how it is written (docs/campaigns.md): sweep.csv (one row per case), sweep_seeds.csv
-// (with seeds: per case without its seed, the mean over the replications and its confidence interval), boxplot.svg and,
-// with --keep-runs, runs/case_N/. The same writer serves a local run, the merge of shards and MPI's rank 0, so the
+// (with seeds: per case without its seed, the mean over the replications and its confidence interval), boxplot.svg,
+// report.html and, with --keep-runs, runs/case_N/. The same writer serves a local run, the merge of shards and MPI's rank 0, so the
 // three give the same bytes. A case's result travels as JSON (shard files, MPI messages): doubles round-trip exactly.
 #include <cstddef>
 #include <string>
@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plot/box_plot.hpp"
 #include "sweep_design.hpp"
 #include "sweep_file.hpp"
 
@@ -19,6 +20,7 @@ struct CaseResult {
   bool done = false;                 // run (or failed); false for a case of another shard
   std::string error;                 // empty when the case ran
   std::vector<double> values;        // every statistic column of the layout, NaN where not defined
+  std::vector<plot::BoxSummary> boxes;  // per variable, SI: its samples over the window for boxplot.svg
   std::vector<std::pair<std::string, std::string>> files;  // kept run files (relative path, bytes), in MPI messages
 };
 
@@ -26,12 +28,17 @@ struct CaseResult {
 struct SweepLayout {
   std::vector<std::string> variables;
   std::vector<std::size_t> spec;  // index into Sweep::statistics, per variable
+  std::vector<std::string> units;  // per variable, as declared (for the box plot's display unit)
 };
+
+// The outliers a case keeps per variable and side of its box (plot::tukey_box): the box plot's memory per case is
+// bounded whatever the window's length and recording rate.
+constexpr std::size_t max_box_outliers = 50;
 
 nlohmann::json case_to_json(std::size_t index, const CaseResult& r);
 std::pair<std::size_t, CaseResult> case_from_json(const nlohmann::json& j);
 
-// Writes sweep.csv, sweep_seeds.csv (when the sweep has seeds) and boxplot.svg into out_dir and prints the summary
+// Writes sweep.csv, sweep_seeds.csv (when the sweep has seeds), boxplot.svg and report.html into out_dir and prints the summary
 // unless quiet. Returns the number of failed cases.
 std::size_t write_sweep_outputs(const Sweep& sweep, const SweepDesign& design, const SweepLayout& layout,
                                 const std::vector<CaseResult>& results, const std::string& out_dir, bool quiet);

@@ -53,6 +53,7 @@ SweepLayout layout_of(const Sweep& sweep, const System& system) {
     for (auto& name : expand_patterns(system, {sweep.statistics[k].variable})) {
       if (seen[name]) continue;
       seen[name] = true;
+      layout.units.push_back(system.variable(system.resolve(name)).unit);
       layout.variables.push_back(std::move(name));
       layout.spec.push_back(k);
     }
@@ -108,9 +109,11 @@ CaseResult run_case(const Sweep& sweep, const SweepDesign& design, const SweepLa
       if (samples[v].empty()) throw Error(ErrorCategory::usage, "no samples in the statistics window");
       const auto values = statistics_of(samples[v], dt, sweep.statistics[layout.spec[v]]);
       result.values.insert(result.values.end(), values.begin(), values.end());
+      result.boxes.push_back(plot::tukey_box(samples[v], max_box_outliers));
     }
   } catch (const std::exception& e) {
     result.values.clear();
+    result.boxes.clear();
     result.error = e.what();
   }
   return result;

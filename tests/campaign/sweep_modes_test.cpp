@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "marops/core/version.hpp"
 
 namespace marops::cli_test {
 namespace {
@@ -110,6 +111,46 @@ TEST(SweepModes, ShardsMergeIntoTheUnshardedOutput) {
   const Result bad = run(sweep + "--shard 5/5 --out " + (dir / "bad").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("--shard: expected K/N"), std::string::npos) << bad.output;
+  fs::remove_all(dir);
+}
+
+std::size_t count_of(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto p = text.find(part); p != std::string::npos; p = text.find(part, p + 1)) ++n;
+  return n;
+}
+
+// report.html: the box plot inlined, both tables (a row per CSV line), the sweep file's text, the version, every text
+// escaped (a factor level with markup in its label) and nothing fetched from elsewhere.
+TEST(SweepModes, ReportHoldsThePlotTheTablesAndTheFile) {
+  const fs::path dir = temp_dir("sweep_report");
+  write_text(dir / "s.json", R"({"scenario": ")" + source("scenarios/examples/mass_spring_damper.json") + R"(",
+    "duration_s": 2, "statistics_from_s": 0.5, "seeds": 2, "statistics": ["msd.x"],
+    "factors": [{"name": "k", "set": ["msd.k"], "levels": {"4<script>&": 4, "9": 9, "16": 16}}]})");
+  const Result r = run("sweep " + (dir / "s.json").string() + " --quiet --jobs 2 --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string html = read_text(dir / "out/report.html");
+  const std::string box = read_text(dir / "out/boxplot.svg");
+  EXPECT_EQ(count_of(html, "<svg"), 1u);
+  EXPECT_NE(html.find(box.substr(box.find("width="), 200)), std::string::npos) << "the box plot inlined";
+  EXPECT_EQ(count_of(html, "<table>"), 2u);
+  const std::size_t rows = count_of(read_text(dir / "out/sweep.csv"), "\n") + count_of(read_text(dir / "out/sweep_seeds.csv"), "\n");
+  EXPECT_EQ(rows, 7u + 4u);  // header + 6 cases, header + 3 points
+  EXPECT_EQ(count_of(html, "<tr>"), rows);
+  EXPECT_NE(html.find("<th>msd.x.p75</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>msd.x.mean.ci95</th>"), std::string::npos);
+  EXPECT_NE(html.find("&quot;statistics_from_s&quot;: 0.5"), std::string::npos) << "the sweep file's text";
+  EXPECT_NE(html.find(std::string("marops ") + marops::version_string), std::string::npos);
+  EXPECT_NE(html.find("4&lt;script&gt;&amp;"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  // The box plot: k along the axis (its three levels), one colour (no other factor), two boxes per group (the seeds).
+  EXPECT_EQ(count_of(box, "class='group-label'"), 3u);
+  EXPECT_EQ(count_of(box, "class='box'"), 6u);
+  EXPECT_EQ(count_of(box, "class='legend'"), 0u);
+  EXPECT_NE(box.find(">msd.x [m]<"), std::string::npos);
   fs::remove_all(dir);
 }
 

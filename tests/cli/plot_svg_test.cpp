@@ -4,9 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <pugixml.hpp>
 
 #include "marops/core/error.hpp"
+#include "html_document.hpp"
 #include "plot/box_plot.hpp"
 #include "plot/line_plot.hpp"
 #include "plot/svg.hpp"
@@ -93,19 +97,199 @@ TEST(Svg, TimePlotIsWellFormedWithAnyNames) {
   std::remove(path.c_str());
 }
 
-TEST(Svg, BoxPlotIsWellFormedAndEscapesLabels) {
+// Tukey's box of a sample worked by hand: sorted -20 1 2 ... 10 30 (n = 12), ranks h = p (n - 1): p25 at 2.75 is
+// 2 + 0.75 (3 - 2) = 2.75, the median 5.5, p75 at 8.25 is 8.25; IQR 5.5, fences 2.75 - 8.25 = -5.5 and 8.25 + 8.25 =
+// 16.5: whiskers at 1 and 10, -20 and 30 beyond.
+TEST(Svg, TukeyBoxWhiskersAndOutliersOfAHandComputedSample) {
+  const BoxSummary b = tukey_box({7, 30, 1, 9, 2, 10, -20, 3, 8, 4, 6, 5}, 50);
+  EXPECT_DOUBLE_EQ(b.p25, 2.75);
+  EXPECT_DOUBLE_EQ(b.median, 5.5);
+  EXPECT_DOUBLE_EQ(b.p75, 8.25);
+  EXPECT_EQ(b.whisker_low, 1.0);
+  EXPECT_EQ(b.whisker_high, 10.0);
+  EXPECT_EQ(b.outliers, (std::vector<double>{-20, 30}));
+  EXPECT_EQ(b.outliers_below, 1u);
+  EXPECT_EQ(b.outliers_above, 1u);
+  // A sample on a fence is inside: 16.5 is the high whisker, not an outlier.
+  const BoxSummary on = tukey_box({7, 16.5, 1, 9, 2, 10, -20, 3, 8, 4, 6, 5}, 50);
+  EXPECT_EQ(on.whisker_high, 16.5);
+  EXPECT_EQ(on.outliers, (std::vector<double>{-20}));
+  // One value: a box of no height, no outlier.
+  const BoxSummary one = tukey_box({4}, 50);
+  EXPECT_EQ(one.whisker_low, 4.0);
+  EXPECT_EQ(one.whisker_high, 4.0);
+  EXPECT_TRUE(one.outliers.empty());
+}
+
+TEST(Svg, TukeyBoxKeepsABoundedSpreadOfManyOutliers) {
+  std::vector<double> v(1000, 0.0);  // quartiles 0, IQR 0: every non-zero sample is an outlier
+  for (int k = 1; k <= 300; ++k) v.push_back(k);
+  for (int k = 1; k <= 3; ++k) v.push_back(-k);
+  const BoxSummary b = tukey_box(v, 10);
+  EXPECT_EQ(b.whisker_low, 0.0);
+  EXPECT_EQ(b.whisker_high, 0.0);
+  EXPECT_EQ(b.outliers_below, 3u);
+  EXPECT_EQ(b.outliers_above, 300u);
+  ASSERT_EQ(b.outliers.size(), 3u + 10u);  // all three below, ten of the 300 above
+  EXPECT_EQ(b.outliers[0], -3.0);
+  EXPECT_EQ(b.outliers[3], 1.0);      // the one next to the whisker
+  EXPECT_EQ(b.outliers.back(), 300.0);  // and the extreme
+  EXPECT_TRUE(std::is_sorted(b.outliers.begin(), b.outliers.end()));
+}
+
+BoxPlot grouped_plot() {
+  BoxPlot p;
+  p.title = "sweep <a&b>.json";
+  p.group_caption = "direction_deg";
+  p.groups = {"0", "45", "90"};
+  p.colour_caption = "sea_state";
+  p.colours = {"slight", hostile};
+  p.panels = {"roll [deg]", "pitch [deg]"};
+  p.units = {"deg", "deg"};
+  for (std::size_t g = 0; g < 3; ++g) {
+    for (std::size_t c = 0; c < 2; ++c) {
+      BoxCase bc;
+      bc.label = "case " + std::to_string(g * 2 + c);
+      bc.group = g;
+      bc.colour = c;
+      const BoxSummary b = tukey_box({7, 30, 1, 9, 2, 10, -20, 3, 8, 4, 6, 5}, 50);
+      if (g * 2 + c != 3) bc.boxes = {b, b};  // case 3 failed
+      p.cases.push_back(bc);
+    }
+  }
+  return p;
+}
+
+TEST(Svg, BoxPlotHasTheGroupsTheColoursAndALegend) {
   const std::string path = ::testing::TempDir() + "marops_box_plot.svg";
-  const std::vector<std::vector<BoxSummary>> boxes = {{{0, 1, 2, 3, 4}}, {{1, 2, 2.5, 3, 5}}};
-  write_box_plot(path, "sweep <a&b>.json", "sea/heading", {"slight/<45>", "rough&90"}, {"vessel.roll"}, boxes);
+  write_box_plot(grouped_plot(), path);
   const auto doc = parse_file(path);
   const auto root = doc.child("svg");
   EXPECT_EQ(std::string(root.child("text").child_value()), "sweep <a&b>.json");
-  EXPECT_TRUE(root.find_child([](pugi::xml_node n) { return std::string(n.child_value()) == "slight/<45>"; }));
-  EXPECT_TRUE(root.find_child([](pugi::xml_node n) { return std::string(n.child_value()) == "rough&90"; }));
-  // Per case: a whisker line, a box and a median line; plus the background and the panel frame.
-  EXPECT_EQ(count(root, "rect"), 2u + 2u);
-  EXPECT_EQ(count(root, "line"), 4u);
+  // Per panel the three group labels, in order.
+  const auto labels = root.select_nodes("//text[@class='group-label']");
+  ASSERT_EQ(labels.size(), 2u * 3u);
+  EXPECT_EQ(std::string(labels[0].node().child_value()), "0");
+  EXPECT_EQ(std::string(labels[2].node().child_value()), "90");
+  // Five boxes per panel (one case failed), in two colours; a legend entry per colour with its label.
+  const auto boxes = root.select_nodes("//rect[@class='box']");
+  ASSERT_EQ(boxes.size(), 2u * 5u);
+  std::set<std::string> fills;
+  for (const auto& b : boxes) fills.insert(b.node().attribute("fill").value());
+  EXPECT_EQ(fills.size(), 2u);
+  const auto legend = root.select_nodes("//rect[@class='legend']");
+  ASSERT_EQ(legend.size(), 2u);
+  for (const auto& l : legend) EXPECT_EQ(fills.count(l.node().attribute("fill").value()), 1u);
+  EXPECT_TRUE(root.find_child([](pugi::xml_node n) { return std::string(n.child_value()) == hostile; }));
+  EXPECT_TRUE(root.find_child([](pugi::xml_node n) { return std::string(n.child_value()) == "sea_state"; }));
+  EXPECT_EQ(root.select_nodes("//text[@class='failed']").size(), 2u);
+  // Whiskers above and below each box, the two outliers of each.
+  EXPECT_EQ(root.select_nodes("//line[@class='whisker']").size(), 2u * 5u * 2u);
+  EXPECT_EQ(root.select_nodes("//circle[@class='outlier']").size(), 2u * 5u * 2u);
+  // The boxes of a group sit left to right in case order, the groups too.
+  double last = -1;
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double x = boxes[k].node().attribute("x").as_double();
+    EXPECT_GT(x, last);
+    last = x;
+  }
   std::remove(path.c_str());
+}
+
+// The whisker ends are drawn where the panel's scale puts them: the whisker lines end at the box and at the whisker
+// values, and the outlier circles lie further out than the whisker ends.
+TEST(Svg, BoxPlotDrawsWhiskersToTheirEndsAndOutliersBeyond) {
+  BoxPlot p = grouped_plot();
+  p.panels.resize(1);
+  for (auto& c : p.cases) {
+    if (!c.boxes.empty()) c.boxes.resize(1);
+  }
+  const auto doc = parse(([&] {
+    const std::string path = ::testing::TempDir() + "marops_box_ends.svg";
+    write_box_plot(p, path);
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    std::remove(path.c_str());
+    return s.str();
+  })());
+  const auto root = doc.child("svg");
+  const auto whiskers = root.select_nodes("//line[@class='whisker']");
+  const auto box = root.select_nodes("//rect[@class='box']")[0].node();
+  const double box_top = box.attribute("y").as_double(), box_bottom = box_top + box.attribute("height").as_double();
+  const double low_end = whiskers[0].node().attribute("y1").as_double();  // at whisker_low = 1
+  const double high_end = whiskers[1].node().attribute("y2").as_double();  // at whisker_high = 10
+  EXPECT_NEAR(whiskers[0].node().attribute("y2").as_double(), box_bottom, 0.01);  // 6 significant digits
+  EXPECT_NEAR(whiskers[1].node().attribute("y1").as_double(), box_top, 0.01);
+  // Linear scale: (p25 - whisker_low) / (whisker_high - p75) = 1.75 / 1.75 in value, so equal lengths in pixels.
+  EXPECT_NEAR(low_end - box_bottom, box_top - high_end, 0.01);
+  const auto circles = root.select_nodes("//circle[@class='outlier']");
+  ASSERT_EQ(circles.size(), 2u * 5u);
+  EXPECT_GT(circles[0].node().attribute("cy").as_double(), low_end);   // -20: below (larger y)
+  EXPECT_LT(circles[1].node().attribute("cy").as_double(), high_end);  // 30: above
+}
+
+TEST(Svg, TimePlotMarksEventsAtTheirTimes) {
+  const std::string path = ::testing::TempDir() + "marops_time_markers.svg";
+  TimeSeries t;
+  for (int i = 0; i <= 100; ++i) t.time.push_back(0.1 * i);  // 0 to 10 s
+  t.names = {"a [m]", "b [deg]"};
+  t.units = {"m", "deg"};
+  t.values = {std::vector<double>(101, 1.0), std::vector<double>(101, 2.0)};
+  t.markers = {{5.0, "slew stop"}, {2.0, hostile}, {2.0, "DP on"}, {12.0, "after the end"}};
+  write_time_plot(t, "events", 16, path);
+  const auto doc = parse_file(path);
+  const auto root = doc.child("svg");
+  // width 960, left 90, right 20: x = 90 + t / 10 * 850; one line per panel and time (equal times share one).
+  const auto lines = root.select_nodes("//line[@class='event-marker']");
+  ASSERT_EQ(lines.size(), 2u * 2u);
+  std::multiset<double> xs;
+  for (const auto& l : lines) {
+    EXPECT_EQ(l.node().attribute("x1").as_double(), l.node().attribute("x2").as_double());
+    xs.insert(l.node().attribute("x1").as_double());
+  }
+  EXPECT_EQ(xs, (std::multiset<double>{260, 260, 515, 515}));
+  const auto labels = root.select_nodes("//text[@class='event-label']");
+  ASSERT_EQ(labels.size(), 2u);  // in the first panel only
+  EXPECT_EQ(std::string(labels[0].node().child_value()), hostile.substr(0, 37) + "...; DP on");
+  EXPECT_EQ(std::string(labels[1].node().child_value()), "slew stop");
+  EXPECT_TRUE(root.find_child([](pugi::xml_node n) { return std::string(n.child_value()) == "[deg]"; }));
+  EXPECT_TRUE(root.find_child([](pugi::xml_node n) { return std::string(n.child_value()) == "time [s]"; }));
+  std::remove(path.c_str());
+}
+
+TEST(Html, EscapesAHostileNameEverywhere) {
+  EXPECT_EQ(marops::app::escape_html(hostile),
+            "a&lt;b &amp; c&gt;d &quot;quoted&quot; &#39;single&#39; &lt;/text&gt;&lt;script&gt;x&lt;/script&gt;");
+  marops::app::HtmlDocument page(hostile);
+  page.heading(hostile);
+  page.paragraph(hostile);
+  page.preformatted(hostile);
+  page.table({{"name", hostile}, {"1.5", hostile}});
+  const std::string html = page.str();
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("'single'"), std::string::npos);
+  std::size_t escaped = 0;
+  for (std::size_t at = html.find(marops::app::escape_html(hostile)); at != std::string::npos;
+       at = html.find(marops::app::escape_html(hostile), at + 1)) {
+    ++escaped;
+  }
+  EXPECT_EQ(escaped, 2u + 3u + 2u);  // title and h1, h2, p, pre, two cells
+  EXPECT_NE(html.find("<td class='n'>1.5</td>"), std::string::npos);
+}
+
+TEST(Html, InlinesSvgWithoutItsNamespaceAndParsesCsv) {
+  SvgDocument svg(10, 10);
+  svg.text(1, 2, hostile);
+  marops::app::HtmlDocument page("figure");
+  page.svg(svg.str());
+  const std::string html = page.str();
+  EXPECT_EQ(html.find("http"), std::string::npos);
+  EXPECT_NE(html.find("<svg width='10'"), std::string::npos);
+  EXPECT_NE(html.find(escape_xml(hostile)), std::string::npos);
+  const auto rows = marops::app::parse_csv("a,b,c\n1,,\"x, \"\"y\"\"\"\n");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"1", "", "x, \"y\""}));
 }
 
 }  // namespace
