@@ -80,7 +80,7 @@ void add_operability_command(CLI::App& app, int& exit_code) {
                      "Hs with replications (docs/campaigns.md, Operability)");
   add_campaign_options(*cmd, *o, "OPERATION", "Operation file (JSON; see docs/campaigns.md)",
                        "Output folder: operability.csv, operability_evaluations.csv, best_heading.csv, "
-                       "operability_polar.svg",
+                       "operability_polar.svg, report.html",
                        "Runs in parallel (default: the number of cores); the results do not depend on it")
       ->required();
   cmd->add_option("--decide-on", o->decide_on, "Compare with the limits the mean over the seeds (mean) or its "

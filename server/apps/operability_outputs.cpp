@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "operability_report.hpp"
 #include "plot/polar_plot.hpp"
 
 namespace marops::app {
@@ -150,6 +151,7 @@ void write_operability_outputs(const Operation& op, const std::vector<PointResul
     }
   }
   write_polar(op, results, dir / "operability_polar.svg");
+  write_operability_report(op, out_dir);
   if (quiet) return;
   std::cout << "operability: " << results.size() << " points (" << op.tp_s.size() << " Tp x " << op.headings_deg.size()
             << " headings), " << op.seeds.size() << " seeds, decided on the " << to_string(op.decision) << "\n"
@@ -178,7 +180,7 @@ void write_operability_outputs(const Operation& op, const std::vector<PointResul
     std::cout << r.point.heading_deg << " deg, limiting Hs " << std::setprecision(4) << r.search.limiting_hs_m << " m"
               << (r.search.outcome == SearchOutcome::above_range ? " (or more: the range's maximum)" : "") << "\n";
   }
-  for (const char* f : {"operability.csv", "operability_evaluations.csv", "best_heading.csv", "operability_polar.svg"}) {
+  for (const char* f : {"operability.csv", "operability_evaluations.csv", "best_heading.csv", "operability_polar.svg", "report.html"}) {
     std::cout << "  " << (dir / f).string() << "\n";
   }
 }

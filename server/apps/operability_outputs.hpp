@@ -2,7 +2,8 @@
 // What `marops operability` writes (docs/campaigns.md, "Operability"): operability.csv (one row per grid point: the
 // limiting Hs, its bracket, its seed spread, the runs and the limiting criteria), operability_evaluations.csv (every
 // evaluation of the search), best_heading.csv (per Tp the heading with the largest limiting Hs) and
-// operability_polar.svg (limiting Hs against heading, one curve per Tp); and the summary printed.
+// operability_polar.svg (limiting Hs against heading, one curve per Tp), report.html (operability_report.hpp); and the
+// summary printed.
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@
 
 namespace marops::app {
 
-// Writes the four files into out_dir and, unless quiet, prints the table and the best headings.
+// Writes the five files into out_dir and, unless quiet, prints the table and the best headings.
 void write_operability_outputs(const Operation& op, const std::vector<PointResult>& results, const std::string& out_dir,
                                bool quiet);
 

@@ -43,10 +43,32 @@ TEST(OperabilityCli, SideLiftExampleBracketsTheLimitDeterministically) {
   const Result b = run("operability " + example + " --jobs 1 --quiet --out " + (dir / "b").string());
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_EQ(b.output, "");
-  for (const char* f : {"operability.csv", "operability_evaluations.csv", "best_heading.csv", "operability_polar.svg"}) {
+  for (const char* f : {"operability.csv", "operability_evaluations.csv", "best_heading.csv", "operability_polar.svg",
+                        "report.html"}) {
     ASSERT_TRUE(fs::exists(dir / "a" / f)) << f;
     EXPECT_EQ(read_text(dir / "a" / f), read_text(dir / "b" / f)) << f << " differs between --jobs 2 and --jobs 1";
   }
+
+  // report.html: the polar plot inlined, the three tables (a row per CSV line), the operation file, nothing external.
+  const std::string html = read_text(dir / "a/report.html");
+  const auto count = [&](const std::string& part) {
+    std::size_t n = 0;
+    for (auto p = html.find(part); p != std::string::npos; p = html.find(part, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<svg"), 1u);
+  EXPECT_EQ(count("<table>"), 3u);
+  std::size_t lines = 0;
+  for (const char* f : {"operability.csv", "operability_evaluations.csv", "best_heading.csv"}) {
+    lines += csv_rows(read_text(dir / "a" / f)).size();
+    EXPECT_TRUE(contains(html, f)) << f;
+  }
+  EXPECT_EQ(count("<tr>"), lines);
+  EXPECT_TRUE(contains(html, "&quot;criteria&quot;")) << "the operation file's text";
+  EXPECT_TRUE(contains(html, "Limiting Hs against heading"));
+  EXPECT_FALSE(contains(html, "http://"));
+  EXPECT_FALSE(contains(html, "https://"));
+  EXPECT_FALSE(contains(html, "<script"));
 
   const auto rows = csv_rows(read_text(dir / "a/operability.csv"));
   ASSERT_EQ(rows.size(), 9u);  // header + 2 Tp x 4 headings
