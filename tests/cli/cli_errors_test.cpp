@@ -161,10 +161,14 @@ TEST(CliErrors, FailedSweepCaseIsMarkedWhileTheOthersAreReported) {
   EXPECT_EQ(negative.substr(0, 26), "1,negative,,,,,,,,\"failed:") << csv;
   EXPECT_EQ(heavy.substr(0, 8), "2,heavy,") << csv;
   const std::string svg = read_text(dir / "out" / "boxplot.svg");
-  EXPECT_TRUE(contains(svg, ">negative (failed)</text>")) << svg;
+  EXPECT_TRUE(contains(svg, ">failed: mass=negative</text>")) << svg;  // in its place, the group labelled below
+  EXPECT_TRUE(contains(svg, "class='group-label'>negative</text>")) << svg;
   EXPECT_TRUE(contains(svg, ">a&amp;b &lt;c&gt;.json</text>")) << svg;
   EXPECT_FALSE(contains(svg, "a&b")) << svg;
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '<') - std::count(svg.begin(), svg.end(), '>'), 0);
+  const std::string html = read_text(dir / "out" / "report.html");
+  EXPECT_TRUE(contains(html, "<title>marops sweep: a&amp;b &lt;c&gt;.json</title>")) << html;
+  EXPECT_FALSE(contains(html, "a&b")) << html;
   fs::remove_all(dir);
 }
 
