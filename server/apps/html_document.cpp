@@ -87,7 +87,7 @@ void HtmlDocument::paragraph(const std::string& text) { body_ << "<p>" << escape
 void HtmlDocument::preformatted(const std::string& text) { body_ << "<pre>" << escape_html(text) << "</pre>\n"; }
 
 void HtmlDocument::table(const std::vector<std::vector<std::string>>& rows) {
-  body_ << "<table>\n";
+  body_ << "<div class='figure'>\n<table>\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     body_ << "<tr>";
     for (const auto& cell : rows[r]) {
@@ -96,7 +96,7 @@ void HtmlDocument::table(const std::vector<std::vector<std::string>>& rows) {
     }
     body_ << "</tr>\n";
   }
-  body_ << "</table>\n";
+  body_ << "</table>\n</div>\n";
 }
 
 void HtmlDocument::svg(const std::string& svg_text) {

@@ -21,7 +21,7 @@ class HtmlDocument {
   void heading(const std::string& text);
   void paragraph(const std::string& text);
   void preformatted(const std::string& text);
-  // A table: the first row is the header; a numeric cell is right-aligned.
+  // A table (scrolling sideways when wide): the first row is the header; a numeric cell is right-aligned.
   void table(const std::vector<std::vector<std::string>>& rows);
   // An SVG document as the plot module writes it, inlined (its XML namespace attribute dropped: HTML knows <svg>).
   void svg(const std::string& svg_text);
