@@ -111,11 +111,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "sweep", "Run a scenario for every case of a sweep file (factor levels x random samples x seeds) and summarize "
                "outputs (docs/campaigns.md)");
   add_campaign_options(*sweep, *o, "SWEEP", "Sweep file (JSON; see docs/campaigns.md)",
-                       "Output folder: sweep.csv (or sweep.h5), sweep_seeds.csv (with seeds), boxplot.svg; shard.json "
-                       "with --shard",
+                       "Output folder: sweep.csv (and sweep.h5 with --format hdf5), sweep_seeds.csv (with seeds), "
+                       "boxplot.svg, report.html; shard.json with --shard",
                        "Runs in parallel (default: the number of cores; with --mpi, 1 per rank)");
-  const std::string format_help = std::string("Format of the statistics: csv (sweep.csv) or hdf5 (sweep.h5 in its place, "
-                                              "docs/results.md); sweep_seeds.csv and boxplot.svg either way") +
+  const std::string format_help = std::string("Format of the statistics: csv (sweep.csv) or hdf5 (sweep.h5 as well, "
+                                              "docs/results.md); sweep_seeds.csv, boxplot.svg and report.html either way") +
                                   (hdf5_available() ? "" : "; this marops was built without HDF5: hdf5 is refused");
   sweep->add_option("--format", o->format, format_help)->capture_default_str();
   sweep->add_flag("--keep-runs", o->keep_runs, "Keep each case's time series in OUT/runs/case_N/ (results.csv, "

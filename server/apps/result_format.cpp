@@ -31,8 +31,6 @@ ResultFormat result_format(const std::string& text, const std::string& option) {
 
 const char* results_file(ResultFormat format) { return format == ResultFormat::hdf5 ? "results.h5" : "results.csv"; }
 
-const char* sweep_statistics_file(ResultFormat format) { return format == ResultFormat::hdf5 ? "sweep.h5" : "sweep.csv"; }
-
 std::unique_ptr<ResultWriter> result_writer(ResultFormat format, const std::string& path, const RunInfo& info) {
 #ifdef MAROPS_HAVE_HDF5
   if (format == ResultFormat::hdf5) return std::make_unique<hdf5::RunWriter>(path, info);

@@ -21,8 +21,6 @@ ResultFormat result_format(const std::string& text, const std::string& option = 
 
 // The file of a run's results in its folder: results.csv or results.h5.
 const char* results_file(ResultFormat format);
-// The file of a sweep's statistics in its folder: sweep.csv or sweep.h5.
-const char* sweep_statistics_file(ResultFormat format);
 
 // What a run's file says about the run besides its rows (HDF5 file attributes; CSV has no place for it).
 struct RunInfo {

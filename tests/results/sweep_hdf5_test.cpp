@@ -87,7 +87,9 @@ class SweepHdf5 : public ::testing::Test {
     const Result h5 = run("sweep " + (dir_ / "sweep.json").string() + " --jobs 2 --format hdf5 --out " + (dir_ / "h5").string());
     ASSERT_EQ(h5.exit_code, 1) << h5.output;
     ASSERT_TRUE(contains(h5.output, (dir_ / "h5" / "sweep.h5").string())) << h5.output;
-    EXPECT_FALSE(fs::exists(dir_ / "h5" / "sweep.csv"));
+    // sweep.h5 comes beside sweep.csv (report.html shows the CSV), which is the same with and without it.
+    EXPECT_EQ(read_text(dir_ / "h5" / "sweep.csv"), read_text(dir_ / "csv" / "sweep.csv"));
+    EXPECT_TRUE(fs::exists(dir_ / "h5" / "report.html"));
     EXPECT_TRUE(fs::exists(dir_ / "h5" / "sweep_seeds.csv"));
   }
   void TearDown() override { fs::remove_all(dir_); }
