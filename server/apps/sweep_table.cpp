@@ -12,8 +12,6 @@ namespace marops::app {
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
 // The unit and description of a statistic column of a variable of unit `unit` (sweep_statistics.hpp).
 std::pair<std::string, std::string> statistic_meaning(const std::string& statistic, const std::string& unit) {
   const auto starts = [&](const char* p) { return statistic.rfind(p, 0) == 0; };
@@ -122,7 +120,7 @@ ResultTable sweep_table(const Sweep& sweep, const SweepDesign& design, const Swe
     const std::string& name = layout.variables[v];
     const auto& d = info(name);
     for (const auto& statistic : statistic_columns(sweep.statistics[layout.spec[v]])) {
-      std::vector<double> values(n, nan);
+      std::vector<double> values(n, std::numeric_limits<double>::quiet_NaN());
       for (std::size_t c = 0; c < n; ++c) {
         if (results[c].error.empty()) values[c] = results[c].values[k];
       }
