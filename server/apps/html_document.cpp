@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "marops/core/error.hpp"
+#include "plot/svg.hpp"
 
 namespace marops::app {
 
@@ -24,21 +25,8 @@ constexpr const char* style =
 
 }  // namespace
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// The XML escaping of the plot module: its character references (&#39; for the apostrophe) are HTML's too.
+std::string escape_html(const std::string& text) { return plot::escape_xml(text); }
 
 std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   std::vector<std::vector<std::string>> rows;

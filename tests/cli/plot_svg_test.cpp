@@ -42,7 +42,7 @@ std::size_t count(const pugi::xml_node& root, const char* tag) {
 
 TEST(Svg, EscapesTheFiveXmlCharacters) {
   EXPECT_EQ(escape_xml("plain text 1.5 [m/s]"), "plain text 1.5 [m/s]");
-  EXPECT_EQ(escape_xml("<&>\"'"), "&lt;&amp;&gt;&quot;&apos;");
+  EXPECT_EQ(escape_xml("<&>\"'"), "&lt;&amp;&gt;&quot;&#39;");
   EXPECT_EQ(escape_xml("&amp;"), "&amp;amp;");  // already-escaped text is escaped again: what was given is shown
 }
 

@@ -17,7 +17,7 @@ std::string escape_xml(const std::string& text) {
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '\'': out += "&#39;"; break;  // a character reference valid in XML and in HTML
       default: out += c;
     }
   }
