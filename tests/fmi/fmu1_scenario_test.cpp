@@ -75,12 +75,9 @@ TEST_F(Fmu1Scenario, AnErrorStatusFailsTheRunNamingComponentTimeAndStatus) {
     marops::Scenario s = load(std::string(R"({"name": "decay", "type": "fmu", "fmu": "Dahlquist1.fmu", "isolation": ")") +
                               isolation + R"(", "parameters": {"fail_at_step": 3}})");
     marops::initialize_scenario(s);
-    std::string message = "no error";
-    try {
+    const std::string message = marops::test_support::error_message([&] {
       for (int i = 0; i < 10; ++i) s.execution->step();
-    } catch (const marops::Error& e) {
-      message = e.what();
-    }
+    });
     EXPECT_NE(message.find("decay (FMU Dahlquist1"), std::string::npos) << isolation << ": " << message;
     EXPECT_NE(message.find("Dahlquist1_fmiDoStep at t = 0.04 s returned fmiError"), std::string::npos)
         << isolation << ": " << message;

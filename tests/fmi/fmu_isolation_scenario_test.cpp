@@ -59,12 +59,9 @@ TEST_F(FmuIsolationScenario, CrashInAScenarioFailsTheRunNamingComponentAndTime) 
   marops::Scenario s = load(R"({"name": "rogue", "type": "fmu", "fmu": "Segfault.fmu", "isolation": "process",
                                 "timeout_s": 30, "parameters": {"fail_at_s": 0.3}})");
   marops::initialize_scenario(s);
-  std::string message = "no error";
-  try {
+  const std::string message = marops::test_support::error_message([&] {
     for (int i = 0; i < 10; ++i) s.execution->step();
-  } catch (const marops::Error& e) {
-    message = e.what();
-  }
+  });
   EXPECT_NE(message.find("rogue (FMU Segfault"), std::string::npos) << message;
   EXPECT_NE(message.find("was killed by signal SIGSEGV"), std::string::npos) << message;
   EXPECT_NE(message.find("during doStep at t = 0.3 s"), std::string::npos) << message;
