@@ -7,9 +7,11 @@
 #include "extends.hpp"
 #include "marops/config/json_reader.hpp"
 #include "marops/config/scene.hpp"
+#include "marops/config/ssp.hpp"
 #include "marops/core/error.hpp"
 #include "marops/fmi/fmu.hpp"
 #include "paths.hpp"
+#include "scenario_load.hpp"
 #include "sections.hpp"
 #include "values.hpp"
 
@@ -237,6 +239,8 @@ void add_events(const JsonReader& events, Scenario& s, Execution& execution) {
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
+  // An SSP system structure (.ssd, .ssp) is translated into a scenario document (ssp_scenario.cpp).
+  if (is_ssp_file(path)) return load_ssp_scenario(path, registry, overrides);
   return load_scenario_json(config::read_json_file(path), path, registry, overrides);
 }
 
@@ -247,6 +251,11 @@ Scenario load_scenario_text(std::string_view text, const std::string& file, cons
 
 Scenario load_scenario_json(const json& document, const std::string& file, const ComponentRegistry& registry,
                             const ScenarioOverrides& overrides) {
+  return config::load_scenario_checked(document, file, registry, overrides, {});
+}
+
+Scenario config::load_scenario_checked(const json& document, const std::string& file, const ComponentRegistry& registry,
+                                       const ScenarioOverrides& overrides, const ComponentsCheck& after_components) {
   std::vector<std::string> chain{fs::path(file).lexically_normal().string()};
   const json expanded = config::resolve_extends(document, file, chain, config::file_parameter_test(registry));
   const JsonReader root(expanded, file);
@@ -288,6 +297,8 @@ Scenario load_scenario_json(const json& document, const std::string& file, const
       rc.erase("parameter_set");
     }
   }
+
+  if (after_components) after_components(*system);
 
   // Values given from outside the file, before initialization.
   for (const auto& value : overrides.sets) {

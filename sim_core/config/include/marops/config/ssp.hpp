@@ -1,0 +1,40 @@
+#pragma once
+// SSP 1.0 import (docs/fmi.md, "SSP"): a SystemStructureDescription (.ssd) or a System Structure Package (.ssp, a zip
+// with SystemStructure.ssd and resources/) translated into the scenario document load_scenario_json takes, so that an
+// SSP runs wherever a scenario does (load_scenario picks the reader by the file's extension). Errors name the .ssd,
+// .ssv or .ssm file and line:
+//   system.ssd:14: startConnector 'y2': component 'push' declares no connector of that name (did you mean: y?)
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "marops/config/scenario.hpp"
+
+namespace marops {
+
+// Whether path names an SSP file by its extension (.ssd or .ssp, any case).
+bool is_ssp_file(const std::string& path);
+
+struct SspDocument {
+  nlohmann::json scenario;  // the scenario document
+  std::string file;         // the file name to load it under: FMU paths are relative to its folder
+  std::string name;         // how messages call the .ssd ("x.ssd", or "x.ssp/SystemStructure.ssd")
+  // Where each entry was written, "<file>:<line>", by JSON pointer ("/components/1", "/connections/0", ...).
+  std::map<std::string, std::string> origins;
+  struct ConnectorEntry {
+    std::string component, connector, origin;
+  };
+  std::vector<ConnectorEntry> connectors;  // every declared connector: each must be a variable of its component
+};
+
+// Reads an .ssd, or extracts an .ssp into cache_directory (empty: the FMU cache, keyed by the file's content) and
+// reads its SystemStructure.ssd. Throws Error(config) naming file and line, Error(io) when a file cannot be read.
+SspDocument read_ssp_document(const std::string& path, const std::string& cache_directory = {});
+
+// read_ssp_document, then load_scenario_json; the loader's messages are led by the .ssd line of the entry they name.
+Scenario load_ssp_scenario(const std::string& path, const ComponentRegistry& registry,
+                           const ScenarioOverrides& overrides = {});
+
+}  // namespace marops

@@ -1,0 +1,25 @@
+#pragma once
+// Reading an SSP 1.0 SystemStructureDescription (.ssd) into a SystemStructure (ssp_model.hpp): components, their
+// connectors, connections with their linear transformations and unit conversions, parameter bindings and the default
+// experiment. Everything marops does not support is refused naming the file and line (docs/fmi.md, "SSP").
+#include <string>
+
+#include "ssp_model.hpp"
+
+namespace marops::config::ssp {
+
+// The MIME type of an FMU component (the default) and marops's own type of a native component, whose source is
+// "marops:<registry type>".
+inline constexpr const char* fmu_component_type = "application/x-fmu-sharedlibrary";
+inline constexpr const char* marops_component_type = "application/x-marops-component";
+inline constexpr const char* marops_source_scheme = "marops:";
+// The annotation type of the base step: <ssc:Annotation type="org.marops.experiment"> whose child element (or the
+// annotation itself) has baseStep="<seconds>".
+inline constexpr const char* experiment_annotation = "org.marops.experiment";
+constexpr double default_base_step_s = 0.01;
+
+// Reads path; messages call it `name` (the path, or "<x.ssp>/SystemStructure.ssd"). Throws Error(config)
+// "<name>:<line>: ...", Error(io) when a file cannot be read.
+SystemStructure read_ssd(const std::string& path, const std::string& name);
+
+}  // namespace marops::config::ssp

@@ -1,0 +1,66 @@
+#pragma once
+// An SSP 1.0 system structure as marops reads it (docs/fmi.md, "SSP"): what ssd_reader takes from the .ssd (and the
+// .ssv and .ssm files it names) and ssp_scenario turns into a scenario document. Every item keeps where it was written
+// ("<file>:<line>") for the messages of the scenario loader.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace marops::config::ssp {
+
+// ssc:Unit: SI value = factor * value + offset; exponents of kg m s A K mol cd rad.
+struct Unit {
+  std::string name;
+  std::array<int, 8> exponents{};
+  double factor = 1.0;
+  double offset = 0.0;
+  std::string origin;
+};
+using Units = std::map<std::string, Unit>;
+
+struct Connector {
+  std::string name;
+  std::string kind;  // input, output, parameter, calculatedParameter, inout
+  std::string unit;  // "" when none is declared
+  std::string origin;
+};
+
+// One value a parameter binding sets: a variable of a component, a JSON value as the scenario's "parameters" take it.
+struct ParameterValue {
+  std::string component;
+  std::string variable;
+  nlohmann::json value;
+  std::string origin;
+};
+
+struct Element {
+  std::string name;
+  std::string fmu;          // an FMU: its path relative to the .ssd's folder
+  std::string native_type;  // a marops component: its registry type
+  std::vector<Connector> connectors;
+  std::string origin;
+};
+
+struct Connection {
+  std::string start_element, start_connector, end_element, end_connector;
+  double factor = 1.0;
+  double offset = 0.0;
+  std::string origin;
+};
+
+struct SystemStructure {
+  std::string name;
+  std::string description;
+  std::string origin;  // the root element
+  std::vector<Element> elements;
+  std::vector<Connection> connections;
+  std::vector<ParameterValue> parameters;  // in the order applied (later ones override earlier ones)
+  std::optional<double> start_time_s, stop_time_s, base_step_s;
+  std::string experiment_origin;
+};
+
+}  // namespace marops::config::ssp

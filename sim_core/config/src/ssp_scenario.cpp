@@ -1,0 +1,156 @@
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "marops/config/json_reader.hpp"
+#include "marops/config/ssp.hpp"
+#include "marops/core/error.hpp"
+#include "marops/core/suggest.hpp"
+#include "scenario_load.hpp"
+#include "ssd_reader.hpp"
+#include "ssp_archive.hpp"
+
+namespace marops {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string extension_of(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+// The scenario document of a system structure, with the origin of each entry.
+void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
+  json& out = d.scenario;
+  out = json::object();
+  out["name"] = s.name;
+  if (!s.description.empty()) out["description"] = s.description;
+  d.origins[""] = s.origin;
+  d.origins["/name"] = s.origin;
+  const std::string experiment = s.experiment_origin.empty() ? s.origin : s.experiment_origin;
+  out["base_step_s"] = s.base_step_s.value_or(config::ssp::default_base_step_s);
+  d.origins["/base_step_s"] = experiment;
+  const double start = s.start_time_s.value_or(0.0);
+  if (s.start_time_s) {
+    out["start_time_s"] = start;
+    d.origins["/start_time_s"] = experiment;
+  }
+  if (s.stop_time_s) {
+    out["duration_s"] = *s.stop_time_s - start;
+    d.origins["/duration_s"] = experiment;
+  }
+  json components = json::array();
+  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+    const auto& e = s.elements[i];
+    const std::string pointer = "/components/" + std::to_string(i);
+    json c = {{"name", e.name}};
+    if (e.fmu.empty()) {
+      c["type"] = e.native_type;
+    } else {
+      c["type"] = "fmu";
+      c["fmu"] = e.fmu;
+    }
+    json parameters = json::object();
+    for (const auto& p : s.parameters) {
+      if (p.component != e.name) continue;
+      parameters[p.variable] = p.value;
+      d.origins[pointer + "/parameters/" + config::json_pointer_append("", p.variable).substr(1)] = p.origin;
+    }
+    if (!parameters.empty()) c["parameters"] = parameters;
+    components.push_back(c);
+    d.origins[pointer] = e.origin;
+    for (const auto& k : e.connectors) d.connectors.push_back({e.name, k.name, k.origin});
+  }
+  out["components"] = components;
+  json connections = json::array();
+  for (std::size_t i = 0; i < s.connections.size(); ++i) {
+    const auto& c = s.connections[i];
+    json j = {{"from", c.start_element + "." + c.start_connector}, {"to", c.end_element + "." + c.end_connector}};
+    if (c.factor != 1.0) j["factor"] = c.factor;
+    if (c.offset != 0.0) j["offset"] = c.offset;
+    connections.push_back(j);
+    d.origins["/connections/" + std::to_string(i)] = c.origin;
+  }
+  if (!connections.empty()) out["connections"] = connections;
+}
+
+// "<file>: /components/1/parameters/k: msg" -> "<origin of /components/1/parameters/k>: msg"; "<file>: msg" ->
+// "<name>: msg". Other texts are returned as they are.
+std::string remap(const std::string& text, const SspDocument& d) {
+  const std::string lead = d.file + ": ";
+  if (text.compare(0, lead.size(), lead) != 0) return text;
+  std::string rest = text.substr(lead.size());
+  if (rest.empty() || rest[0] != '/') return d.name + ": " + rest;
+  const auto end = rest.find(": ");
+  const std::string pointer = rest.substr(0, end);
+  const std::string tail = end == std::string::npos ? std::string() : rest.substr(end);
+  // The longest pointer with an origin that leads the one named (on a token boundary).
+  std::string best;
+  bool found = false;
+  for (const auto& [p, origin] : d.origins) {
+    const bool leads = pointer.compare(0, p.size(), p) == 0 && (pointer.size() == p.size() || pointer[p.size()] == '/');
+    if (leads && (!found || p.size() > best.size())) {
+      best = p;
+      found = true;
+    }
+  }
+  if (!found) return d.name + ": " + rest;
+  return d.origins.at(best) + (pointer.size() > best.size() ? " (" + pointer + ")" : std::string()) + tail;
+}
+
+void check_connectors(const SspDocument& d, const System& system) {
+  for (const auto& k : d.connectors) {
+    const Component& c = system.component(system.instance_index(k.component));
+    if (c.description().find(k.connector)) continue;
+    std::vector<std::string> names;
+    for (const auto& v : c.description().variables) names.push_back(v.name);
+    const auto close = closest_names(k.connector, names);
+    std::string hint;
+    for (const auto& n : close) hint += (hint.empty() ? "" : ", ") + n;
+    throw_config(k.origin + ": connector '" + k.connector + "': component '" + k.component + "' (" +
+                 c.description().type_name + ") has no variable of that name" +
+                 (hint.empty() ? std::string() : " (did you mean: " + hint + "?)"));
+  }
+}
+
+}  // namespace
+
+bool is_ssp_file(const std::string& path) {
+  const std::string e = extension_of(path);
+  return e == ".ssd" || e == ".ssp";
+}
+
+SspDocument read_ssp_document(const std::string& path, const std::string& cache_directory) {
+  SspDocument d;
+  if (extension_of(path) == ".ssp") {
+    d.file = config::ssp::extract_ssp(path, cache_directory);
+    d.name = (fs::path(path) / "SystemStructure.ssd").string();
+  } else {
+    d.file = path;
+    d.name = path;
+  }
+  translate(config::ssp::read_ssd(d.file, d.name), d);
+  return d;
+}
+
+Scenario load_ssp_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
+  const SspDocument d = read_ssp_document(path);
+  try {
+    Scenario s = config::load_scenario_checked(d.scenario, d.file, registry, overrides,
+                                               [&d](const System& system) { check_connectors(d, system); });
+    s.file = path;
+    for (auto* origins : {&s.value_origins, &s.instance_origins}) {
+      for (auto& [key, origin] : *origins) origin = remap(origin, d);
+    }
+    for (auto& e : s.event_times) e.origin = remap(e.origin, d);
+    return s;
+  } catch (const Error& e) {
+    throw Error(e.category(), remap(e.what(), d));
+  }
+}
+
+}  // namespace marops
