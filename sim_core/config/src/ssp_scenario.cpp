@@ -88,7 +88,8 @@ std::string remap(const std::string& text, const SspDocument& d) {
   const auto end = rest.find(": ");
   const std::string pointer = rest.substr(0, end);
   const std::string tail = end == std::string::npos ? std::string() : rest.substr(end);
-  // The longest pointer with an origin that leads the one named (on a token boundary).
+  // The longest pointer with an origin that leads the one named (on a token boundary): the .ssd element the entry
+  // came from.
   std::string best;
   bool found = false;
   for (const auto& [p, origin] : d.origins) {
@@ -99,7 +100,7 @@ std::string remap(const std::string& text, const SspDocument& d) {
     }
   }
   if (!found) return d.name + ": " + rest;
-  return d.origins.at(best) + (pointer.size() > best.size() ? " (" + pointer + ")" : std::string()) + tail;
+  return d.origins.at(best) + tail;
 }
 
 void check_connectors(const SspDocument& d, const System& system) {
