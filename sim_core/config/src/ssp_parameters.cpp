@@ -102,8 +102,10 @@ void read_set(const XmlFile& file, const pugi::xml_node& set, const Units& syste
               Units& units) {
   check_version(file, set);
   file.required(set, "name", "the parameter set's name");
-  units = system_units;
+  // The set's own units, then those of the system structure it does not define.
+  units.clear();
   if (const pugi::xml_node u = file.child(set, ns_ssv, "Units")) read_units(file, u, units);
+  units.insert(system_units.begin(), system_units.end());
   for (const pugi::xml_node list : file.children(set, ns_ssv, {"Parameters", "Units"})) {
     if (file.local_name(list) != "Parameters") continue;
     for (const pugi::xml_node p : file.children(list, ns_ssv, {"Parameter"})) {
