@@ -193,7 +193,7 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* inspect = app.add_subcommand("inspect", "List every instance of a scenario with its variables");
-  inspect->add_option("SCENARIO", o->path, "Scenario file: .json, or an SSP 1.0 system structure .ssd or package .ssp (docs/fmi.md)")->required();
+  inspect->add_option("SCENARIO", o->path, "Scenario file: .json, an SSP 1.0 .ssd or .ssp, or an OSP-IS OspSystemStructure.xml (docs/fmi.md)")->required();
   inspect->add_flag("--json", o->json, "Write the listing as JSON (instances, variables, connections, sections)");
   inspect->callback([o, &exit_code] { exit_code = guarded("inspect", [&] { return inspect_scenario(o->path, o->json); }); });
 }

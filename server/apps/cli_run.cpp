@@ -196,7 +196,7 @@ int run_scenario(const RunOptions& o) {
 void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run a scenario as fast as possible (or paced) and write results");
-  run->add_option("SCENARIO", options->scenario, "Scenario file: .json, or an SSP 1.0 system structure .ssd or package .ssp (docs/fmi.md)")->required();
+  run->add_option("SCENARIO", options->scenario, "Scenario file: .json, an SSP 1.0 .ssd or .ssp, or an OSP-IS OspSystemStructure.xml (docs/fmi.md)")->required();
   run->add_option("--duration", options->duration_s,
                   "Simulated duration in s, > 0 (overrides the scenario)");
   run->add_option("--step", options->step_s, "Base step in s, > 0 (overrides the scenario)");

@@ -143,7 +143,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   auto serve_args = std::make_shared<ServeArgs>();
   CLI::App* serve = app.add_subcommand("serve", "Run a scenario in real time behind a WebSocket/JSON API (docs/protocol.md)");
   serve->add_option("scenario", serve_args->scenario,
-                    "Scenario file: .json, .ssd or .ssp (default: scenarios/gunnerus_crane.json, else gunnerus_dp.json, else examples/mass_spring_damper.json)");
+                    "Scenario file: .json, .ssd, .ssp or OspSystemStructure.xml (default: scenarios/gunnerus_crane.json, else gunnerus_dp.json, else examples/mass_spring_damper.json)");
   serve->add_option("--bind", serve_args->bind, "Address to bind (anything but loopback needs --token)")->capture_default_str();
   serve->add_option("--port", serve_args->port, "TCP port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
   serve->add_option("--rtf", serve_args->rtf, "Real-time factor (simulated s per wall s; 0: as fast as possible)")

@@ -15,6 +15,7 @@ add_library(marops_config
   src/ssp_units.cpp
   src/ssp_parameters.cpp
   src/ssd_reader.cpp
+  src/osp_reader.cpp
   src/ssp_archive.cpp
   src/ssp_scenario.cpp
 )
@@ -24,4 +25,4 @@ target_link_libraries(marops_config PUBLIC marops_core marops_models_seakeeping 
   PRIVATE marops_fmi pugixml::pugixml)
 # A component of type "fmu" is imported by marops_fmi (sim_core/fmi). SSP 1.0 system structures (.ssd, .ssp) are read
 # with pugixml into scenario documents (ssd_reader, ssp_parameters, ssp_units: the XML; ssp_scenario: the document;
-# ssp_archive: the .ssp, extracted by marops_fmi's cache).
+# ssp_archive: the .ssp, extracted by marops_fmi's cache); OSP-IS OspSystemStructure.xml files likewise (osp_reader).

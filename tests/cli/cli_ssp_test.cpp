@@ -54,7 +54,7 @@ TEST(CliSsp, ABrokenSsdNamesFileAndLine) {
 TEST(CliSsp, HelpNamesTheScenarioFormats) {
   for (const char* command : {"run", "serve", "inspect"}) {
     const Result r = run(std::string(command) + " --help");
-    EXPECT_TRUE(contains(r.output, ".ssd") && contains(r.output, ".ssp")) << command << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, ".ssd") && contains(r.output, ".ssp") && contains(r.output, "OspSystemStructure.xml")) << command << ": " << r.output;
   }
 }
 

@@ -274,6 +274,50 @@ TEST_F(Ssp, AnArchiveRunsLikeItsSystemStructure) {
   EXPECT_TRUE(has(error_of(not_zip), not_zip + ": not a zip archive; an .ssp is a zip file with SystemStructure.ssd")) << error_of(not_zip);
 }
 
+TEST_F(Ssp, OspSystemStructureGivesTheJsonScenarioResultsBitForBit) {
+  const std::string osp = data + "osp/OspSystemStructure.xml";
+  auto run = [&](const std::string& scenario, const std::string& csv) {
+    ScenarioOverrides o;
+    o.duration_s = 5.0;  // OSP-IS has no stop time
+    Scenario s = load_scenario(scenario, models::builtin_registry(), o);
+    s.execution->add_observer(std::make_shared<CsvRecorder>(csv, std::vector<std::string>{"*"}, 1));
+    initialize_scenario(s);
+    s.execution->run_until(s.duration);
+    s.execution->terminate();
+    return read_text(csv);
+  };
+  const std::string a = run(osp, (dir_ / "osp.csv").string());
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, run(data + "msd.json", (dir_ / "json.csv").string()));
+  EXPECT_EQ(read_ssp_document(osp).scenario["components"][1]["step_s"], 0.001);
+}
+
+TEST_F(Ssp, OspSystemStructureRefusalsNameFileAndLine) {
+  const std::string text = read_text(data + "osp/OspSystemStructure.xml");
+  fs::create_directories(dir_ / "a");
+  auto error = [&](const std::string& from, const std::string& to) {
+    const std::string path = write("a/OspSystemStructure.xml", replace(text, from, to));
+    return test_support::error_message([&] {
+      Scenario s = load_scenario(path, models::builtin_registry());
+      initialize_scenario(s);
+    });
+  };
+  const std::string file = (dir_ / "a" / "OspSystemStructure.xml").string();
+  std::string m = error(R"(<Variable simulator="msd" name="force"/>)", R"(<Variable simulator="msd" name="forse"/>)");
+  EXPECT_TRUE(has(m, file + ":26: ") && has(m, "forse") && has(m, "did you mean: force")) << m;
+  m = error(R"(<Variable simulator="push" name="y"/>)", R"(<Variable simulator="pusher" name="y"/>)");
+  EXPECT_TRUE(has(m, file + ":27: simulator 'pusher': the system has no simulator of that name (did you mean: push?)")) << m;
+  m = error(R"(<InitialValue variable="k"><Real value="4"/>)", R"(<InitialValue variable="k"><Real value="-4"/>)");
+  EXPECT_TRUE(has(m, file + ":12: msd (MassSpringDamper): parameter 'k'")) << m;
+  m = error(R"(<VariableConnection>
+      <Variable simulator="push" name="y"/>
+      <Variable simulator="msd" name="force"/>
+    </VariableConnection>)", R"(<SignalConnection signal="s"/>)");
+  EXPECT_TRUE(has(m, file + ":26: <SignalConnection>: marops reads VariableConnection (signal and group connections are not supported)")) << m;
+  m = error(R"(OSPSystemStructure")", R"(OSPSystemStructure2")");
+  EXPECT_TRUE(has(m, file + ":4: expected the root element <OspSystemStructure>")) << m;
+}
+
 TEST_F(Ssp, ReferenceFmuWithALinearTransformation) {
   const char* env = std::getenv("MAROPS_FMU_DIR");
   const std::string fmu = std::string(env && *env ? env : MAROPS_FMU_DIR) + "/reference-fmi2/Feedthrough.fmu";
@@ -286,16 +330,34 @@ TEST_F(Ssp, ReferenceFmuWithALinearTransformation) {
   ssd = replace(ssd, R"(name="force" kind="input"><ssc:Real unit="N"/>)", R"(name="Float64_continuous_input" kind="input"><ssc:Real/>)");
   ssd = replace(ssd, R"(endConnector="force"/>)", R"(endConnector="Float64_continuous_input">
         <ssc:LinearTransformation factor="2" offset="1"/></ssd:Connection>)");
-  ssd = replace(ssd, "<!--BINDINGS-->", "");
+  // Every value type through a binding, with an inline mapping and its transformation.
+  ssd = replace(ssd, "<!--BINDINGS-->", R"(<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
+            <ssv:Parameter name="fixed"><ssv:Real value="1.5"/></ssv:Parameter>
+            <ssv:Parameter name="Int32_input"><ssv:Integer value="-7"/></ssv:Parameter>
+            <ssv:Parameter name="Boolean_input"><ssv:Boolean value="true"/></ssv:Parameter>
+            <ssv:Parameter name="String_input"><ssv:String value="ahoy"/></ssv:Parameter>
+            <ssv:Parameter name="Enumeration_input"><ssv:Enumeration value="2"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>
+          <ssd:ParameterMapping><ssm:ParameterMapping xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0">
+            <ssm:MappingEntry source="fixed" target="Float64_fixed_parameter"><ssc:LinearTransformation factor="2" offset="0.5"/></ssm:MappingEntry>
+          </ssm:ParameterMapping></ssd:ParameterMapping>
+        </ssd:ParameterBinding></ssd:ParameterBindings>)");
   const std::string path = write("ft.ssd", ssd);
   ::setenv("XDG_CACHE_HOME", (dir_ / "cache").string().c_str(), 1);
   ScenarioOverrides o;
   o.sets = {{"push.offset", "3"}};
   Scenario s = load_scenario(path, models::builtin_registry(), o);
   EXPECT_EQ(s.resolved["components"][0]["type"], "fmu");
-  const auto last = after_one_step(s, {"msd.Float64_continuous_input", "msd.Float64_continuous_output"});
+  EXPECT_EQ(s.resolved["components"][0]["parameters"]["String_input"], "ahoy");
+  const auto last = after_one_step(s, {"msd.Float64_continuous_input", "msd.Float64_continuous_output", "msd.Float64_fixed_parameter",
+                                       "msd.Int32_output", "msd.Boolean_output", "msd.Enumeration_output"});
   EXPECT_EQ(last->value("msd.Float64_continuous_input"), 7.0);  // 2 * 3 + 1
   EXPECT_EQ(last->value("msd.Float64_continuous_output"), 7.0);
+  EXPECT_EQ(last->value("msd.Float64_fixed_parameter"), 3.5);  // 2 * 1.5 + 0.5
+  EXPECT_EQ(last->value("msd.Int32_output"), -7.0);
+  EXPECT_EQ(last->value("msd.Boolean_output"), 1.0);
+  EXPECT_EQ(last->value("msd.Enumeration_output"), 2.0);
   s.execution->terminate();
 
   // A connector the FMU does not have, at its line, with the FMU's close names.

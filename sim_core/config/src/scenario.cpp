@@ -239,8 +239,9 @@ void add_events(const JsonReader& events, Scenario& s, Execution& execution) {
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
-  // An SSP system structure (.ssd, .ssp) is translated into a scenario document (ssp_scenario.cpp).
-  if (is_ssp_file(path)) return load_ssp_scenario(path, registry, overrides);
+  // An SSP system structure (.ssd, .ssp) or an OSP-IS OspSystemStructure.xml is translated into a scenario document
+  // (ssp_scenario.cpp).
+  if (is_system_structure_file(path)) return load_ssp_scenario(path, registry, overrides);
   return load_scenario_json(config::read_json_file(path), path, registry, overrides);
 }
 

@@ -241,9 +241,9 @@ SystemStructure read_ssd(const std::string& path, const std::string& name) {
     for (const pugi::xml_node c : f.children(part, ns_ssd, {"Connection"})) s.connections.push_back(read_connection(f, c, s, units));
   }
   // Component bindings first, then the system's: a binding of the enclosing system overrides one of its components.
+  std::size_t i = 0;
   for (const pugi::xml_node part : parts) {
     if (f.local_name(part) != "Elements") continue;
-    std::size_t i = 0;
     for (const pugi::xml_node e : f.elements(part)) read_bindings(f, e, s.elements[i++].name, units, s);
   }
   read_bindings(f, system, "", units, s);

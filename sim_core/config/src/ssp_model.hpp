@@ -1,6 +1,7 @@
 #pragma once
 // An SSP 1.0 system structure as marops reads it (docs/fmi.md, "SSP"): what ssd_reader takes from the .ssd (and the
-// .ssv and .ssm files it names) and ssp_scenario turns into a scenario document. Every item keeps where it was written
+// .ssv and .ssm files it names), or osp_reader from an OSP-IS OspSystemStructure.xml, and ssp_scenario turns into a
+// scenario document. Every item keeps where it was written
 // ("<file>:<line>") for the messages of the scenario loader.
 #include <array>
 #include <map>
@@ -42,6 +43,7 @@ struct Element {
   std::string fmu;          // an FMU: its path relative to the .ssd's folder
   std::string native_type;  // a marops component: its registry type
   std::vector<Connector> connectors;
+  std::optional<double> step_s;  // the instance's step (OSP-IS stepSize); none: the base step
   std::string origin;
 };
 

@@ -7,6 +7,7 @@
 #include "marops/core/error.hpp"
 #include "marops/core/suggest.hpp"
 #include "scenario_load.hpp"
+#include "osp_reader.hpp"
 #include "ssd_reader.hpp"
 #include "ssp_archive.hpp"
 
@@ -54,6 +55,7 @@ void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
       c["type"] = "fmu";
       c["fmu"] = e.fmu;
     }
+    if (e.step_s) c["step_s"] = *e.step_s;
     json parameters = json::object();
     for (const auto& p : s.parameters) {
       if (p.component != e.name) continue;
@@ -120,9 +122,9 @@ void check_connectors(const SspDocument& d, const System& system) {
 
 }  // namespace
 
-bool is_ssp_file(const std::string& path) {
+bool is_system_structure_file(const std::string& path) {
   const std::string e = extension_of(path);
-  return e == ".ssd" || e == ".ssp";
+  return e == ".ssd" || e == ".ssp" || config::ssp::is_osp_file(path);
 }
 
 SspDocument read_ssp_document(const std::string& path, const std::string& cache_directory) {
@@ -134,7 +136,7 @@ SspDocument read_ssp_document(const std::string& path, const std::string& cache_
     d.file = path;
     d.name = path;
   }
-  translate(config::ssp::read_ssd(d.file, d.name), d);
+  translate(config::ssp::is_osp_file(path) ? config::ssp::read_osp(path) : config::ssp::read_ssd(d.file, d.name), d);
   return d;
 }
 

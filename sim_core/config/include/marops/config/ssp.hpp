@@ -14,8 +14,9 @@
 
 namespace marops {
 
-// Whether path names an SSP file by its extension (.ssd or .ssp, any case).
-bool is_ssp_file(const std::string& path);
+// Whether path names a system structure: an SSP file by its extension (.ssd or .ssp, any case), or an OSP-IS file,
+// whose name ends with OspSystemStructure.xml (docs/fmi.md, "OSP-IS system structures").
+bool is_system_structure_file(const std::string& path);
 
 struct SspDocument {
   nlohmann::json scenario;  // the scenario document
@@ -29,8 +30,8 @@ struct SspDocument {
   std::vector<ConnectorEntry> connectors;  // every declared connector: each must be a variable of its component
 };
 
-// Reads an .ssd, or extracts an .ssp into cache_directory (empty: the FMU cache, keyed by the file's content) and
-// reads its SystemStructure.ssd. Throws Error(config) naming file and line, Error(io) when a file cannot be read.
+// Reads an .ssd or an OspSystemStructure.xml, or extracts an .ssp into cache_directory (empty: the FMU cache, keyed
+// by the file's content) and reads its SystemStructure.ssd. Throws Error(config) naming file and line, Error(io) when a file cannot be read.
 SspDocument read_ssp_document(const std::string& path, const std::string& cache_directory = {});
 
 // read_ssp_document, then load_scenario_json; the loader's messages are led by the .ssd line of the entry they name.
