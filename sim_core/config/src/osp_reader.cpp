@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
@@ -30,8 +31,9 @@ nlohmann::json initial_value(const XmlFile& f, const pugi::xml_node& value, cons
   if (kind == "Real") return f.number(value, "value", "a real number");
   if (kind == "Integer") {
     char* end = nullptr;
+    errno = 0;
     const long long x = std::strtoll(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0') f.fail(value, "initial value of '" + variable + "': expected an integer, got '" + text + "'");
+    if (text.empty() || *end != '\0' || errno == ERANGE) f.fail(value, "initial value of '" + variable + "': expected an integer, got '" + text + "'");
     return x;
   }
   if (kind == "Boolean") {
