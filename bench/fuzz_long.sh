@@ -11,7 +11,7 @@ set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 runs="${FUZZ_RUNS:-10000000}"
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(protocol scenario sweep operation numeric_table directional_spectrum)
+[ ${#names[@]} -gt 0 ] || names=(protocol scenario sweep operation numeric_table directional_spectrum model_description system_structure)
 FUZZ_SECONDS=0 .ci/fuzz >/dev/null 2>&1 || true  # builds only
 dir=build-fuzz
 [ -x "$dir/tests/fuzz/protocol_fuzz" ] || { echo "the harnesses did not build; run .ci/fuzz to see why" >&2; exit 1; }
