@@ -29,4 +29,5 @@ target_link_libraries(marops_core PUBLIC Eigen3::Eigen Threads::Threads
 
 add_subdirectory(models)
 add_subdirectory(fmi)
+add_subdirectory(fmi_export)
 add_subdirectory(config)
