@@ -1,7 +1,15 @@
 # FMU export (sim_core/fmi_export): the generated modelDescription.xml read back by the importer's own parser and
-# checks (sim_core/fmi/src, private to marops_fmi: its folder is added here).
+# checks (sim_core/fmi/src, private to marops_fmi: its folder is added here), the resource file and the state bytes.
 marops_add_test(test_fmi_export
-  SOURCES model_description_export_test.cpp
+  SOURCES model_description_export_test.cpp component_spec_test.cpp state_bytes_test.cpp
   LIBS marops_fmi_export marops_fmi marops_models
   LABELS fmi)
 target_include_directories(test_fmi_export PRIVATE ${PROJECT_SOURCE_DIR}/sim_core/fmi/src)
+
+# Export and import back: the FMU binary is the module built here (its path given to the test).
+marops_add_test(test_fmi_export_round_trip
+  SOURCES fmu_round_trip_test.cpp
+  LIBS marops_fmi_export marops_fmi marops_config marops_models
+  LABELS fmi)
+add_dependencies(test_fmi_export_round_trip marops_fmu)
+target_compile_definitions(test_fmi_export_round_trip PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
