@@ -29,7 +29,8 @@ target_link_libraries(marops_campaign_files PUBLIC marops_config)
 list(REMOVE_ITEM marops_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/apps/main.cpp ${marops_campaign_files_sources})
 add_library(marops_app STATIC ${marops_app_sources})
 target_include_directories(marops_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(marops_app PUBLIC marops_campaign_files marops_server marops_client marops_models CLI11::CLI11)
+target_link_libraries(marops_app PUBLIC marops_campaign_files marops_server marops_client marops_models marops_fmi_export
+  CLI11::CLI11)
 target_compile_definitions(marops_app PUBLIC MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # MPI is optional: apps/sweep_mpi.cpp, the one file that calls it, refuses --mpi when it is absent.
 if(MAROPS_WITH_MPI)
@@ -47,3 +48,5 @@ set(MAROPS_HAVE_MPI ${MPI_CXX_FOUND} CACHE INTERNAL "marops was built with MPI")
 
 add_executable(marops apps/main.cpp)
 target_link_libraries(marops PRIVATE marops_app)
+# export-fmu packages the FMU binary built next to the program (sim_core/fmi_export).
+add_dependencies(marops marops_fmu)
