@@ -9,8 +9,7 @@
 
 #include "cli_common.hpp"
 #include "marops/config/scenario.hpp"
-#include "marops/fmi_export/export_plan.hpp"
-#include "marops/fmi_export/fmu_archive.hpp"
+#include "marops/fmi_export/export_fmu.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::app {
@@ -58,7 +57,7 @@ Scenario load(const ExportOptions& o, std::string& instance) {
                             models::builtin_registry(), overrides);
 }
 
-int export_fmu(const ExportOptions& o) {
+int run_export(const ExportOptions& o) {
   if (o.scenario.empty() != o.instance.empty()) throw_config("--scenario and --instance go together");
   if (o.scenario.empty() && o.type.empty()) throw_config("give TYPE, or --scenario FILE --instance NAME");
   if (!o.scenario.empty() && !o.step_s.empty()) throw_config("--step is the scenario's step with --scenario");
@@ -79,26 +78,9 @@ int export_fmu(const ExportOptions& o) {
   experiment.tolerance = scenario.tolerance;
   experiment.seed = scenario.seed;
 
-  // Files named by string parameters are copied into resources/ under their own names.
   const fs::path data = o.scenario.empty() ? fs::current_path() : fs::absolute(o.scenario).parent_path();
-  std::vector<std::pair<std::string, std::string>> file_values;
-  std::vector<fmi_export::ArchiveEntry> entries;
-  for (const VariableDescription& v : component.description().variables) {
-    if (!v.file_path || v.type != VariableType::string) continue;
-    std::string value;
-    component.get_string(&v.reference, 1, &value);
-    if (value.empty()) continue;
-    const fs::path file = fs::path(value).is_absolute() ? fs::path(value) : data / value;
-    if (!fs::is_regular_file(file)) throw Error(ErrorCategory::io, v.name + ": no file " + file.string());
-    const std::string name = file.filename().string();
-    file_values.emplace_back(v.name, name);
-    entries.push_back({"resources/" + name, {}, file.string()});
-  }
-  const fmi_export::ExportPlan plan = fmi_export::plan_export(component, experiment, file_values);
-  entries.push_back({"modelDescription.xml", plan.model_description, {}});
-  entries.push_back({"binaries/linux64/" + plan.model.model_identifier + ".so", {}, fmu_binary().string()});
-  entries.push_back({"resources/marops_component.json", fmi_export::spec_json(plan.spec), {}});
-  fmi_export::write_fmu_archive(o.out, entries);
+  const fmi_export::ExportPlan plan =
+      fmi_export::export_fmu(component, experiment, data.string(), fmu_binary().string(), o.out);
   std::cout << "wrote " << o.out << ": " << type << " (" << plan.description.variables.size() << " variables, guid "
             << plan.model.guid << ")\n";
   return 0;
@@ -119,7 +101,7 @@ void add_export_fmu_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--step", options->step_s,
                   "Without --scenario: the FMU's default communication step in s (default 0.01)");
   cmd->add_option("--out", options->out, "The FMU file to write (X.fmu)")->required();
-  cmd->callback([options, &exit_code] { exit_code = guarded("export-fmu", [&] { return export_fmu(*options); }); });
+  cmd->callback([options, &exit_code] { exit_code = guarded("export-fmu", [&] { return run_export(*options); }); });
 }
 
 }  // namespace marops::app

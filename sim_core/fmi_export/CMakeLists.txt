@@ -9,7 +9,7 @@ target_include_directories(marops_fmi_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(marops_fmi_export PUBLIC marops_core)
 find_package(libzip REQUIRED)
 target_sources(marops_fmi_export PRIVATE src/component_spec.cpp src/state_bytes.cpp src/export_plan.cpp
-  src/fmu_archive.cpp)
+  src/fmu_archive.cpp src/export_fmu.cpp)
 target_link_libraries(marops_fmi_export PRIVATE nlohmann_json::nlohmann_json libzip::zip)
 
 # The binary of an exported FMU (binaries/linux64/<modelIdentifier>.so; `marops export-fmu` copies it under that

@@ -6,10 +6,17 @@ marops_add_test(test_fmi_export
   LABELS fmi)
 target_include_directories(test_fmi_export PRIVATE ${PROJECT_SOURCE_DIR}/sim_core/fmi/src)
 
-# Export and import back: the FMU binary is the module built here (its path given to the test).
+# Export and import back, one type at a time and the whole DP scenario: the FMU binary is the module built here (its
+# path given to the tests).
 marops_add_test(test_fmi_export_round_trip
   SOURCES fmu_round_trip_test.cpp
   LIBS marops_fmi_export marops_fmi marops_config marops_models
   LABELS fmi)
 add_dependencies(test_fmi_export_round_trip marops_fmu)
 target_compile_definitions(test_fmi_export_round_trip PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
+marops_add_test(test_fmi_export_scenario
+  SOURCES fmu_scenario_round_trip_test.cpp
+  LIBS marops_fmi_export marops_fmi marops_config marops_models
+  LABELS fmi)
+add_dependencies(test_fmi_export_scenario marops_fmu)
+target_compile_definitions(test_fmi_export_scenario PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")

@@ -53,8 +53,9 @@ class FmuRoundTrip : public test_support::TempDirTest {
     return name;
   }
 
-  // Runs both and compares every non-string variable of m bit for bit after each step.
-  void expect_identical(const std::string& type, const std::string& parameters, int steps = 50) {
+  // Runs both and compares every non-string variable of m bit for bit after each step. Returns how many real
+  // variables of the native component changed during the run (the comparison is not of constants).
+  int expect_identical(const std::string& type, const std::string& parameters, int steps = 50) {
     SCOPED_TRACE(type);
     Scenario native = load_scenario(write("native.json", scenario(type, parameters)), models::builtin_registry());
     const std::string fmu = export_fmu(native);
@@ -63,12 +64,16 @@ class FmuRoundTrip : public test_support::TempDirTest {
     initialize_scenario(native);
     initialize_scenario(imported);
     compare(native, imported, "after initialization");
+    const std::vector<double> first = reals(native);
     for (int i = 0; i < steps; ++i) {
       native.execution->step();
       imported.execution->step();
       compare(native, imported, "after step " + std::to_string(i + 1));
-      if (::testing::Test::HasFailure()) return;
+      if (::testing::Test::HasFailure()) return 0;
     }
+    const std::vector<double> last = reals(native);
+    int changed = 0;
+    for (std::size_t i = 0; i < first.size(); ++i) changed += std::memcmp(&first[i], &last[i], sizeof(double)) != 0;
     Component& n = native.execution->system().component(0);
     Component& f = imported.execution->system().component(0);
     const ComponentState saved_native = n.save_state();
@@ -80,6 +85,18 @@ class FmuRoundTrip : public test_support::TempDirTest {
     n.restore_state(saved_native);
     f.restore_state(saved_fmu);
     compare(native, imported, "after the restore");
+    return changed;
+  }
+
+  static std::vector<double> reals(const Scenario& s) {
+    const Component& c = s.execution->system().component(0);
+    std::vector<double> values;
+    for (const VariableDescription& v : c.description().variables) {
+      if (v.type != VariableType::real) continue;
+      values.push_back(0.0);
+      c.get_real(&v.reference, 1, &values.back());
+    }
+    return values;
   }
 
   static void compare(const Scenario& a, const Scenario& b, const std::string& when) {
@@ -109,7 +126,9 @@ class FmuRoundTrip : public test_support::TempDirTest {
 };
 
 TEST_F(FmuRoundTrip, MassSpringDamperIsBitIdentical) {
-  expect_identical("MassSpringDamper", R"({"m": 2.5, "k": 3.0, "c": 0.4, "x0": 0.3, "v0": -0.1, "force": 1.5})");
+  const int changed =
+      expect_identical("MassSpringDamper", R"({"m": 2.5, "k": 3.0, "c": 0.4, "x0": 0.3, "v0": -0.1, "force": 1.5})");
+  EXPECT_EQ(changed, 3);  // x, v, a
 }
 
 TEST_F(FmuRoundTrip, SignalGeneratorIsBitIdentical) { expect_identical("SignalGenerator", "{}"); }
@@ -127,8 +146,8 @@ TEST_F(FmuRoundTrip, EveryTypeThatRunsAloneIsBitIdentical) {
       left_out.push_back(type + " (" + std::string(e.what()).substr(0, 80) + ")");
       continue;
     }
-    expect_identical(type, "{}", 20);
-    compared.push_back(type);
+    const int changed = expect_identical(type, "{}", 20);
+    compared.push_back(type + "(" + std::to_string(changed) + " changed)");
   }
   std::string names;
   for (const auto& t : compared) names += " " + t;
