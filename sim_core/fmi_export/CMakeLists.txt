@@ -17,6 +17,7 @@ target_link_libraries(marops_fmi_export PRIVATE nlohmann_json::nlohmann_json lib
 # C++ runtime and CVODE are linked statically, so that the FMU needs only the C library of the machine it runs on.
 add_library(marops_fmu MODULE
   fmu/fmi2_functions.cpp
+  fmu/fmi2_unsupported.cpp
   fmu/exported_instance.cpp
   src/component_spec.cpp
   src/state_bytes.cpp

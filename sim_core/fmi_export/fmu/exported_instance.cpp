@@ -106,6 +106,8 @@ void ExportedInstance::get_string(const value_ref* refs, std::size_t n, const ch
   for (std::size_t i = 0; i < n; ++i) values[i] = texts_[i].c_str();
 }
 
+// After setup a set goes straight to the component, one value at a time for the types that are widened (no
+// allocation on the stepping path); before it, the values are copied and the set kept for enter_initialization.
 void ExportedInstance::set_real(const value_ref* refs, std::size_t n, const double* values) {
   if (set_up_) {
     component_->set_real(refs, n, values);
@@ -117,23 +119,29 @@ void ExportedInstance::set_real(const value_ref* refs, std::size_t n, const doub
 }
 
 void ExportedInstance::set_integer(const value_ref* refs, std::size_t n, const int* values) {
+  if (set_up_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t v = values[i];
+      component_->set_integer(&refs[i], 1, &v);
+    }
+    return;
+  }
   std::vector<value_ref> r(refs, refs + n);
   std::vector<std::int64_t> v(values, values + n);
-  if (!deferred([this, r, v] { component_->set_integer(r.data(), r.size(), v.data()); })) {
-    component_->set_integer(r.data(), n, v.data());
-  }
+  deferred([this, r, v] { component_->set_integer(r.data(), r.size(), v.data()); });
 }
 
 void ExportedInstance::set_boolean(const value_ref* refs, std::size_t n, const int* values) {
-  std::vector<value_ref> r(refs, refs + n);
-  std::vector<char> v(values, values + n);
-  const auto apply = [this, r, v] {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      const bool b = v[i] != 0;
-      component_->set_boolean(&r[i], 1, &b);
+  if (set_up_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool b = values[i] != 0;
+      component_->set_boolean(&refs[i], 1, &b);
     }
-  };
-  if (!deferred(apply)) apply();
+    return;
+  }
+  std::vector<value_ref> r(refs, refs + n);
+  std::vector<int> v(values, values + n);
+  deferred([this, r, v] { set_boolean(r.data(), r.size(), v.data()); });
 }
 
 void ExportedInstance::set_string(const value_ref* refs, std::size_t n, const char* const* values) {

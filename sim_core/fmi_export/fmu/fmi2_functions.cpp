@@ -10,30 +10,16 @@
 #include <sstream>
 #include <string>
 
-#include "exported_instance.hpp"
-#include "fmi2_api.hpp"
+#include "fmu_handle.hpp"
 #include "marops/core/error.hpp"
 #include "marops/fmi_export/state_bytes.hpp"
 
-#define MAROPS_FMI2_EXPORT extern "C" __attribute__((visibility("default")))
-
-namespace v2 = marops::fmi::v2;
 using marops::ComponentState;
 using marops::fmi_export::ExportedInstance;
+using marops::fmi_export::Fmu;
+using marops::fmi_export::report;
 
 namespace {
-
-struct Fmu {
-  std::string name;
-  v2::Callbacks callbacks{};
-  std::optional<ExportedInstance> instance;
-};
-
-void report(const Fmu* fmu, int status, const char* category, const std::string& message) {
-  if (fmu && fmu->callbacks.logger) {
-    fmu->callbacks.logger(fmu->callbacks.environment, fmu->name.c_str(), status, category, "%s", message.c_str());
-  }
-}
 
 template <class F>
 int guarded(void* c, const char* function, F&& call) {
@@ -134,10 +120,6 @@ MAROPS_FMI2_EXPORT int fmi2Reset(void* c) {
 
 MAROPS_FMI2_EXPORT int fmi2DoStep(void* c, double t, double h, int) {
   return guarded(c, "fmi2DoStep", [&](ExportedInstance& i) { i.do_step(t, h); });
-}
-MAROPS_FMI2_EXPORT int fmi2CancelStep(void* c) {
-  report(static_cast<Fmu*>(c), v2::error, "logError", "fmi2CancelStep: steps are never asynchronous here");
-  return v2::error;
 }
 
 #define MAROPS_FMI2_ACCESSORS(NAME, METHOD, TYPE)                                                                   \
