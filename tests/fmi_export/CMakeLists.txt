@@ -20,3 +20,11 @@ marops_add_test(test_fmi_export_scenario
   LABELS fmi)
 add_dependencies(test_fmi_export_scenario marops_fmu)
 target_compile_definitions(test_fmi_export_scenario PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
+# The binary through its C functions (dlopen), as another master calls it.
+marops_add_test(test_fmi_export_binary
+  SOURCES fmu_binary_test.cpp
+  LIBS marops_fmi_export marops_models ${CMAKE_DL_LIBS}
+  LABELS fmi)
+target_include_directories(test_fmi_export_binary PRIVATE ${PROJECT_SOURCE_DIR}/sim_core/fmi/src)
+add_dependencies(test_fmi_export_binary marops_fmu)
+target_compile_definitions(test_fmi_export_binary PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
