@@ -21,6 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace v2 = marops::fmi::v2;
+// fmi2GetReal and fmi2SetReal as the standard declares them (the importer reaches them through scalar_component.hpp).
+using GetRealFn = int (*)(v2::Instance, const v2::ValueRef refs[], std::size_t n, double values[]);
+using SetRealFn = int (*)(v2::Instance, const v2::ValueRef refs[], std::size_t n, const double values[]);
 using namespace marops;
 
 std::vector<std::string> logged;
@@ -68,13 +71,13 @@ class FmuBinary : public test_support::TempDirTest {
     ASSERT_EQ(fn<v2::InstanceFn>("fmi2EnterInitializationMode")(c), v2::ok);
     const v2::ValueRef x0 = 3;  // the fourth real: x0
     const double half = 0.5;
-    ASSERT_EQ(fn<v2::SetRealFn>("fmi2SetReal")(c, &x0, 1, &half), v2::ok);
+    ASSERT_EQ(fn<SetRealFn>("fmi2SetReal")(c, &x0, 1, &half), v2::ok);
     ASSERT_EQ(fn<v2::InstanceFn>("fmi2ExitInitializationMode")(c), v2::ok);
   }
   double x(v2::Instance c) {
     const v2::ValueRef ref = 6;  // x
     double value = 0;
-    EXPECT_EQ(fn<v2::GetRealFn>("fmi2GetReal")(c, &ref, 1, &value), v2::ok);
+    EXPECT_EQ(fn<GetRealFn>("fmi2GetReal")(c, &ref, 1, &value), v2::ok);
     return value;
   }
 
@@ -104,7 +107,7 @@ TEST_F(FmuBinary, ErrorsAreReturnedAndLogged) {
   start(c);
   const v2::ValueRef unknown = 99;
   double value = 0;
-  EXPECT_EQ(fn<v2::GetRealFn>("fmi2GetReal")(c, &unknown, 1, &value), v2::error);
+  EXPECT_EQ(fn<GetRealFn>("fmi2GetReal")(c, &unknown, 1, &value), v2::error);
   EXPECT_NE(logged.back().find("value reference 99"), std::string::npos) << logged.back();
   EXPECT_EQ(fn<v2::DoStepFn>("fmi2DoStep")(c, 0.0, 0.01, 1), v2::ok);
   fn<v2::FreeInstanceFn>("fmi2FreeInstance")(c);

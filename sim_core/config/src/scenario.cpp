@@ -9,6 +9,7 @@
 #include "marops/config/scene.hpp"
 #include "marops/config/ssp.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/instance_seed.hpp"
 #include "marops/fmi/fmu.hpp"
 #include "paths.hpp"
 #include "scenario_load.hpp"
@@ -25,20 +26,6 @@ namespace {
 
 // The component type of an imported FMU (its file in the component's "fmu" key); every other type is the registry's.
 constexpr const char* fmu_type = "fmu";
-
-std::uint64_t mix_seed(std::uint64_t seed, const std::string& name) {
-  // FNV-1a of the name, then splitmix64: a stable, platform-independent seed per instance.
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : name) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::uint64_t z = seed ^ h;
-  z += 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 // A number in messages: up to 12 significant digits, no trailing zeros (9.2e9 s is "9200000000").
 std::string number_text(double x) {
@@ -149,7 +136,7 @@ json add_component(const JsonReader& c, Scenario& s, const fs::path& directory, 
   context.start_time = s.start_time;
   context.stop_time = s.duration > 0 ? s.start_time + s.duration : 0;
   context.tolerance = s.tolerance;
-  context.seed = mix_seed(s.seed, name);
+  context.seed = instance_seed(s.seed, name);
   context.data_directory = directory.string();
   if (const auto in = c.find("integrator")) read_integrator(*in, s.tolerance, context);
   component->setup(context);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "marops/core/instance_seed.hpp"
 #include "marops/core/variable.hpp"
 
 namespace marops::fmi_export {
@@ -33,8 +34,7 @@ std::string spec_json(const ComponentSpec& spec);
 // Throws Error(config) naming `file` for malformed text or a missing key.
 ComponentSpec parse_spec(const std::string& text, const std::string& file);
 
-// The seed of an instance, as the scenario loader mixes it (FNV-1a of the name, then splitmix64): an exported FMU
-// instantiated under the scenario's instance name draws the same random numbers as the native component.
-std::uint64_t instance_seed(std::uint64_t scenario_seed, const std::string& instance_name);
+// The seed of an instance: marops::instance_seed (marops/core/instance_seed.hpp), as the scenario loader mixes it.
+using marops::instance_seed;
 
 }  // namespace marops::fmi_export
