@@ -27,7 +27,13 @@ target_link_libraries(marops_fmu PRIVATE marops_models nlohmann_json::nlohmann_j
 target_compile_options(marops_fmu PRIVATE -fvisibility=hidden)
 # SUNDIALS: marops_core links the shared CVODE (SUNDIALS::cvode); the module takes the whole static archive first
 # (PIC, and it needs only libm), so that with --as-needed the shared one is left out.
-target_link_options(marops_fmu PRIVATE -static-libstdc++ -static-libgcc -Wl,-Bsymbolic
+# Under the sanitizers the C++ runtime stays shared: their runtimes are shared libraries anyway, and a static
+# libstdc++ in a module allocates its exception emergency pool at dlopen and never frees it, which LeakSanitizer
+# reports (72 704 bytes) when the importer unloads the FMU.
+if(NOT (MAROPS_SANITIZE OR MAROPS_TSAN OR MAROPS_FUZZ))
+  target_link_options(marops_fmu PRIVATE -static-libstdc++ -static-libgcc)
+endif()
+target_link_options(marops_fmu PRIVATE -Wl,-Bsymbolic
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map -Wl,--no-undefined -Wl,--as-needed
   "LINKER:--whole-archive,$<TARGET_FILE:SUNDIALS::cvode_static>,--no-whole-archive")
 set_target_properties(marops_fmu PROPERTIES PREFIX "" POSITION_INDEPENDENT_CODE ON)
