@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "marops/core/exact_integer.hpp"
 #include "marops/core/suggest.hpp"
 
 namespace marops::protocol {
@@ -53,9 +54,6 @@ std::optional<double> parameter_bound(const System& system, std::size_t i,
   system.component(i).get_real(&p->reference, 1, &value);
   return bound->factor * value;
 }
-
-// Largest integer a double holds exactly (2^53): an integer set-point beyond it is refused.
-constexpr double max_exact_integer = 9007199254740992.0;
 }  // namespace
 
 Catalogue::Catalogue(const System& system, const std::vector<std::string>& operator_input_patterns,

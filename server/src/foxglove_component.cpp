@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "foxglove_wire.hpp"
+#include "marops/core/exact_integer.hpp"
 
 namespace marops::server::foxglove {
 
@@ -186,7 +187,7 @@ std::string ComponentMessage::encode(const std::vector<double>& values, std::uin
     const double v = values[indices_[k]];
     json& slot = message[paths_[k]];
     if (types_[k] == VariableType::boolean) slot = v != 0.0;
-    else if (types_[k] == VariableType::integer) slot = static_cast<std::int64_t>(v);
+    else if (types_[k] == VariableType::integer) slot = saturating_int64(v);
     else if (std::isfinite(v)) slot = v;
     else slot = nullptr;
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "marops/core/exact_integer.hpp"
+
 namespace marops::server::foxglove {
 
 using nlohmann::json;
@@ -60,7 +62,7 @@ json ParameterTable::value_json(std::size_t k) const {
   if (p.type == VariableType::boolean) {
     entry["value"] = v != 0.0;
   } else if (p.type == VariableType::integer && std::isfinite(v)) {
-    entry["value"] = static_cast<std::int64_t>(std::llround(v));
+    entry["value"] = saturating_int64(v);
   } else {
     entry["value"] = std::isfinite(v) ? json(v) : json(nullptr);
     entry["type"] = "float64";  // 0 stays a real number in the client's editor

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/exact_integer.hpp"
 
 namespace marops {
 
@@ -155,7 +156,7 @@ void Execution::transfer(bool all_sources) {
     switch (g.type) {
       case VariableType::real: c.set_real(g.refs.data(), n, target_values_.data()); break;
       case VariableType::integer:
-        for (std::size_t i = 0; i < n; ++i) integer_scratch_[i] = static_cast<std::int64_t>(std::llround(target_values_[i]));
+        for (std::size_t i = 0; i < n; ++i) integer_scratch_[i] = saturating_int64(target_values_[i]);
         c.set_integer(g.refs.data(), n, integer_scratch_.data());
         break;
       case VariableType::boolean:
@@ -218,7 +219,7 @@ void Execution::set_value(const VariableHandle& h, double value, const std::stri
   switch (h.type) {
     case VariableType::real: c.set_real(&h.reference, 1, &value); break;
     case VariableType::integer: {
-      const std::int64_t v = static_cast<std::int64_t>(std::llround(value));
+      const std::int64_t v = saturating_int64(value);
       c.set_integer(&h.reference, 1, &v);
       break;
     }

@@ -157,6 +157,15 @@ TEST_F(Ssp, AnUndefinedUnitIsRefused) {
   EXPECT_TRUE(has(m, at(20) + "connection push.y -> msd.force: unit 'lbf' is not defined in the <ssd:Units> of the system structure (defined: N)")) << m;
 }
 
+TEST_F(Ssp, UnitExponentsMustBeSmallIntegers) {
+  // A fuzzer's input: an exponent of 7.8e32 was cast to int (undefined behaviour) before it was checked.
+  for (const char* exponent : {"7.77778e+32", "1.5", "-65", "nan"}) {
+    const std::string m = error_with(R"(kg="1" m="1" s="-2")", std::string(R"(kg="1" m=")") + exponent + R"(" s="-2")");
+    EXPECT_TRUE(has(m, at(25) + "exponent 'm' must be an integer between -64 and 64") || has(m, "expected a number")) << exponent << ": " << m;
+  }
+  EXPECT_EQ(error_with(R"(kg="1" m="1" s="-2")", R"(kg="1" m="1" s="-2" rad="64")"), "no error");
+}
+
 TEST_F(Ssp, ParameterFileMappingPrefixAndSystemBinding) {
   Scenario s = load_scenario(data + "bindings.ssd", models::builtin_registry());
   const auto last = after_one_step(s, {"msd.m", "msd.k", "msd.x0", "msd.c", "push.offset", "msd.force"});

@@ -124,6 +124,17 @@ TEST(FmuValidation, StartOutsideItsOwnRange) {
   EXPECT_MESSAGE(m, "modelDescription.xml:5: variable 'p': start 5 is outside its own range [0.000000, 1.000000]");
 }
 
+TEST(FmuValidation, EnumerationItemValuesMustBeIntegers) {
+  // 1e300 does not fit the 64-bit integer an item's value is held in; the cast would be undefined behaviour.
+  const std::string md = "<?xml version=\"1.0\"?>\n<fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"{0}\">\n"
+                         "  <CoSimulation modelIdentifier=\"m\"/>\n  <TypeDefinitions>\n    <EnumerationType name=\"E\">\n"
+                         "      <Item name=\"a\" value=\"1e300\"/>\n    </EnumerationType>\n  </TypeDefinitions>\n"
+                         "  <ModelVariables>\n    <Enumeration name=\"e\" valueReference=\"1\" causality=\"output\" declaredType=\"E\"/>\n"
+                         "  </ModelVariables>\n</fmiModelDescription>\n";
+  EXPECT_MESSAGE(import_error(write_zip("item.fmu", {{"modelDescription.xml", md}})),
+                 "modelDescription.xml:6: attribute value: an enumeration item's value must be an integer, got '1e300'");
+}
+
 TEST(FmuValidation, ClocksAreRefused) {
   const std::string m = import_error(write_zip("clock.fmu", {{"modelDescription.xml", md3(
       "    <Clock name=\"tick\" valueReference=\"1\" causality=\"input\" intervalVariability=\"constant\"/>\n")}}));

@@ -1,10 +1,15 @@
 #include "ssp_units.hpp"
 
+#include <cmath>
+
 #include "marops/core/error.hpp"
+#include "marops/core/exact_integer.hpp"
 
 namespace marops::config::ssp {
 
 namespace {
+
+constexpr int max_unit_exponent = 64;
 
 constexpr const char* base_names[8] = {"kg", "m", "s", "A", "K", "mol", "cd", "rad"};
 
@@ -40,7 +45,11 @@ void read_units(const XmlFile& file, const pugi::xml_node& units_element, Units&
     if (!base) file.fail(u, "unit '" + unit.name + "' has no <ssc:BaseUnit> (its SI exponents, factor and offset)");
     for (int i = 0; i < 8; ++i) {
       if (const auto e = file.optional_number(base, base_names[i])) {
-        if (*e != static_cast<int>(*e)) file.fail(base, std::string("exponent '") + base_names[i] + "' must be an integer");
+        // SI exponents of real units are small integers; a bound keeps the cast defined for any input.
+        if (!is_exact_integer(*e) || std::fabs(*e) > max_unit_exponent) {
+          file.fail(base, std::string("exponent '") + base_names[i] + "' must be an integer between -" +
+                              std::to_string(max_unit_exponent) + " and " + std::to_string(max_unit_exponent));
+        }
         unit.exponents[static_cast<std::size_t>(i)] = static_cast<int>(*e);
       }
     }

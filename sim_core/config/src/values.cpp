@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "marops/core/exact_integer.hpp"
+
 namespace marops {
 
 double parse_value_text(const std::string& text, VariableType type, const std::string& what) {
@@ -22,7 +24,9 @@ double parse_value_text(const std::string& text, VariableType type, const std::s
       if (used != text.size() || text.empty() || !std::isfinite(v)) {
         throw_config(what + ": expected a finite number, got '" + text + "'");
       }
-      if (type == VariableType::integer && v != std::floor(v)) throw_config(what + ": expected an integer, got '" + text + "'");
+      if (type == VariableType::integer && !is_exact_integer(v)) {
+        throw_config(what + ": expected an integer of magnitude at most 2^53, got '" + text + "'");
+      }
       return v;
     }
     case VariableType::string: return 0.0;
@@ -114,7 +118,7 @@ nlohmann::json apply_override(System& system, const ValueOverride& value) {
     return x;
   }
   if (v.type == VariableType::integer) {
-    const std::int64_t k = static_cast<std::int64_t>(x);
+    const std::int64_t k = saturating_int64(x);  // exact: parse_value_text refused |x| > 2^53
     comp.set_integer(&h.reference, 1, &k);
     return k;
   }

@@ -11,6 +11,7 @@
 
 #include "description.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/exact_integer.hpp"
 
 namespace marops::fmi {
 
@@ -69,7 +70,9 @@ struct Parser {
   }
   void items(const pugi::xml_node& type, FmiVariable& v) const {
     for (const auto& item : type.children("Item")) {
-      v.choices.push_back({static_cast<std::int64_t>(number(item, "value")), item.attribute("name").value()});
+      const double value = number(item, "value");
+      if (!is_exact_integer(value)) fail(item, "attribute value: an enumeration item's value must be an integer, got '" + std::string(item.attribute("value").value()) + "'");
+      v.choices.push_back({static_cast<std::int64_t>(value), item.attribute("name").value()});
     }
   }
   void start_words(const std::string& text, FmiVariable& v) const {

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "marops/core/exact_integer.hpp"
 #include "marops/core/version.hpp"
 
 namespace marops::fmi_export {
@@ -74,14 +75,14 @@ const char* initial_of(const VariableDescription& v) {
 std::string start_text(const VariableDescription& v) {
   switch (v.type) {
     case VariableType::real: return number(v.start_real);
-    case VariableType::integer: return std::to_string(static_cast<std::int64_t>(v.start_real));
+    case VariableType::integer: return std::to_string(saturating_int64(v.start_real));
     case VariableType::boolean: return v.start_real != 0.0 ? "true" : "false";
     case VariableType::string: return v.start_string;
   }
   return {};
 }
 
-std::string integer_bound(double b) { return std::to_string(static_cast<std::int64_t>(std::llround(b))); }
+std::string integer_bound(double b) { return std::to_string(saturating_int64(b)); }
 
 std::string typed_element(const VariableDescription& v) {
   static const char* const names[] = {"Real", "Integer", "Boolean", "String"};
