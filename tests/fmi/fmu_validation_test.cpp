@@ -135,6 +135,18 @@ TEST(FmuValidation, EnumerationItemValuesMustBeIntegers) {
                  "modelDescription.xml:6: attribute value: an enumeration item's value must be an integer, got '1e300'");
 }
 
+TEST(FmuValidation, ArrayDimensionsAreBounded) {
+  // Each element becomes a variable of the component: a Dimension of 1e300 (not an integer a size holds) and two of
+  // 2000 (4 million elements, over the model's bound of 10^6) are refused before anything is allocated.
+  const auto array_of = [](const std::string& dimensions) {
+    return import_error(write_zip("dims.fmu", {{"modelDescription.xml", md3(
+        "    <Float64 name=\"a\" valueReference=\"1\" causality=\"output\">" + dimensions + "</Float64>\n")}}));
+  };
+  EXPECT_MESSAGE(array_of("<Dimension start=\"1e300\"/>"), "modelDescription.xml:5: a Dimension's start must be a positive integer");
+  EXPECT_MESSAGE(array_of("<Dimension start=\"2000\"/><Dimension start=\"2000\"/>"),
+                 "modelDescription.xml:5: variable 'a': more than 1000000 scalar variables in the model (array elements counted) are not supported");
+}
+
 TEST(FmuValidation, ClocksAreRefused) {
   const std::string m = import_error(write_zip("clock.fmu", {{"modelDescription.xml", md3(
       "    <Clock name=\"tick\" valueReference=\"1\" causality=\"input\" intervalVariability=\"constant\"/>\n")}}));

@@ -9,6 +9,10 @@ namespace marops::fmi {
 
 namespace {
 
+// The most scalar variables (FMI 3 array elements counted) a model may have: each becomes a variable of the
+// component, with its name and description, so a Dimension of 10^12 would exhaust memory before anything ran.
+constexpr std::size_t max_scalar_variables = 1'000'000;
+
 const std::map<std::string, FmiType>& fmi3_types() {
   static const std::map<std::string, FmiType> types = {
       {"Float64", FmiType::float64}, {"Float32", FmiType::float32}, {"Int8", FmiType::int8},
@@ -80,6 +84,7 @@ void read_fmi3_variables(const Parser& p, const pugi::xml_node& root) {
     }
   }
   std::set<std::uint32_t> dimension_refs;
+  std::size_t scalar_count = 0;
   for (const auto& n : root.child("ModelVariables").children()) {
     const std::string kind = n.name();
     FmiVariable v;
@@ -117,8 +122,14 @@ void read_fmi3_variables(const Parser& p, const pugi::xml_node& root) {
         sized_by = found->second;
         dimension_refs.insert(found->first);
       }
+      // The elements become variables of the component (name[1]..name[n]): the model as a whole is bounded, which
+      // also keeps the product of the dimensions from overflowing.
       const double size = p.number(sized_by, "start");
-      if (size < 1 || size != static_cast<double>(static_cast<std::size_t>(size))) p.fail(dim, "a Dimension's start must be a positive integer");
+      if (!is_exact_integer(size) || size < 1) p.fail(dim, "a Dimension's start must be a positive integer");
+      if (size > static_cast<double>(max_scalar_variables - scalar_count) / static_cast<double>(v.count)) {
+        p.fail(dim, "variable '" + v.name + "': more than " + std::to_string(max_scalar_variables) +
+                        " scalar variables in the model (array elements counted) are not supported");
+      }
       v.count *= static_cast<std::size_t>(size);
     }
     if (v.type == FmiType::string || v.type == FmiType::binary) {
@@ -131,6 +142,7 @@ void read_fmi3_variables(const Parser& p, const pugi::xml_node& root) {
                     std::to_string(v.count) + " elements");
     }
     if (v.start.size() == 1 && v.count > 1) v.start.assign(v.count, v.start[0]);
+    scalar_count += v.count;
     p.d.variables.push_back(v);
   }
   std::map<std::uint32_t, std::size_t> by_reference;
