@@ -115,6 +115,25 @@ TEST_F(ScenarioFiles, StepMustBeAMultipleOfTheBaseStep) {
   EXPECT_EQ(error_of(p), p + ": /components/0/step_s: step 0.015000 s is not an integer multiple of the base step 0.010000 s");
 }
 
+TEST_F(ScenarioFiles, CountsAreBoundedBeforeTheyNarrow) {
+  // A step of more than 2^31 - 1 base steps, a decimation or an integrator step count beyond 10^9 would wrap in the
+  // int/long the core keeps them in; each is refused at its path.
+  const auto error_with = [&](const std::string& from, const std::string& to) {
+    const std::string p = write("bad.json", replace(minimal, from, to));
+    const std::string m = error_of(p);
+    return m.rfind(p + ": ", 0) == 0 ? m.substr(p.size() + 2) : m;
+  };
+  EXPECT_EQ(error_with("\"base_step_s\": 0.01, \"duration_s\": 1", "\"base_step_s\": 1e-9, \"duration_s\": 1e-6")
+                .rfind("no error", 0), 0u);
+  EXPECT_EQ(error_with("\"base_step_s\": 0.01, \"duration_s\": 1,\n  \"components\": [ { \"name\": \"msd\", \"type\": \"MassSpringDamper\"",
+                       "\"base_step_s\": 1e-9, \"duration_s\": 1,\n  \"components\": [ { \"name\": \"msd\", \"type\": \"MassSpringDamper\", \"step_s\": 3"),
+            "/components/0/step_s: step 3.000000 s: expected a positive multiple of the base step 0.000000 s of at most 2^31 - 1 base steps");
+  EXPECT_EQ(error_with("\"duration_s\": 1,", "\"duration_s\": 1, \"recording\": {\"decimation\": 2000000000},"),
+            "/recording/decimation: expected an integer from 1 to 10^9, got number 2000000000");
+  EXPECT_EQ(error_with("\"parameters\": { \"m\": 2.0 }", "\"parameters\": { \"m\": 2.0 }, \"integrator\": {\"max_steps\": 0}"),
+            "/components/0/integrator/max_steps: expected an integer from 1 to 10^9, got number 0");
+}
+
 TEST_F(ScenarioFiles, OverridesApplyBeforeInitialization) {
   ScenarioOverrides o;
   o.duration_s = 3.0;

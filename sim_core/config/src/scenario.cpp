@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "extends.hpp"
@@ -68,7 +69,11 @@ void read_integrator(const JsonReader& in, double tolerance, SetupContext& conte
   if (const auto r = in.find("relative_tolerance")) context.integrator.relative_tolerance = r->positive();
   if (const auto a = in.find("absolute_tolerance")) context.integrator.absolute_tolerance = a->positive();
   if (const auto s = in.find("max_step_s")) context.integrator.max_step_s = s->positive();
-  if (const auto n = in.find("max_steps")) context.integrator.max_steps_per_macro = static_cast<long>(n->unsigned_integer());
+  if (const auto n = in.find("max_steps")) {
+    const auto steps = n->unsigned_integer("an integer from 1 to 10^9");
+    if (steps < 1 || steps > 1'000'000'000) n->expected("an integer from 1 to 10^9", config::JsonProblem::out_of_range);
+    context.integrator.max_steps_per_macro = static_cast<long>(steps);
+  }
 }
 
 // One component: created, set up, its parameter set and parameters applied, added to the system. Returns the merged
@@ -127,6 +132,10 @@ json add_component(const JsonReader& c, Scenario& s, const fs::path& directory, 
     if (step % s.base_step != 0) {
       st->fail("step " + std::to_string(to_seconds(step)) + " s is not an integer multiple of the base step " +
                std::to_string(to_seconds(s.base_step)) + " s");
+    }
+    if (step <= 0 || step / s.base_step > std::numeric_limits<int>::max()) {
+      st->fail("step " + std::to_string(to_seconds(step)) + " s: expected a positive multiple of the base step " +
+               std::to_string(to_seconds(s.base_step)) + " s of at most 2^31 - 1 base steps");
     }
     multiple = static_cast<int>(step / s.base_step);
   }
@@ -309,8 +318,8 @@ Scenario config::load_scenario_checked(const json& document, const std::string& 
     r->allow_keys({"variables", "decimation"});
     if (r->has("variables")) s.record_patterns = r->at("variables").strings("a variable name or pattern");
     if (const auto d = r->find("decimation")) {
-      const auto decimation = d->unsigned_integer("an integer >= 1");
-      if (decimation < 1) d->expected("an integer >= 1", config::JsonProblem::out_of_range);
+      const auto decimation = d->unsigned_integer("an integer from 1 to 10^9");
+      if (decimation < 1 || decimation > 1'000'000'000) d->expected("an integer from 1 to 10^9", config::JsonProblem::out_of_range);
       s.record_decimation = static_cast<int>(decimation);
     }
   }
