@@ -33,7 +33,13 @@ TEST(Fmu1, DescriptionInTheCoreTerms) {
   EXPECT_EQ(x.variability, Variability::continuous);
   EXPECT_TRUE(x.direct_dependencies.empty());  // <DirectDependency/>: computed from the state alone
   EXPECT_EQ(fmu.var("state").causality, Causality::output);  // an alias of x
-  EXPECT_EQ(d.find("minus_x"), nullptr);                     // a negated alias: not listed
+  const auto& minus_x = fmu.var("minus_x");  // a negated alias: listed, as its own variable
+  EXPECT_EQ(minus_x.causality, Causality::output);
+  EXPECT_EQ(minus_x.type, VariableType::real);
+  EXPECT_EQ(minus_x.description, "-x");
+  EXPECT_EQ(fmu.var("minus_steps").type, VariableType::integer);
+  EXPECT_EQ(fmu.var("minus_k").causality, Causality::local);  // an alias's own start is not used: calculated
+  EXPECT_EQ(fmu.var("minus_k").unit, "1/s");
   const auto& rate = fmu.var("k");                            // variability parameter, causality internal
   EXPECT_EQ(rate.causality, Causality::parameter);
   EXPECT_EQ(rate.variability, Variability::fixed);
@@ -72,6 +78,37 @@ TEST(Fmu1, StepsAsTheFmusDiscreteSolutionAndWithinTheEulerBound) {
   }
   EXPECT_EQ(fmu.text("summary"), "tank: 100 steps");
   EXPECT_GT(decay.closed_form(100) - fmu.real("x"), 0.0);  // Euler undershoots a decay: the bound is not slack by sign
+}
+
+// A negated alias reads minus its base's value and writes minus the value set, alone or in one call with its base
+// (the same FMU value reference twice in one fmiGetReal), Real and Integer, in process and isolated.
+TEST(Fmu1, NegatedAliasesReadAndWriteMinusTheirBase) {
+  for (const auto isolation : {marops::fmi::Isolation::in_process, marops::fmi::Isolation::process}) {
+    SCOPED_TRACE(isolation == marops::fmi::Isolation::process ? "isolated" : "in process");
+    fmu_test::Fmu fmu(test_fmu("Dahlquist1"), 1.0, "decay", isolation);
+    fmu.set("minus_k", -k);  // k = -(-k): the decay of set_up_decay
+    fmu.set("x0", x0);
+    fmu.set_integer("minus_fail_at_step", -1000);  // fail_at_step = 1000: never reached
+    EXPECT_EQ(fmu.real("k"), k);
+    EXPECT_EQ(fmu.real("minus_k"), -k);
+    EXPECT_EQ(fmu.integer("fail_at_step"), 1000);
+    EXPECT_EQ(fmu.integer("minus_fail_at_step"), -1000);
+    fmu.initialize();
+    const marops::Component& c = fmu.component();
+    const marops::value_ref both[] = {fmu.var("x").reference, fmu.var("minus_x").reference};
+    for (int n = 1; n <= 100; ++n) {
+      fmu.step(10 * ms);
+      const double x = fmu.real("x");
+      EXPECT_NEAR(x, decay.discrete(n), decay.relative_tolerance * decay.discrete(n)) << "step " << n;
+      EXPECT_EQ(fmu.real("minus_x"), -x) << "step " << n;  // exactly: a sign flip
+      EXPECT_EQ(fmu.integer("minus_steps"), -n);
+      double values[2] = {0.0, 0.0};
+      c.get_real(both, 2, values);
+      EXPECT_EQ(values[0], x);
+      EXPECT_EQ(values[1], -x);
+    }
+  }
+  EXPECT_TRUE(fmu_test::no_child_left());
 }
 
 TEST(Fmu1, BooleanInputAndEnumerationParameterHoldTheState) {

@@ -70,6 +70,11 @@ TEST(Fmu1Validation, CausalityAndVariabilityFmi1DoesNotAllow) {
                  "variable 'c': a constant needs a start value");
   EXPECT_MESSAGE(error_of("na1.fmu", "    <ScalarVariable name=\"a\" valueReference=\"1\" alias=\"sometimes\"><Real/></ScalarVariable>\n"),
                  "variable 'a': alias 'sometimes' is not one of noAlias, alias, negatedAlias");
+  EXPECT_MESSAGE(error_of("nb1.fmu", "    <ScalarVariable name=\"b\" valueReference=\"1\" alias=\"negatedAlias\"><Boolean/></ScalarVariable>\n"),
+                 "modelDescription.xml:4: variable 'b': alias negatedAlias, but the variable is Boolean: a negated "
+                 "alias is minus its base variable's value, which only a Real or an Integer has");
+  EXPECT_MESSAGE(error_of("ns1.fmu", "    <ScalarVariable name=\"s\" valueReference=\"1\" alias=\"negatedAlias\"><String/></ScalarVariable>\n"),
+                 "variable 's': alias negatedAlias, but the variable is String");
 }
 
 TEST(Fmu1Validation, StartOutsideItsOwnRange) {

@@ -36,6 +36,7 @@ struct FmiVariable {
   std::vector<std::size_t> dependencies;             // outputs: the variables they depend on (positions)
   bool dependencies_given = false;
   bool sets_dimension = false;  // FMI 3: a structural parameter that sizes an array (kept at its start value)
+  bool negated = false;         // FMI 1.0 alias="negatedAlias" (Real, Integer): minus its base variable's value
   int line = 0;
 };
 

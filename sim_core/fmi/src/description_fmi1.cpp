@@ -3,7 +3,8 @@
 // elements with one RealType, IntegerType, BooleanType, StringType or EnumerationType (whose Items are numbered from
 // 1 in order); each <ScalarVariable> has causality input/output/internal/none (default internal), variability
 // constant/parameter/discrete/continuous (default continuous; marops takes discrete for a non-Real without the
-// attribute), alias noAlias/alias/negatedAlias, and outputs may list <DirectDependency><Name>. The variables are
+// attribute), alias noAlias/alias/negatedAlias (a negated alias, of a Real or an Integer only, is minus its base
+// variable: FmiVariable::negated), and outputs may list <DirectDependency><Name>. The variables are
 // checked in FMI 1.0's terms, then written in FMI 2.0's (docs/fmi.md, "What an FMU's variables become").
 #include <map>
 
@@ -50,16 +51,23 @@ void read_variables(const Parser& p, const pugi::xml_node& root) {
     v.line = p.line_of(sv);
     v.name = sv.attribute("name").value();
     if (v.name.empty()) p.fail(sv, "a ScalarVariable without a name");
-    // A negated alias reads as minus its base variable: not listed (the base variable is).
     const std::string alias = sv.attribute("alias") ? sv.attribute("alias").value() : "noAlias";
-    if (alias == "negatedAlias") continue;
-    if (alias != "noAlias" && alias != "alias") {
+    if (alias != "noAlias" && alias != "alias" && alias != "negatedAlias") {
       p.fail(sv, "variable '" + v.name + "': alias '" + alias + "' is not one of noAlias, alias, negatedAlias");
     }
     v.reference = p.reference(sv);
     v.description = sv.attribute("description").value();
     const pugi::xml_node typed = sv.first_child();
     v.type = type_of(p, sv, v.name, typed.name());
+    // A negated alias is minus its base variable (the variable of its type with its value reference): a get reads
+    // minus the base's value, a set writes minus the value given. Only numbers have a minus.
+    v.negated = alias == "negatedAlias";
+    if (v.negated && v.type != FmiType::float64 && v.type != FmiType::int32) {
+      p.fail(sv, "variable '" + v.name + "': alias negatedAlias, but the variable is " +
+                     std::string(typed.name()) + ": a negated alias is minus its base variable's value, which only a Real or an Integer "
+                     "has (a Boolean, String or Enumeration has no minus); expected alias=\"alias\" or "
+                     "\"noAlias\", or a Real or Integer variable");
+    }
     v.causality = sv.attribute("causality") ? sv.attribute("causality").value() : "internal";
     v.variability = sv.attribute("variability") ? sv.attribute("variability").value()
                                                 : (v.type == FmiType::float64 ? "continuous" : "discrete");

@@ -1,10 +1,12 @@
 #include "fmu_component.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
+#include <type_traits>
 
 #include "core_description.hpp"
 #include "marops/core/error.hpp"
@@ -39,7 +41,8 @@ void FmuComponent::build_description() {
     const VariableType type = core_type(v.type);
     auto& table = tables_[static_cast<int>(type)];
     for (std::size_t e = 0; e < v.count; ++e) {
-      table.push_back({v.type, v.reference, static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(v.count)});
+      table.push_back({v.type, v.reference, static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(v.count),
+                       v.negated});
     }
     auto& types = scalar_types_[static_cast<int>(type)];
     if (v.count == 1 && std::find(types.begin(), types.end(), v.type) == types.end()) types.push_back(v.type);
@@ -127,6 +130,19 @@ void FmuComponent::fail(const std::string& what) {
   throw_model(instance_ + " (FMU " + fmu_.model_name + ", " + fmu_.file + "): " + what);
 }
 
+namespace {
+
+// The value of a negated alias from its base's and back: minus (the most negative 64-bit integer, which has no minus,
+// saturates; no FMI 1.0 Integer reaches it). Booleans and strings are never negated (the description refuses them).
+template <class T>
+T negated(const T& v) {
+  if constexpr (std::is_same_v<T, double>) return -v;
+  else if constexpr (std::is_same_v<T, std::int64_t>) return v == INT64_MIN ? INT64_MAX : -v;
+  else return v;
+}
+
+}  // namespace
+
 std::size_t FmuComponent::gather_scalars(VariableType type, FmiType t, const value_ref* refs, std::size_t n) const {
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -146,7 +162,10 @@ void FmuComponent::get_values(VariableType type, const value_ref* refs, std::siz
     const std::size_t k = gather_scalars(type, t, refs, n);
     if (k == 0) continue;
     self->read(t, refs_.data(), k, tmp, k);
-    for (std::size_t j = 0; j < k; ++j) values[positions_[j]] = tmp[j];
+    for (std::size_t j = 0; j < k; ++j) {
+      const std::size_t i = positions_[j];
+      values[i] = binding(type, refs[i]).negated ? negated(tmp[j]) : tmp[j];
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Binding& b = binding(type, refs[i]);
@@ -161,7 +180,10 @@ void FmuComponent::set_values(VariableType type, const value_ref* refs, std::siz
                               T* tmp) {
   for (const FmiType t : scalar_types_[static_cast<int>(type)]) {
     const std::size_t k = gather_scalars(type, t, refs, n);
-    for (std::size_t j = 0; j < k; ++j) tmp[j] = values[positions_[j]];
+    for (std::size_t j = 0; j < k; ++j) {
+      const std::size_t i = positions_[j];
+      tmp[j] = binding(type, refs[i]).negated ? negated(values[i]) : values[i];
+    }
     if (k > 0) write(t, refs_.data(), k, tmp, k);
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -75,6 +75,7 @@ class FmuComponent : public Component {
     std::uint32_t reference;
     std::uint32_t element;  // 0-based element of an array
     std::uint32_t count;    // 1 for a scalar
+    bool negated;           // FMI 1.0 negatedAlias: the value is minus the FMU's
   };
   void build_description();
   const Binding& binding(VariableType type, value_ref ref) const;
