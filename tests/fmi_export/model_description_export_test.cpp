@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <set>
 #include <string>
 
 #include "core_description.hpp"
@@ -47,6 +48,11 @@ void expect_round_trip(const ModelDescription& native, const ModelDescription& b
     if (n.type == VariableType::real || n.type == VariableType::integer) {
       EXPECT_EQ(b.min, n.min);
       EXPECT_EQ(b.max, n.max);
+    }
+    ASSERT_EQ(b.choices.size(), n.choices.size());  // an integer's named choices, as an Enumeration's items
+    for (std::size_t k = 0; k < n.choices.size(); ++k) {
+      EXPECT_EQ(b.choices[k].value, n.choices[k].value);
+      EXPECT_EQ(b.choices[k].name, n.choices[k].name);
     }
     if (n.causality == Causality::parameter || n.causality == Causality::input) {
       if (n.type == VariableType::string) EXPECT_EQ(b.start_string, n.start_string);
@@ -119,6 +125,46 @@ TEST(FmiExportDescription, ModelIdentifierIsACIdentifier) {
   EXPECT_EQ(fmi_export::model_identifier_of("MassSpringDamper"), "MassSpringDamper");
   EXPECT_EQ(fmi_export::model_identifier_of("a.b-c"), "a_b_c");
   EXPECT_EQ(fmi_export::model_identifier_of("3dof"), "_3dof");
+}
+
+// An integer with named choices is written as an FMI 2.0 Enumeration whose SimpleType holds the choices as Items,
+// one SimpleType per distinct list (shared by the variables with the same choices), and reads back as an
+// enumeration of the FMU (fmi2GetInteger on the C side) with the same choices.
+TEST(FmiExportDescription, NamedChoicesAreAnEnumerationWithItems) {
+  const auto component = models::builtin_registry().create("VesselModel");
+  const ModelDescription& native = component->description();
+  const std::string xml = fmi_export::model_description_xml(native, exported("VesselModel"));
+  EXPECT_NE(xml.find("<TypeDefinitions>\n    <SimpleType name=\"wave_spectrum.choices\">\n      <Enumeration>\n"
+                     "        <Item name=\"calm\" value=\"0\"/>\n        <Item name=\"jonswap\" value=\"1\"/>\n"),
+            std::string::npos)
+      << xml.substr(0, 2000);
+  EXPECT_NE(xml.find("<Enumeration declaredType=\"wave_spectrum.choices\""), std::string::npos);
+  const fmi::FmuDescription fmu = fmi::parse_description(xml, "VesselModel.fmu");
+  std::size_t enumerations = 0;
+  for (const fmi::FmiVariable& v : fmu.variables) {
+    const VariableDescription* n = native.find(v.name);
+    ASSERT_NE(n, nullptr) << v.name;
+    EXPECT_EQ(v.type == fmi::FmiType::enumeration, n->type == VariableType::integer && !n->choices.empty()) << v.name;
+    enumerations += v.type == fmi::FmiType::enumeration ? 1 : 0;
+  }
+  EXPECT_GE(enumerations, 2u);
+  // A list of choices is defined once, however many variables have it.
+  std::size_t types = 0;
+  for (std::size_t at = xml.find("<SimpleType "); at != std::string::npos; at = xml.find("<SimpleType ", at + 1)) ++types;
+  std::set<std::string> lists;
+  for (const VariableDescription& v : native.variables) {
+    std::string list;
+    for (const auto& c : v.choices) list += std::to_string(c.value) + "=" + c.name + ";";
+    if (!v.choices.empty()) lists.insert(list);
+  }
+  EXPECT_EQ(types, lists.size());
+  const ModelDescription back = fmi::core_description(fmu);
+  const VariableDescription* spectrum = back.find("wave_spectrum");
+  ASSERT_NE(spectrum, nullptr);
+  EXPECT_EQ(spectrum->type, VariableType::integer);
+  ASSERT_EQ(spectrum->choices.size(), 8u);
+  EXPECT_EQ(spectrum->choices[7].value, 7);
+  EXPECT_EQ(spectrum->choices[7].name, "directional_table");
 }
 
 // Every registered native type exports a description the importer accepts and reads back unchanged.

@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "marops/core/exact_integer.hpp"
 #include "marops/core/version.hpp"
@@ -13,6 +15,9 @@
 namespace marops::fmi_export {
 
 namespace {
+
+// A SimpleType's name: the first variable with its choices, and this.
+constexpr const char* enumeration_type_suffix = ".choices";
 
 std::string escaped(const std::string& text) {
   std::string out;
@@ -84,9 +89,44 @@ std::string start_text(const VariableDescription& v) {
 
 std::string integer_bound(double b) { return std::to_string(saturating_int64(b)); }
 
-std::string typed_element(const VariableDescription& v) {
+// The enumerations: one SimpleType per distinct list of choices, named after the first variable that declares it.
+using Enumerations = std::map<std::vector<std::pair<std::int64_t, std::string>>, std::string>;
+
+std::vector<std::pair<std::int64_t, std::string>> items_of(const VariableDescription& v) {
+  std::vector<std::pair<std::int64_t, std::string>> items;
+  for (const auto& c : v.choices) items.emplace_back(c.value, c.name);
+  return items;
+}
+
+Enumerations enumerations_of(const ModelDescription& d) {
+  Enumerations out;
+  for (const VariableDescription& v : d.variables) {
+    if (v.type == VariableType::integer && !v.choices.empty()) out.emplace(items_of(v), v.name + enumeration_type_suffix);
+  }
+  return out;
+}
+
+void write_type_definitions(std::ostringstream& x, const ModelDescription& d, const Enumerations& enumerations) {
+  if (enumerations.empty()) return;
+  x << "  <TypeDefinitions>\n";
+  for (const VariableDescription& v : d.variables) {  // in declaration order, each list once
+    if (v.type != VariableType::integer || v.choices.empty()) continue;
+    const std::string& name = enumerations.at(items_of(v));
+    if (name != v.name + enumeration_type_suffix) continue;
+    x << "    <SimpleType" << attribute("name", name) << ">\n      <Enumeration>\n";
+    for (const auto& c : v.choices) {
+      x << "        <Item" << attribute("name", c.name) << attribute("value", std::to_string(c.value)) << "/>\n";
+    }
+    x << "      </Enumeration>\n    </SimpleType>\n";
+  }
+  x << "  </TypeDefinitions>\n";
+}
+
+std::string typed_element(const VariableDescription& v, const Enumerations& enumerations) {
   static const char* const names[] = {"Real", "Integer", "Boolean", "String"};
-  std::string out = std::string("<") + names[static_cast<int>(v.type)];
+  const bool enumeration = v.type == VariableType::integer && !v.choices.empty();
+  std::string out = std::string("<") + (enumeration ? "Enumeration" : names[static_cast<int>(v.type)]);
+  if (enumeration) out += attribute("declaredType", enumerations.at(items_of(v)));
   if (v.type == VariableType::real) {
     if (!v.unit.empty()) out += attribute("unit", v.unit);
     if (v.min && std::isfinite(*v.min)) out += attribute("min", number(*v.min));
@@ -99,7 +139,7 @@ std::string typed_element(const VariableDescription& v) {
   return out + "/>";
 }
 
-void write_variables(std::ostringstream& x, const ModelDescription& d) {
+void write_variables(std::ostringstream& x, const ModelDescription& d, const Enumerations& enumerations) {
   x << "  <ModelVariables>\n";
   for (std::size_t i = 0; i < d.variables.size(); ++i) {
     const VariableDescription& v = d.variables[i];
@@ -108,7 +148,7 @@ void write_variables(std::ostringstream& x, const ModelDescription& d) {
       << attribute("variability", to_string(fmi_variability(v)));
     if (const char* initial = initial_of(v)) x << attribute("initial", initial);
     if (!v.description.empty()) x << attribute("description", v.description);
-    x << ">\n      " << typed_element(v) << "\n    </ScalarVariable>\n";
+    x << ">\n      " << typed_element(v, enumerations) << "\n    </ScalarVariable>\n";
   }
   x << "  </ModelVariables>\n";
 }
@@ -167,6 +207,8 @@ std::string model_description_xml(const ModelDescription& d, const ExportedModel
     for (const std::string& u : units) x << "    <Unit" << attribute("name", u) << "/>\n";
     x << "  </UnitDefinitions>\n";
   }
+  const Enumerations enumerations = enumerations_of(d);
+  write_type_definitions(x, d, enumerations);
   if (m.start_time_s || m.stop_time_s || m.step_size_s || m.tolerance) {
     x << "  <DefaultExperiment";
     if (m.start_time_s) x << attribute("startTime", number(*m.start_time_s));
@@ -175,7 +217,7 @@ std::string model_description_xml(const ModelDescription& d, const ExportedModel
     if (m.step_size_s) x << attribute("stepSize", number(*m.step_size_s));
     x << "/>\n";
   }
-  write_variables(x, d);
+  write_variables(x, d, enumerations);
   write_structure(x, d);
   x << "</fmiModelDescription>\n";
   return x.str();

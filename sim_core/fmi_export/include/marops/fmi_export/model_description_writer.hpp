@@ -23,7 +23,10 @@ struct ExportedModel {
 //   input: discrete or continuous, start written;
 //   output, local: initial calculated, no start (their value is computed by the model at initialization);
 //   Integer, Boolean, String are never continuous (written discrete).
-// Real variables carry unit, min, max; Integer min, max; every variable its description. Start values and bounds
+// An integer with named choices is an FMI 2.0 Enumeration (an integer on the C side: fmi2Get/SetInteger) whose
+// declaredType is a TypeDefinitions SimpleType holding the choices as Items (name, value): one SimpleType per
+// distinct list of choices, named "<first variable with it>.choices".
+// Real variables carry unit, min, max; Integer and Enumeration min, max; every variable its description. Start values and bounds
 // are written with 17 significant digits, so they read back bit-identical. Every output is in ModelStructure/Outputs
 // (dependencies: the inputs it depends on without delay, "" for none) and in InitialUnknowns.
 std::string model_description_xml(const ModelDescription& description, const ExportedModel& model);
