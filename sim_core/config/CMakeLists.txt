@@ -12,6 +12,7 @@ add_library(marops_config
   src/paths.cpp
   src/column_infos.cpp
   src/ssp_xml.cpp
+  src/ssp_enumerations.cpp
   src/ssp_units.cpp
   src/ssp_parameters.cpp
   src/ssd_reader.cpp

@@ -191,6 +191,116 @@ TEST_F(Ssp, ParameterErrorsNameTheLineOfTheValue) {
   EXPECT_TRUE(has(m, at(12) + "attribute 'value': expected a real number, got 'heavy'")) << m;
 }
 
+namespace {
+
+// SignalGenerator's integer kind (0 constant, 1 step, 2 ramp, 3 sine) as the enumeration Kind of base, declared at
+// line 25 (the binding adds two lines); push gets a connector kind naming `enumeration` (line 15) and a binding of
+// `parameters` (line 17).
+const char* kind_enumeration = R"(<ssd:Enumerations><ssc:Enumeration name="Kind"><ssc:Item name="constant" value="0"/><ssc:Item name="step" value="1"/><ssc:Item name="ramp" value="2"/><ssc:Item name="sine" value="3"/></ssc:Enumeration></ssd:Enumerations>)";
+
+std::string with_kind(const std::string& parameters, const std::string& connector = R"(<ssc:Enumeration name="Kind"/>)",
+                      const std::string& enumerations = kind_enumeration) {
+  std::string ssd = replace(base, R"(<ssd:Connector name="y" kind="output"><ssc:Real unit="N"/></ssd:Connector>)",
+                            R"(<ssd:Connector name="y" kind="output"><ssc:Real unit="N"/></ssd:Connector><ssd:Connector name="kind" kind="parameter">)" +
+                                connector + "</ssd:Connector>");
+  ssd = replace(ssd, "</ssd:Connectors>\n      </ssd:Component>\n      <!--ELEMENTS-->",
+                "</ssd:Connectors>" + binding(parameters) + "\n      </ssd:Component>\n      <!--ELEMENTS-->");
+  return replace(ssd, "</ssd:System>", "</ssd:System>" + enumerations);
+}
+
+const std::string ramp = R"(<ssv:Parameter name="kind"><ssv:Enumeration value="ramp"/></ssv:Parameter>)";
+
+}  // namespace
+
+// SSP 1.0: an ssv:Enumeration's value is an item's name; its integer comes from the enumeration its connector names.
+TEST_F(Ssp, EnumerationItemNamesResolveThroughTheConnectorsEnumeration) {
+  Scenario s = load_scenario(write("x.ssd", with_kind(ramp)), models::builtin_registry());
+  EXPECT_EQ(s.resolved["components"][1]["parameters"]["kind"], 2);
+  EXPECT_TRUE(has(s.value_origins.at("push.kind"), "x.ssd:17")) << s.value_origins.at("push.kind");
+  const auto last = after_one_step(s, {"push.kind"});
+  EXPECT_EQ(last->value("push.kind"), 2.0);
+  s.execution->terminate();
+  EXPECT_EQ(read_ssp_document(write("x.ssd", with_kind(R"(<ssv:Parameter name="kind"><ssv:Enumeration value="sine"/></ssv:Parameter>)")))
+                .scenario["components"][1]["parameters"]["kind"], 3);
+}
+
+// The value may name its enumeration (attribute name), one of the parameter set's own ssv:Enumerations (which win
+// over the .ssd's of the same name) or of the .ssd's.
+TEST_F(Ssp, AnEnumerationValueMayNameItsEnumerationInTheParameterSet) {
+  write("k.ssv", R"(<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="k">
+  <ssv:Parameters>
+    <ssv:Parameter name="kind"><ssv:Enumeration name="Kind" value="sine"/></ssv:Parameter>
+  </ssv:Parameters>
+  <ssv:Enumerations><ssc:Enumeration name="Kind"><ssc:Item name="sine" value="3"/><ssc:Item name="steps" value="1"/></ssc:Enumeration></ssv:Enumerations>
+</ssv:ParameterSet>)");
+  std::string ssd = replace(base, "</ssd:Connectors>\n      </ssd:Component>\n      <!--ELEMENTS-->",
+                            "</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding source=\"k.ssv\"/></ssd:ParameterBindings>\n"
+                            "      </ssd:Component>\n      <!--ELEMENTS-->");
+  ssd = replace(ssd, "</ssd:System>", std::string("</ssd:System>") + kind_enumeration);
+  const SspDocument d = read_ssp_document(write("x.ssd", ssd));
+  EXPECT_EQ(d.scenario["components"][1]["parameters"]["kind"], 3);
+  // The set's own Kind, not the .ssd's: "step" is not one of its items.
+  write("k.ssv", replace(read_text((dir_ / "k.ssv").string()), R"(value="sine"/>)", R"(value="step"/>)"));
+  const std::string m = error_of((dir_ / "x.ssd").string());
+  EXPECT_TRUE(has(m, (dir_ / "k.ssv").string() + ":4: parameter 'kind' (ssv:Enumeration): 'step' is not an item of "
+                     "enumeration 'Kind' (declared at " + (dir_ / "k.ssv").string() + ":6; its items: sine, steps)")) << m;
+}
+
+TEST_F(Ssp, EnumerationItemsThatResolveToNothingAreRefusedListingTheKnownOnes) {
+  auto error_in = [&](const std::string& ssd) {
+    const std::string path = write("x.ssd", ssd);
+    return test_support::error_message([&] {
+      Scenario s = load_scenario(path, models::builtin_registry());
+      initialize_scenario(s);
+    });
+  };
+  const std::string declared = (dir_ / "x.ssd").string() + ":25";
+  std::string m = error_in(with_kind(R"(<ssv:Parameter name="kind"><ssv:Enumeration value="ramps"/></ssv:Parameter>)"));
+  EXPECT_TRUE(has(m, at(17) + "parameter 'kind' (ssv:Enumeration): 'ramps' is not an item of enumeration 'Kind' "
+                              "(declared at " + declared + "; its items: constant, step, ramp, sine)")) << m;
+  // An item's integer value is not its name.
+  m = error_in(with_kind(R"(<ssv:Parameter name="kind"><ssv:Enumeration value="2"/></ssv:Parameter>)"));
+  EXPECT_TRUE(has(m, at(17) + "parameter 'kind' (ssv:Enumeration): '2' is not an item of enumeration 'Kind'")) << m;
+  m = error_in(with_kind(ramp, R"(<ssc:Enumeration name="Kinds"/>)"));
+  EXPECT_TRUE(has(m, at(15) + "connector 'kind': enumeration 'Kinds' is not declared in the .ssd's <ssd:Enumerations> "
+                              "(declared: Kind)")) << m;
+  m = error_in(with_kind(R"(<ssv:Parameter name="kind"><ssv:Enumeration name="Shape" value="ramp"/></ssv:Parameter>)"));
+  EXPECT_TRUE(has(m, at(17) + "parameter 'kind' (ssv:Enumeration): enumeration 'Shape' is declared neither in the "
+                              "parameter set's <ssv:Enumerations> nor in the .ssd's <ssd:Enumerations> (declared: Kind)")) << m;
+  // No enumeration names the item, and the native variable has no named choices of its own.
+  m = error_in(with_kind(ramp, "<ssc:Integer/>"));
+  EXPECT_TRUE(has(m, at(17) + "parameter 'kind' (ssv:Enumeration value 'ramp'): no enumeration names the item, and "
+                              "'push.kind' (SignalGenerator) has no named choices; declare the enumeration in "
+                              "<ssd:Enumerations> and name it on the connector")) << m;
+  // The enumerations themselves.
+  m = error_in(with_kind(ramp, R"(<ssc:Enumeration name="Kind"/>)", replace(kind_enumeration, R"(value="2")", R"(value="two")")));
+  EXPECT_TRUE(has(m, at(25) + "enumeration 'Kind': item 'ramp': value 'two'; expected an integer")) << m;
+  m = error_in(with_kind(ramp, R"(<ssc:Enumeration name="Kind"/>)", replace(kind_enumeration, R"(name="sine" value="3")", R"(name="sine" value="2")")));
+  EXPECT_TRUE(has(m, at(25) + "enumeration 'Kind': item 'sine' has the value 2 of item 'ramp'; expected each item's value once")) << m;
+  m = error_in(with_kind(ramp, R"(<ssc:Enumeration name="Kind"/>)", replace(kind_enumeration, R"(name="sine")", R"(name="step")")));
+  EXPECT_TRUE(has(m, at(25) + "enumeration 'Kind': item 'step' is declared twice")) << m;
+  m = error_in(with_kind(ramp, R"(<ssc:Enumeration name="Kind"/>)",
+                         replace(kind_enumeration, "</ssd:Enumerations>", R"(<ssc:Enumeration name="Kind"/></ssd:Enumerations>)")));
+  EXPECT_TRUE(has(m, at(25) + "enumeration 'Kind' is declared twice (first at " + declared + ")")) << m;
+}
+
+// A native component's variable with named choices gives the items' values when no enumeration of the files does.
+TEST_F(Ssp, ANativeVariablesNamedChoicesResolveItemNames) {
+  const auto ship = [&](const std::string& item) {
+    return replace(base, "<!--ELEMENTS-->",
+                   R"(<ssd:Component name="ship" type="application/x-marops-component" source="marops:VesselModel">)" +
+                       binding(R"(<ssv:Parameter name="wave_spectrum"><ssv:Enumeration value=")" + item + R"("/></ssv:Parameter>)") +
+                       "</ssd:Component>");
+  };
+  Scenario s = load_scenario(write("x.ssd", ship("jonswap")), models::builtin_registry());
+  EXPECT_EQ(s.resolved["components"][2]["parameters"]["wave_spectrum"], 1);
+  const std::string m = error_of(write("x.ssd", ship("jonswapp")));
+  EXPECT_TRUE(has(m, at(19) + "parameter 'wave_spectrum' (ssv:Enumeration value 'jonswapp'): 'jonswapp' is not one of "
+                              "the choices of 'ship.wave_spectrum' (VesselModel): calm, jonswap, pierson_moskowitz, "
+                              "regular, custom_table, measured_series, torsethaugen, directional_table")) << m;
+}
+
 TEST_F(Ssp, UnreadableParameterFilesNameTheBinding) {
   std::string m = error_with("<!--BINDINGS-->", R"(<ssd:ParameterBindings><ssd:ParameterBinding source="none.ssv"/></ssd:ParameterBindings>)");
   EXPECT_TRUE(has(m, at(11) + "cannot read '" + (dir_ / "none.ssv").string() + "'")) << m;
@@ -336,7 +446,8 @@ TEST_F(Ssp, ReferenceFmuWithALinearTransformation) {
   }
   std::string ssd = replace(base, R"(<ssd:Component name="msd" type="application/x-marops-component" source="marops:MassSpringDamper">)",
                             R"(<ssd:Component name="msd" source=")" + fmu + R"(">)");
-  ssd = replace(ssd, R"(name="force" kind="input"><ssc:Real unit="N"/>)", R"(name="Float64_continuous_input" kind="input"><ssc:Real/>)");
+  ssd = replace(ssd, R"(name="force" kind="input"><ssc:Real unit="N"/>)", R"(name="Float64_continuous_input" kind="input"><ssc:Real/></ssd:Connector><ssd:Connector name="Enumeration_input" kind="input"><ssc:Enumeration name="Option"/>)");
+  ssd = replace(ssd, "</ssd:System>", R"(</ssd:System><ssd:Enumerations><ssc:Enumeration name="Option"><ssc:Item name="Option 1" value="1"/><ssc:Item name="Option 2" value="2"/></ssc:Enumeration></ssd:Enumerations>)");
   ssd = replace(ssd, R"(endConnector="force"/>)", R"(endConnector="Float64_continuous_input">
         <ssc:LinearTransformation factor="2" offset="1"/></ssd:Connection>)");
   // Every value type through a binding, with an inline mapping and its transformation.
@@ -346,7 +457,7 @@ TEST_F(Ssp, ReferenceFmuWithALinearTransformation) {
             <ssv:Parameter name="Int32_input"><ssv:Integer value="-7"/></ssv:Parameter>
             <ssv:Parameter name="Boolean_input"><ssv:Boolean value="true"/></ssv:Parameter>
             <ssv:Parameter name="String_input"><ssv:String value="ahoy"/></ssv:Parameter>
-            <ssv:Parameter name="Enumeration_input"><ssv:Enumeration value="2"/></ssv:Parameter>
+            <ssv:Parameter name="Enumeration_input"><ssv:Enumeration value="Option 2"/></ssv:Parameter>
           </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>
           <ssd:ParameterMapping><ssm:ParameterMapping xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0">
             <ssm:MappingEntry source="fixed" target="Float64_fixed_parameter"><ssc:LinearTransformation factor="2" offset="0.5"/></ssm:MappingEntry>

@@ -5,6 +5,7 @@
 
 #include "marops/core/error.hpp"
 #include "marops/core/suggest.hpp"
+#include "ssp_enumerations.hpp"
 #include "ssp_parameters.hpp"
 #include "ssp_units.hpp"
 #include "ssp_xml.hpp"
@@ -26,7 +27,7 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
   return " (did you mean: " + out + "?)";
 }
 
-Connector read_connector(const XmlFile& f, const pugi::xml_node& n) {
+Connector read_connector(const XmlFile& f, const pugi::xml_node& n, const Enumerations& enumerations) {
   Connector c;
   c.name = f.required(n, "name", "the connector's name: the variable of the component");
   c.kind = f.required(n, "kind", "input, output, parameter, calculatedParameter or inout");
@@ -38,6 +39,13 @@ Connector read_connector(const XmlFile& f, const pugi::xml_node& n) {
     const std::string local = f.local_name(t);
     if (f.namespace_of(t) == ns_ssc && std::find(connector_types.begin(), connector_types.end(), local) != connector_types.end()) {
       if (const auto unit = f.optional(t, "unit")) c.unit = *unit;
+      if (const auto e = f.optional(t, "name"); e && local == "Enumeration") {
+        if (!enumerations.count(*e)) {
+          f.fail(t, "connector '" + c.name + "': enumeration '" + *e + "' is not declared in the .ssd's "
+                    "<ssd:Enumerations> (declared: " + enumeration_names(enumerations) + ")");
+        }
+        c.enumeration = *e;
+      }
     } else if (!f.is(t, ns_ssd, "ConnectorGeometry") && local != "Annotations") {
       f.fail(t, "unexpected element <" + std::string(t.name()) + "> in connector '" + c.name +
                     "'; expected ssc:Real, ssc:Integer, ssc:Boolean, ssc:String, ssc:Enumeration or ssd:ConnectorGeometry");
@@ -46,7 +54,7 @@ Connector read_connector(const XmlFile& f, const pugi::xml_node& n) {
   return c;
 }
 
-Element read_component(const XmlFile& f, const pugi::xml_node& n) {
+Element read_component(const XmlFile& f, const pugi::xml_node& n, const Enumerations& enumerations) {
   Element e;
   e.name = f.required(n, "name", "the component's instance name");
   e.origin = f.where(n);
@@ -68,7 +76,7 @@ Element read_component(const XmlFile& f, const pugi::xml_node& n) {
   for (const pugi::xml_node c : f.elements(n)) {
     if (f.is(c, ns_ssd, "Connectors")) {
       for (const pugi::xml_node k : f.children(c, ns_ssd, {"Connector"})) {
-        Connector connector = read_connector(f, k);
+        Connector connector = read_connector(f, k, enumerations);
         for (const auto& other : e.connectors) {
           if (other.name == connector.name) f.fail(k, "connector '" + connector.name + "' of '" + e.name + "' is declared twice (first at " + other.origin + ")");
         }
@@ -170,18 +178,28 @@ void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure&
 }
 
 void read_bindings(const XmlFile& f, const pugi::xml_node& owner, const std::string& component, const Units& units,
-                   SystemStructure& s) {
+                   const Enumerations& enumerations, SystemStructure& s) {
   const pugi::xml_node list = f.child(owner, ns_ssd, "ParameterBindings");
   if (!list) return;
   BindingContext context;
   context.folder = fs::path(f.path()).parent_path().string();
   context.units = &units;
+  context.enumerations = &enumerations;
   context.component = component;
   context.connector_unit = [&s](const std::string& e, const std::string& c) {
     for (const auto& element : s.elements) {
       if (element.name != e) continue;
       for (const auto& k : element.connectors) {
         if (k.name == c) return k.unit;
+      }
+    }
+    return std::string();
+  };
+  context.connector_enumeration = [&s](const std::string& e, const std::string& c) {
+    for (const auto& element : s.elements) {
+      if (element.name != e) continue;
+      for (const auto& k : element.connectors) {
+        if (k.name == c) return k.enumeration;
       }
     }
     return std::string();
@@ -209,11 +227,13 @@ SystemStructure read_ssd(const std::string& path, const std::string& name) {
   s.origin = f.where(root);
 
   Units units;
+  Enumerations enumerations;
   pugi::xml_node system;
   for (const pugi::xml_node c : f.children(root, ns_ssd, {"System", "Enumerations", "Units", "DefaultExperiment", "MetaData", "Signature"})) {
     const std::string local = f.local_name(c);
     if (local == "System") system = c;
     else if (local == "Units") read_units(f, c, units);
+    else if (local == "Enumerations") read_enumerations(f, c, enumerations);
     else if (local == "DefaultExperiment") read_experiment(f, c, s);
   }
   if (!system) f.fail(root, "no <ssd:System>: the system structure holds one system");
@@ -228,7 +248,7 @@ SystemStructure read_ssd(const std::string& path, const std::string& name) {
       if (f.is(e, ns_ssd, "System")) f.fail(e, "a nested <ssd:System>: marops reads one flat system (nested systems are not supported)");
       if (f.is(e, ns_ssd, "SignalDictionaryReference")) f.fail(e, "signal dictionary references are not supported by marops");
       if (!f.is(e, ns_ssd, "Component")) f.fail(e, "unexpected element <" + std::string(e.name()) + "> in <ssd:Elements>; expected ssd:Component");
-      Element element = read_component(f, e);
+      Element element = read_component(f, e, enumerations);
       for (const auto& other : s.elements) {
         if (other.name == element.name) f.fail(e, "component '" + element.name + "' is defined twice (first at " + other.origin + ")");
       }
@@ -244,9 +264,9 @@ SystemStructure read_ssd(const std::string& path, const std::string& name) {
   std::size_t i = 0;
   for (const pugi::xml_node part : parts) {
     if (f.local_name(part) != "Elements") continue;
-    for (const pugi::xml_node e : f.elements(part)) read_bindings(f, e, s.elements[i++].name, units, s);
+    for (const pugi::xml_node e : f.elements(part)) read_bindings(f, e, s.elements[i++].name, units, enumerations, s);
   }
-  read_bindings(f, system, "", units, s);
+  read_bindings(f, system, "", units, enumerations, s);
   return s;
 }
 

@@ -4,9 +4,11 @@
 // scenario document. Every item keeps where it was written
 // ("<file>:<line>") for the messages of the scenario loader.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -23,10 +25,19 @@ struct Unit {
 };
 using Units = std::map<std::string, Unit>;
 
+// ssc:Enumeration: items, each a name and an integer value, in document order.
+struct Enumeration {
+  std::string name;
+  std::vector<std::pair<std::string, std::int64_t>> items;
+  std::string origin;
+};
+using Enumerations = std::map<std::string, Enumeration>;
+
 struct Connector {
   std::string name;
-  std::string kind;  // input, output, parameter, calculatedParameter, inout
-  std::string unit;  // "" when none is declared
+  std::string kind;         // input, output, parameter, calculatedParameter, inout
+  std::string unit;         // "" when none is declared
+  std::string enumeration;  // ssc:Enumeration name="...": an enumeration of the .ssd ("" when none)
   std::string origin;
 };
 
@@ -35,6 +46,9 @@ struct ParameterValue {
   std::string component;
   std::string variable;
   nlohmann::json value;
+  // An ssv:Enumeration whose item no enumeration of the files names (neither the value's nor its connector's): the
+  // item's name, resolved by the variable's own named choices when the scenario is loaded (native components).
+  std::string enumeration_item;
   std::string origin;
 };
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "marops/core/error.hpp"
+#include "ssp_enumerations.hpp"
 
 namespace marops::config::ssp {
 
@@ -98,15 +99,18 @@ Mapping read_mapping(const XmlFile& ssd, const pugi::xml_node& m, const BindingC
   return mapping;
 }
 
-void read_set(const XmlFile& file, const pugi::xml_node& set, const Units& system_units, std::vector<SetValue>& out,
-              Units& units) {
+void read_set(const XmlFile& file, const pugi::xml_node& set, const BindingContext& context, std::vector<SetValue>& out,
+              Units& units, Enumerations& enumerations) {
   check_version(file, set);
   file.required(set, "name", "the parameter set's name");
   // The set's own units, then those of the system structure it does not define.
   units.clear();
   if (const pugi::xml_node u = file.child(set, ns_ssv, "Units")) read_units(file, u, units);
-  units.insert(system_units.begin(), system_units.end());
-  for (const pugi::xml_node list : file.children(set, ns_ssv, {"Parameters", "Units"})) {
+  units.insert(context.units->begin(), context.units->end());
+  // The system structure's enumerations, and the set's own (which win over one of the same name).
+  enumerations = *context.enumerations;
+  if (const pugi::xml_node e = file.child(set, ns_ssv, "Enumerations")) read_enumerations(file, e, enumerations);
+  for (const pugi::xml_node list : file.children(set, ns_ssv, {"Parameters", "Enumerations", "Units"})) {
     if (file.local_name(list) != "Parameters") continue;
     for (const pugi::xml_node p : file.children(list, ns_ssv, {"Parameter"})) {
       SetValue v;
@@ -128,16 +132,12 @@ void read_set(const XmlFile& file, const pugi::xml_node& set, const Units& syste
 json typed_value(const XmlFile& file, const SetValue& v) {
   const pugi::xml_node n = v.node;
   if (v.kind == "Real") return file.number(n, "value", "a real number");
-  if (v.kind == "Integer" || v.kind == "Enumeration") {
+  if (v.kind == "Integer") {
     char* end = nullptr;
     errno = 0;
     const long long x = std::strtoll(v.text.c_str(), &end, 10);
     if (v.text.empty() || *end != '\0' || errno == ERANGE) {
-      file.fail(n, "parameter '" + v.name + "': expected an integer" +
-                       (v.kind == "Enumeration" ? " (marops reads an enumeration's value as the item's integer value, "
-                                                  "not its name)"
-                                                : "") +
-                       ", got '" + v.text + "'");
+      file.fail(n, "parameter '" + v.name + "': expected an integer, got '" + v.text + "'");
     }
     return x;
   }
@@ -147,6 +147,26 @@ json typed_value(const XmlFile& file, const SetValue& v) {
     file.fail(n, "parameter '" + v.name + "': expected true, false, 1 or 0, got '" + v.text + "'");
   }
   return v.text;
+}
+
+// An ssv:Enumeration's value is an item's name (SSP 1.0): its integer value comes from the enumeration the value
+// names (attribute name), else the one its connector names; with neither, the item is left for the variable's own
+// named choices (ParameterValue::enumeration_item, resolved as the scenario is loaded).
+void resolve_item(const XmlFile& file, const SetValue& v, const Enumerations& enumerations, const BindingContext& context,
+                  ParameterValue& p) {
+  std::string name = file.optional(v.node, "name").value_or("");
+  const std::string what = "parameter '" + v.name + "' (ssv:Enumeration)";
+  if (!name.empty() && !enumerations.count(name)) {
+    file.fail(v.node, what + ": enumeration '" + name + "' is declared neither in the parameter set's "
+                      "<ssv:Enumerations> nor in the .ssd's <ssd:Enumerations> (declared: " +
+                      enumeration_names(enumerations) + ")");
+  }
+  if (name.empty()) name = context.connector_enumeration(p.component, p.variable);
+  if (name.empty()) {
+    p.enumeration_item = v.text;
+    return;
+  }
+  p.value = item_value(enumerations.at(name), v.text, file.where(v.node), what);
 }
 
 }  // namespace
@@ -171,6 +191,7 @@ void read_parameter_binding(const XmlFile& ssd, const pugi::xml_node& binding, c
   // The set: from its file, or inline.
   std::vector<SetValue> values;
   Units units;
+  Enumerations enumerations;
   std::optional<XmlFile> set_file;
   const XmlFile* set_xml = &ssd;
   if (const auto source = ssd.optional(binding, "source")) {
@@ -182,11 +203,11 @@ void read_parameter_binding(const XmlFile& ssd, const pugi::xml_node& binding, c
       set_file->fail(root, "expected the root <ssv:ParameterSet> of namespace " + std::string(ns_ssv) + ", got <" +
                                root.name() + "> (namespace '" + set_file->namespace_of(root) + "')");
     }
-    read_set(*set_file, root, *context.units, values, units);
+    read_set(*set_file, root, context, values, units, enumerations);
   } else if (values_node) {
     const pugi::xml_node set = ssd.child(values_node, ns_ssv, "ParameterSet");
     if (!set) ssd.fail(values_node, "<ssd:ParameterValues> holds no <ssv:ParameterSet>");
-    read_set(ssd, set, *context.units, values, units);
+    read_set(ssd, set, context, values, units, enumerations);
   } else {
     ssd.fail(binding, "a parameter binding needs a source file (.ssv) or inline <ssd:ParameterValues>");
   }
@@ -221,6 +242,7 @@ void read_parameter_binding(const XmlFile& ssd, const pugi::xml_node& binding, c
       p.variable = name;
     }
     p.value = typed_value(*set_xml, v);
+    if (v.kind == "Enumeration") resolve_item(*set_xml, v, enumerations, context, p);
     if (entry && entry->transformed) {
       if (v.kind != "Real") set_xml->fail(v.node, "parameter '" + v.name + "': a linear transformation maps Real values, this one is " + v.kind);
     }

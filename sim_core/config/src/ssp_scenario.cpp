@@ -60,6 +60,7 @@ void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
     for (const auto& p : s.parameters) {
       if (p.component != e.name) continue;
       parameters[p.variable] = p.value;
+      if (!p.enumeration_item.empty()) d.enumeration_items.push_back({i, p.variable, p.enumeration_item, p.origin});
       d.origins[pointer + "/parameters/" + config::json_pointer_append("", p.variable).substr(1)] = p.origin;
     }
     if (!parameters.empty()) c["parameters"] = parameters;
@@ -105,6 +106,44 @@ std::string remap(const std::string& text, const SspDocument& d) {
   return d.origins.at(best) + tail;
 }
 
+// The ssv:Enumeration values left to their variables: each item's value from the named choices of the native
+// component's variable. An unknown variable or type is left to the loader's own message.
+void resolve_enumeration_items(SspDocument& d, const ComponentRegistry& registry) {
+  for (const auto& e : d.enumeration_items) {
+    json& c = d.scenario["components"][e.component];
+    const std::string type = c["type"].get<std::string>(), instance = c["name"].get<std::string>();
+    const std::string lead = e.origin + ": parameter '" + e.variable + "' (ssv:Enumeration value '" + e.item + "'): ";
+    const std::string hint = "; declare the enumeration in <ssd:Enumerations> and name it on the connector "
+                             "(<ssc:Enumeration name=\"...\"/>) or on the value (<ssv:Enumeration name=\"...\" "
+                             "value=\"" + e.item + "\"/>)";
+    if (type == "fmu") {
+      throw_config(lead + "neither the value nor a connector of the FMU component '" + instance +
+                   "' names an enumeration, so the item has no value" + hint);
+    }
+    if (!registry.contains(type)) continue;
+    const auto component = registry.create(type);
+    const VariableDescription* v = component->description().find(e.variable);
+    if (!v) continue;
+    if (v->choices.empty()) {
+      throw_config(lead + "no enumeration names the item, and '" + instance + "." + e.variable + "' (" + type +
+                   ") has no named choices" + hint);
+    }
+    std::string names;
+    bool found = false;
+    for (const auto& choice : v->choices) {
+      if (choice.name == e.item) {
+        c["parameters"][e.variable] = choice.value;
+        found = true;
+      }
+      names += (names.empty() ? "" : ", ") + choice.name;
+    }
+    if (!found) {
+      throw_config(lead + "'" + e.item + "' is not one of the choices of '" + instance + "." + e.variable + "' (" +
+                   type + "): " + names);
+    }
+  }
+}
+
 void check_connectors(const SspDocument& d, const System& system) {
   for (const auto& k : d.connectors) {
     const Component& c = system.component(system.instance_index(k.component));
@@ -141,7 +180,8 @@ SspDocument read_ssp_document(const std::string& path, const std::string& cache_
 }
 
 Scenario load_ssp_scenario(const std::string& path, const ComponentRegistry& registry, const ScenarioOverrides& overrides) {
-  const SspDocument d = read_ssp_document(path);
+  SspDocument d = read_ssp_document(path);
+  resolve_enumeration_items(d, registry);
   try {
     Scenario s = config::load_scenario_checked(d.scenario, d.file, registry, overrides,
                                                [&d](const System& system) { check_connectors(d, system); });

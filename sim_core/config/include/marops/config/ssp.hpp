@@ -28,6 +28,13 @@ struct SspDocument {
     std::string component, connector, origin;
   };
   std::vector<ConnectorEntry> connectors;  // every declared connector: each must be a variable of its component
+  // ssv:Enumeration values whose item no enumeration of the files gives a value: the scenario holds the item's name
+  // at /components/<component>/parameters/<variable>; load_ssp_scenario resolves it by the variable's named choices.
+  struct EnumerationItem {
+    std::size_t component = 0;
+    std::string variable, item, origin;
+  };
+  std::vector<EnumerationItem> enumeration_items;
 };
 
 // Reads an .ssd or an OspSystemStructure.xml, or extracts an .ssp into cache_directory (empty: the FMU cache, keyed
@@ -35,6 +42,8 @@ struct SspDocument {
 SspDocument read_ssp_document(const std::string& path, const std::string& cache_directory = {});
 
 // read_ssp_document, then load_scenario_json; the loader's messages are led by the .ssd line of the entry they name.
+// An ssv:Enumeration value left to its variable is resolved by the named choices of the native component type's
+// variable; an unknown item is refused at its line, listing the choices (an FMU's needs an enumeration in the files).
 Scenario load_ssp_scenario(const std::string& path, const ComponentRegistry& registry,
                            const ScenarioOverrides& overrides = {});
 
