@@ -1,6 +1,6 @@
 #pragma once
-// Helpers of the validation tests: FMUs written as zip archives (libzip) from their entries, and the message of the
-// Error(config) an import of one throws.
+// Helpers of the validation tests: FMUs written as zip archives (libzip) from their entries, the message of the
+// Error(config) an import of one throws, and a table of broken FMUs with the messages they must be refused with.
 #include <zip.h>
 
 #include <string>
@@ -44,6 +44,27 @@ inline std::string import_error(const std::string& path) {
     return e.what();
   }
   return "";
+}
+
+// One broken FMU of a validation table: the file's name, its modelDescription.xml, every part its import's message
+// must contain, and the archive's other entries.
+struct Refusal {
+  std::string fmu;
+  std::string description;
+  std::vector<std::string> expected;
+  Entries other_entries = {};
+};
+
+// Writes each FMU of the table and expects its import to fail with a message holding every expected part.
+inline void expect_refusals(const std::vector<Refusal>& table) {
+  for (const Refusal& r : table) {
+    SCOPED_TRACE(r.fmu);
+    Entries entries = {{"modelDescription.xml", r.description}};
+    entries.insert(entries.end(), r.other_entries.begin(), r.other_entries.end());
+    const std::string m = import_error(write_zip(r.fmu, entries));
+    EXPECT_FALSE(m.empty()) << "accepted";
+    for (const std::string& part : r.expected) EXPECT_NE(m.find(part), std::string::npos) << m;
+  }
 }
 
 }  // namespace fmu_test
