@@ -1,6 +1,8 @@
 #include "ssd_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 
 #include "marops/core/error.hpp"
@@ -46,6 +48,22 @@ Connector read_connector(const XmlFile& f, const pugi::xml_node& n) {
   return c;
 }
 
+// marops's annotation of a component: its step (other annotations are skipped).
+void read_component_annotations(const XmlFile& f, const pugi::xml_node& list, Element& e) {
+  for (const pugi::xml_node a : f.elements(list)) {
+    if (!f.is(a, ns_ssc, "Annotation") || f.optional(a, "type").value_or("") != component_annotation) continue;
+    pugi::xml_node holder = a;
+    if (!a.attribute("stepSize")) {
+      for (const pugi::xml_node c : f.elements(a)) {
+        if (c.attribute("stepSize")) holder = c;
+      }
+    }
+    if (!holder.attribute("stepSize")) f.fail(a, std::string("annotation ") + component_annotation + " without a stepSize attribute (the component's step in seconds)");
+    e.step_s = f.number(holder, "stepSize", "a positive number of seconds");
+    if (*e.step_s <= 0) f.fail(holder, "stepSize must be > 0");
+  }
+}
+
 Element read_component(const XmlFile& f, const pugi::xml_node& n) {
   Element e;
   e.name = f.required(n, "name", "the component's instance name");
@@ -74,8 +92,9 @@ Element read_component(const XmlFile& f, const pugi::xml_node& n) {
         }
         e.connectors.push_back(connector);
       }
-    } else if (!f.is(c, ns_ssd, "ParameterBindings") && !f.is(c, ns_ssd, "ElementGeometry") &&
-               f.local_name(c) != "Annotations") {
+    } else if (f.local_name(c) == "Annotations") {
+      read_component_annotations(f, c, e);
+    } else if (!f.is(c, ns_ssd, "ParameterBindings") && !f.is(c, ns_ssd, "ElementGeometry")) {
       f.fail(c, "unexpected element <" + std::string(c.name()) + "> in component '" + e.name +
                     "'; expected ssd:Connectors, ssd:ParameterBindings, ssd:ElementGeometry or ssd:Annotations");
     }
@@ -165,6 +184,20 @@ void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure&
       if (!holder.attribute("baseStep")) f.fail(a, std::string("annotation ") + experiment_annotation + " without a baseStep attribute (the base step in seconds)");
       s.base_step_s = f.number(holder, "baseStep", "a positive number of seconds");
       if (*s.base_step_s <= 0) f.fail(holder, "baseStep must be > 0");
+      if (const auto t = f.optional_number(holder, "tolerance")) {
+        if (*t <= 0) f.fail(holder, "tolerance must be > 0 (the relative tolerance of the integrators)");
+        s.tolerance = t;
+      }
+      if (const auto seed = f.optional(holder, "seed")) {
+        const std::string& text = *seed;
+        char* end = nullptr;
+        errno = 0;
+        const unsigned long long x = std::strtoull(text.c_str(), &end, 10);
+        if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
+          f.fail(holder, "seed '" + text + "': expected an integer from 0 to 2^64 - 1");
+        }
+        s.seed = static_cast<std::uint64_t>(x);
+      }
     }
   }
 }

@@ -14,8 +14,11 @@ inline constexpr const char* fmu_component_type = "application/x-fmu-sharedlibra
 inline constexpr const char* marops_component_type = "application/x-marops-component";
 inline constexpr const char* marops_source_scheme = "marops:";
 // The annotation type of the base step: <ssc:Annotation type="org.marops.experiment"> whose child element (or the
-// annotation itself) has baseStep="<seconds>".
+// annotation itself) has baseStep="<seconds>", and optionally seed="<integer>" and tolerance="<relative tolerance>".
 inline constexpr const char* experiment_annotation = "org.marops.experiment";
+// The annotation of a component's own step: <ssc:Annotation type="org.marops.component"> whose child element (or the
+// annotation itself) has stepSize="<seconds>" (an integer multiple of the base step).
+inline constexpr const char* component_annotation = "org.marops.component";
 constexpr double default_base_step_s = 0.01;
 
 // Reads path; messages call it `name` (the path, or "<x.ssp>/SystemStructure.ssd"). Throws Error(config)

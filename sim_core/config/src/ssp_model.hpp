@@ -4,6 +4,7 @@
 // scenario document. Every item keeps where it was written
 // ("<file>:<line>") for the messages of the scenario loader.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -43,7 +44,7 @@ struct Element {
   std::string fmu;          // an FMU: its path relative to the .ssd's folder
   std::string native_type;  // a marops component: its registry type
   std::vector<Connector> connectors;
-  std::optional<double> step_s;  // the instance's step (OSP-IS stepSize); none: the base step
+  std::optional<double> step_s;  // the instance's step (OSP-IS stepSize, marops's component annotation); none: the base step
   std::string origin;
 };
 
@@ -62,6 +63,8 @@ struct SystemStructure {
   std::vector<Connection> connections;
   std::vector<ParameterValue> parameters;  // in the order applied (later ones override earlier ones)
   std::optional<double> start_time_s, stop_time_s, base_step_s;
+  std::optional<double> tolerance;       // marops's experiment annotation
+  std::optional<std::uint64_t> seed;     // marops's experiment annotation
   std::string experiment_origin;
 };
 

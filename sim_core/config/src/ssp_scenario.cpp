@@ -40,6 +40,14 @@ void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
     out["start_time_s"] = start;
     d.origins["/start_time_s"] = experiment;
   }
+  if (s.seed) {
+    out["seed"] = *s.seed;
+    d.origins["/seed"] = experiment;
+  }
+  if (s.tolerance) {
+    out["tolerance"] = *s.tolerance;
+    d.origins["/tolerance"] = experiment;
+  }
   if (s.stop_time_s) {
     out["duration_s"] = *s.stop_time_s - start;
     d.origins["/duration_s"] = experiment;
