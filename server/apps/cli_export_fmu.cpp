@@ -1,6 +1,5 @@
 #include "cli_export_fmu.hpp"
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -8,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "fmu_instance_export.hpp"
 #include "marops/config/scenario.hpp"
-#include "marops/fmi_export/export_fmu.hpp"
 #include "marops/models/register.hpp"
 
 namespace marops::app {
@@ -26,19 +25,6 @@ struct ExportOptions {
   std::string step_s;
   std::string out;
 };
-
-// The FMU's binary: marops_fmu.so next to the running program, or the file MAROPS_FMU_BINARY names.
-fs::path fmu_binary() {
-  if (const char* env = std::getenv("MAROPS_FMU_BINARY"); env && *env) return env;
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path binary = self.parent_path() / "marops_fmu.so";
-  if (ec || !fs::exists(binary)) {
-    throw Error(ErrorCategory::io, "the FMU binary marops_fmu.so is not next to the program (" + binary.string() +
-                                       "); MAROPS_FMU_BINARY can name it");
-  }
-  return binary;
-}
 
 // The scenario holding the component: the given file, or a scenario of the type alone (instance "component").
 Scenario load(const ExportOptions& o, std::string& instance) {
@@ -71,16 +57,8 @@ int run_export(const ExportOptions& o) {
     throw_config("instance '" + instance + "' of " + o.scenario + " is a " + type + ", not a " + o.type);
   }
 
-  fmi_export::Experiment experiment;
-  experiment.start_time_s = to_seconds(scenario.start_time);
-  if (scenario.duration > 0) experiment.stop_time_s = to_seconds(scenario.start_time + scenario.duration);
-  experiment.step_size_s = to_seconds(scenario.base_step * system.step_multiple(index));
-  experiment.tolerance = scenario.tolerance;
-  experiment.seed = scenario.seed;
-
   const fs::path data = o.scenario.empty() ? fs::current_path() : fs::absolute(o.scenario).parent_path();
-  const fmi_export::ExportPlan plan =
-      fmi_export::export_fmu(component, experiment, data.string(), fmu_binary().string(), o.out);
+  const fmi_export::ExportPlan plan = export_instance_fmu(scenario, index, data.string(), o.out);
   std::cout << "wrote " << o.out << ": " << type << " (" << plan.description.variables.size() << " variables, guid "
             << plan.model.guid << ")\n";
   return 0;

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_export_fmu.hpp"
+#include "cli_export_ssp.hpp"
 #include "cli_hydro.hpp"
 #include "cli_inspect.hpp"
 #include "cli_operability.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   marops::app::add_operability_command(app, exit_code);
   marops::app::add_hydro_command(app, exit_code);
   marops::app::add_export_fmu_command(app, exit_code);
+  marops::app::add_export_ssp_command(app, exit_code);
   marops::app::add_server_commands(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -18,11 +18,16 @@ add_library(marops_config
   src/osp_reader.cpp
   src/ssp_archive.cpp
   src/ssp_scenario.cpp
+  src/ssp_unit_text.cpp
+  src/ssp_writer.cpp
+  src/ssp_package.cpp
 )
 target_include_directories(marops_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The scene's hull is read, scaled and meshed with the seakeeping library (always built: see models/CMakeLists.txt).
 target_link_libraries(marops_config PUBLIC marops_core marops_models_seakeeping nlohmann_json::nlohmann_json
-  PRIVATE marops_fmi pugixml::pugixml)
+  PRIVATE marops_fmi marops_fmi_export pugixml::pugixml)
 # A component of type "fmu" is imported by marops_fmi (sim_core/fmi). SSP 1.0 system structures (.ssd, .ssp) are read
 # with pugixml into scenario documents (ssd_reader, ssp_parameters, ssp_units: the XML; ssp_scenario: the document;
 # ssp_archive: the .ssp, extracted by marops_fmi's cache); OSP-IS OspSystemStructure.xml files likewise (osp_reader).
+# Writing SSP (ssp_writer: the .ssd and the .ssv files; ssp_unit_text: marops's unit texts as ssc:Unit; ssp_package:
+# the .ssp, zipped with marops_fmi_export's archive writer, or the .ssd with its files beside it).
