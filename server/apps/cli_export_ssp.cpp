@@ -44,6 +44,9 @@ struct ScratchFolder {
   fs::path path;
 };
 
+// "1 connection", "2 connections".
+std::string counted(std::size_t n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 int run_export(const ExportSspOptions& o) {
   if (is_system_structure_file(o.scenario)) {
     throw_config(o.scenario + ": export-ssp writes a scenario file (.json) as SSP; this is a system structure already");
@@ -80,10 +83,10 @@ int run_export(const ExportSspOptions& o) {
     }
   }
   const SspWriteSummary summary = write_ssp(scenario, o.out, options);
-  std::cout << "wrote " << o.out << ": " << summary.components << " components";
-  if (o.fmus) std::cout << " (" << exported << " native instances exported as FMUs)";
-  std::cout << ", " << summary.connections << " connections, " << summary.values << " parameter values, "
-            << summary.units << " units";
+  std::cout << "wrote " << o.out << ": " << counted(summary.components, "component");
+  if (o.fmus) std::cout << " (" << counted(exported, "native instance") << " exported as FMUs)";
+  std::cout << ", " << counted(summary.connections, "connection") << ", " << counted(summary.values, "parameter value")
+            << ", " << counted(summary.units, "unit");
   if (!options.drop.empty()) {
     std::cout << "; left out:";
     for (const auto& d : options.drop) std::cout << " " << d;

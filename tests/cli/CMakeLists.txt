@@ -2,7 +2,7 @@
 if(TARGET marops)
   marops_add_test(test_cli SOURCES cli_test.cpp cli_errors_test.cpp cli_plot_test.cpp cli_first_use_test.cpp
                  cli_ssp_test.cpp
-                 cli_export_fmu_test.cpp
+                 cli_export_fmu_test.cpp cli_export_ssp_test.cpp
                  LIBS marops_core nlohmann_json::nlohmann_json LABELS cli)
   target_compile_definitions(test_cli PRIVATE MAROPS_BIN="$<TARGET_FILE:marops>")
   add_dependencies(test_cli marops)
