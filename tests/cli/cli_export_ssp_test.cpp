@@ -46,18 +46,19 @@ class CliExportSsp : public ::testing::Test {
 };
 
 TEST_F(CliExportSsp, GunnerusDpRoundTripsBitForBitWithoutWhatSspCannotCarry) {
-  // The scenario refuses: its events, recording, operator inputs, environment, alarms and scene have no SSP form.
+  // The scenario refuses: its events, operator inputs, environment, alarms and scene have no SSP form (its recording
+  // goes into marops's annotation).
   const std::string scenario = source("scenarios/gunnerus_dp.json");
   const Result refused = run("export-ssp " + scenario + " --out " + (dir_ / "refused.ssp").string());
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_TRUE(contains(refused.output, "cannot carry the scenario's events, recording, operator_inputs, environment, "
-                                       "alarms, scene; leave them out with --drop events,recording,operator_inputs,"
-                                       "environment,alarms,scene")) << refused.output;
+  EXPECT_TRUE(contains(refused.output, "cannot carry the scenario's events, operator_inputs, environment, alarms, scene; "
+                                       "leave them out with --drop events,operator_inputs,environment,alarms,scene"))
+      << refused.output;
   EXPECT_FALSE(fs::exists(dir_ / "refused.ssp"));
 
   // The same scenario without them, beside the parameter sets and data it names.
   nlohmann::json doc = nlohmann::json::parse(read_text(scenario));
-  for (const char* key : {"events", "recording", "operator_inputs", "environment", "alarms", "scene"}) doc.erase(key);
+  for (const char* key : {"events", "operator_inputs", "environment", "alarms", "scene"}) doc.erase(key);
   const fs::path folder = dir_ / "scenarios";
   fs::create_directories(folder);
   fs::create_directory_symlink(source("scenarios/parameters"), folder / "parameters");
@@ -65,12 +66,16 @@ TEST_F(CliExportSsp, GunnerusDpRoundTripsBitForBitWithoutWhatSspCannotCarry) {
   write_text(folder / "dp.json", doc.dump(2));
 
   const std::string ssp = (dir_ / "dp.ssp").string();
-  const Result e = run("export-ssp " + scenario + " --drop events,recording,operator_inputs --drop environment,alarms,scene --out " + ssp);
+  const Result e = run("export-ssp " + scenario + " --drop events,operator_inputs --drop environment,alarms,scene --out " + ssp);
   ASSERT_EQ(e.exit_code, 0) << e.output;
   EXPECT_TRUE(contains(e.output, "wrote " + ssp + ": 12 components, 79 connections")) << e.output;
+  // Its recording (decimation 10), and every variable.
   const std::string expected = results_of((folder / "dp.json").string(), dir_ / "json", "--duration 2");
-  EXPECT_GT(expected.size(), 100000u);
+  EXPECT_GT(expected.size(), 4000u);
   EXPECT_EQ(results_of(ssp, dir_ / "ssp", "--duration 2"), expected);
+  const std::string all = results_of((folder / "dp.json").string(), dir_ / "json_all", "--duration 2 --record '*'");
+  EXPECT_GT(all.size(), 50000u);
+  EXPECT_EQ(results_of(ssp, dir_ / "ssp_all", "--duration 2 --record '*'"), all);
 
   // The .ssd form: the drives' rad/s -> rpm factor as the transformation, the units declared, the database copied.
   const std::string ssd = (dir_ / "ssd" / "dp.ssd").string();

@@ -36,6 +36,7 @@ const char* mixed = R"({
     { "name": "ahc", "type": "AHCController", "parameters": { "tipVelocity": [0.5, -0.25, 1e-17] } }
   ],
   "connections": [ { "from": "push.y", "to": "msd.force", "factor": 0.1, "offset": -0.001 } ],
+  "recording": { "variables": ["msd.x", "push.*"], "decimation": 3 },
   "notes": "free text"
 })";
 
@@ -111,6 +112,7 @@ TEST_F(SspWriter, TheReaderGetsBackTheScenariosComponentsConnectionsAndValues) {
     EXPECT_EQ(d["duration_s"].get<double>(), 2.0) << out;
     EXPECT_EQ(d["seed"].get<std::uint64_t>(), 18446744073709551615ull) << out;
     EXPECT_EQ(d["tolerance"].get<double>(), 1e-7) << out;
+    EXPECT_EQ(d["recording"], r["recording"]) << out;
     ASSERT_EQ(d["components"].size(), r["components"].size()) << out;
     for (std::size_t i = 0; i < d["components"].size(); ++i) {
       const json& a = d["components"][i];
@@ -142,13 +144,17 @@ TEST_F(SspWriter, WhatSspCannotCarryIsRefusedByName) {
     "events": [ { "time_s": 0.5, "set": "msd.force", "value": 1.0 } ],
     "recording": { "variables": ["msd.x"] } })";
   std::string m = refusal(with_events);
-  EXPECT_TRUE(has(m, "r.json: SSP 1.0 and marops's annotations cannot carry the scenario's events, recording; leave them "
-                     "out with --drop events,recording")) << m;
+  EXPECT_TRUE(has(m, "r.json: SSP 1.0 and marops's annotations cannot carry the scenario's events; leave them out with "
+                     "--drop events (the exported system then runs without them)")) << m;
   EXPECT_FALSE(fs::exists(dir_ / "r.ssp"));
   SspWriteOptions drop;
-  drop.drop = {"events", "recording"};
+  drop.drop = {"events"};
   EXPECT_EQ(refusal(with_events, drop), "no error");
-  EXPECT_TRUE(fs::exists(dir_ / "r.ssp"));
+  EXPECT_EQ(read_ssp_document((dir_ / "r.ssp").string(), (dir_ / "cache").string()).scenario["recording"],
+            json::parse(R"({"variables": ["msd.x"]})"));
+  drop.drop = {"events", "recording"};  // the recording may be left out too
+  EXPECT_EQ(refusal(with_events, drop), "no error");
+  EXPECT_FALSE(read_ssp_document((dir_ / "r.ssp").string(), (dir_ / "cache2").string()).scenario.contains("recording"));
   drop.drop = {"events", "notes"};
   m = refusal(with_events, drop);
   EXPECT_TRUE(has(m, "--drop notes: not a section that can be left out (events, recording, operator_inputs, environment, alarms, scene)")) << m;
@@ -160,6 +166,34 @@ TEST_F(SspWriter, WhatSspCannotCarryIsRefusedByName) {
   const std::string file = write("m.json", mixed);
   m = test_support::error_message([&] { write_ssp(load(file), (dir_ / "m.fmu").string()); });
   EXPECT_TRUE(has(m, "m.fmu: expected a file name ending in .ssp (a System Structure Package) or .ssd")) << m;
+}
+
+TEST_F(SspWriter, TheReaderChecksMaropsAnnotationsAtTheirLine) {
+  std::ifstream in(std::string(MAROPS_SOURCE_DIR) + "/tests/config/data/ssp/msd.ssd");
+  std::stringstream b;
+  b << in.rdbuf();
+  const std::string msd = b.str();
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = msd;
+    const auto pos = text.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    if (pos != std::string::npos) text.replace(pos, from.size(), to);
+    const std::string file = write("a.ssd", text);
+    return test_support::error_message([&] { read_ssp_document(file); });
+  };
+  const std::string experiment = R"(baseStep="0.001")";
+  std::string m = with(experiment, experiment + R"( seed="-1")");
+  EXPECT_TRUE(has(m, "a.ssd:56: seed '-1': expected an integer from 0 to 2^64 - 1")) << m;
+  m = with(experiment, experiment + R"( tolerance="0")");
+  EXPECT_TRUE(has(m, "a.ssd:56: tolerance must be > 0")) << m;
+  m = with(experiment + "/>", experiment + R"(><marops:Recording decimation="0"/></marops:Experiment>)");
+  EXPECT_TRUE(has(m, "a.ssd:56: decimation must be an integer >= 1")) << m;
+  const std::string component = R"(source="marops:MassSpringDamper">)";
+  m = with(component, component + R"(<ssd:Annotations><ssc:Annotation type="org.marops.component"/></ssd:Annotations>)");
+  EXPECT_TRUE(has(m, "a.ssd:10: annotation org.marops.component without a stepSize attribute")) << m;
+  m = with(component, component + R"(<ssd:Annotations><ssc:Annotation type="org.marops.component" stepSize="-1"/></ssd:Annotations>)");
+  EXPECT_TRUE(has(m, "a.ssd:10: stepSize must be > 0")) << m;
+  EXPECT_EQ(with(component, component + R"(<ssd:Annotations><ssc:Annotation type="other"/></ssd:Annotations>)"), "no error");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -165,6 +166,24 @@ Connection read_connection(const XmlFile& f, const pugi::xml_node& n, const Syst
   return c;
 }
 
+// <marops:Recording decimation="N"> with <marops:Variable name="pattern"/> children: the scenario's recording.
+void read_recording(const XmlFile& f, const pugi::xml_node& r, SystemStructure& s) {
+  if (s.recording) f.fail(r, "a second <" + std::string(r.name()) + "> (first at " + s.recording_origin + ")");
+  nlohmann::json recording = nlohmann::json::object();
+  if (const auto d = f.optional_number(r, "decimation")) {
+    if (*d < 1 || *d > 1e9 || std::floor(*d) != *d) f.fail(r, "decimation must be an integer >= 1 (every how many base steps a row is recorded)");
+    recording["decimation"] = static_cast<long long>(*d);
+  }
+  nlohmann::json variables = nlohmann::json::array();
+  for (const pugi::xml_node v : f.elements(r)) {
+    if (f.local_name(v) != "Variable") f.fail(v, "unexpected element <" + std::string(v.name()) + "> in <" + r.name() + ">; expected Variable");
+    variables.push_back(f.required(v, "name", "a variable name or pattern to record"));
+  }
+  if (!variables.empty()) recording["variables"] = variables;
+  s.recording = recording;
+  s.recording_origin = f.where(r);
+}
+
 void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure& s) {
   s.experiment_origin = f.where(n);
   s.start_time_s = f.optional_number(n, "startTime");
@@ -197,6 +216,9 @@ void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure&
           f.fail(holder, "seed '" + text + "': expected an integer from 0 to 2^64 - 1");
         }
         s.seed = static_cast<std::uint64_t>(x);
+      }
+      for (const pugi::xml_node r : f.elements(holder)) {
+        if (f.local_name(r) == "Recording") read_recording(f, r, s);
       }
     }
   }

@@ -65,6 +65,10 @@ struct SystemStructure {
   std::optional<double> start_time_s, stop_time_s, base_step_s;
   std::optional<double> tolerance;       // marops's experiment annotation
   std::optional<std::uint64_t> seed;     // marops's experiment annotation
+  // marops's experiment annotation: <marops:Recording decimation="N"><marops:Variable name="pattern"/>...: the
+  // scenario's "recording" section, as it is written there.
+  std::optional<nlohmann::json> recording;
+  std::string recording_origin;
   std::string experiment_origin;
 };
 

@@ -48,6 +48,10 @@ void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
     out["tolerance"] = *s.tolerance;
     d.origins["/tolerance"] = experiment;
   }
+  if (s.recording) {
+    out["recording"] = *s.recording;
+    d.origins["/recording"] = s.recording_origin;
+  }
   if (s.stop_time_s) {
     out["duration_s"] = *s.stop_time_s - start;
     d.origins["/duration_s"] = experiment;

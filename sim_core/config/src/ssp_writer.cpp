@@ -25,7 +25,9 @@ using nlohmann::json;
 namespace {
 
 // The top-level sections of a scenario that SSP and marops's annotations do not carry.
-const std::vector<std::string> unsupported_sections = {"events", "recording", "operator_inputs", "environment", "alarms", "scene"};
+const std::vector<std::string> unsupported_sections = {"events", "operator_inputs", "environment", "alarms", "scene"};
+// The sections that may be left out: those, and the recording (which marops's annotation carries).
+const std::vector<std::string> droppable_sections = {"events", "recording", "operator_inputs", "environment", "alarms", "scene"};
 // The keys of a component they do not carry either.
 const std::vector<std::string> unsupported_component_keys = {"integrator", "isolation", "timeout_s"};
 
@@ -155,6 +157,10 @@ pugi::xml_node annotation(pugi::xml_node owner, const char* list, const char* ty
   return holder;
 }
 
+bool options_drop(const SspWriteOptions& options, const std::string& section) {
+  return std::find(options.drop.begin(), options.drop.end(), section) != options.drop.end();
+}
+
 }  // namespace
 
 std::vector<std::string> ssp_unsupported_sections(const Scenario& scenario) {
@@ -169,9 +175,9 @@ std::vector<std::string> ssp_unsupported_sections(const Scenario& scenario) {
 void check_ssp_exportable(const Scenario& scenario, const SspWriteOptions& options) {
   const System& system = scenario.execution->system();
   for (const auto& key : options.drop) {
-    if (std::find(unsupported_sections.begin(), unsupported_sections.end(), key) != unsupported_sections.end()) continue;
+    if (std::find(droppable_sections.begin(), droppable_sections.end(), key) != droppable_sections.end()) continue;
     std::string valid;
-    for (const auto& k : unsupported_sections) valid += (valid.empty() ? "" : ", ") + k;
+    for (const auto& k : droppable_sections) valid += (valid.empty() ? "" : ", ") + k;
     throw_config("--drop " + key + ": not a section that can be left out (" + valid + ")");
   }
   std::vector<std::string> refused;
@@ -359,6 +365,13 @@ SspWriteSummary write_ssp(const Scenario& scenario, const std::string& out, cons
   marops.append_attribute("baseStep") = exact(to_seconds(scenario.base_step)).c_str();
   marops.append_attribute("seed") = std::to_string(scenario.seed).c_str();
   marops.append_attribute("tolerance") = exact(scenario.tolerance).c_str();
+  if (const auto r = doc.find("recording"); r != doc.end() && !options_drop(options, "recording")) {
+    pugi::xml_node recording = marops.append_child("marops:Recording");
+    if (const auto d = r->find("decimation"); d != r->end()) recording.append_attribute("decimation") = std::to_string(d->get<long long>()).c_str();
+    if (const auto v = r->find("variables"); v != r->end()) {
+      for (const auto& name : *v) recording.append_child("marops:Variable").append_attribute("name") = name.get<std::string>().c_str();
+    }
+  }
 
   for (const auto& e : resources.entries) summary.files.push_back(e.name);
   config::ssp::write_package(out, xml_text(d), resources.entries);

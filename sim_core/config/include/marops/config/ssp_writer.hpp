@@ -10,10 +10,11 @@
 //   - the instance's parameter and start values (parameter sets merged, overrides applied) in resources/NAME.ssv,
 //     reals with 17 significant digits; a file a native component's file parameter names copied to resources/;
 //   - DefaultExperiment (start and stop time) with marops's annotation org.marops.experiment (base step, seed,
-//     tolerance), and org.marops.component (stepSize) on an instance with its own step.
-// What SSP and these annotations cannot carry is refused (Error(config) naming it): the sections events, recording,
-// operator_inputs, environment, alarms and scene (unless left out with `drop`), a component's integrator, isolation
-// and timeout_s.
+//     tolerance, the recording as marops:Recording), and org.marops.component (stepSize) on an instance with its
+//     own step.
+// What SSP and these annotations cannot carry is refused (Error(config) naming it): the sections events,
+// operator_inputs, environment, alarms and scene (unless left out with `drop`, which may also leave out the
+// recording), a component's integrator, isolation and timeout_s.
 #include <map>
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@
 namespace marops {
 
 struct SspWriteOptions {
-  // Top-level sections of the scenario to leave out rather than refuse (e.g. "events", "recording").
+  // Top-level sections of the scenario to leave out rather than refuse (e.g. "events"), or "recording".
   std::vector<std::string> drop;
   // Instances written as the FMU file given (an exported native instance, which holds its values itself): a
   // component of type FMU with source resources/<instance>.fmu and no parameter binding.
