@@ -66,7 +66,7 @@ int run_export(const ExportSspOptions& o) {
       if (!key.empty()) options.drop.push_back(key);
     }
   }
-  check_ssp_exportable(scenario, options);  // before the (slower) export of FMUs
+  check_ssp_exportable(scenario, o.out, options);  // before the (slower) export of FMUs
 
   std::unique_ptr<ScratchFolder> scratch;
   std::size_t exported = 0;

@@ -145,6 +145,13 @@ TEST_F(CliExportSsp, ErrorsAndHelp) {
   const Result bad = run("export-ssp " + source("tests/config/data/ssp/msd.json") + " --out " + (dir_ / "x.zip").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_TRUE(contains(bad.output, "x.zip: expected a file name ending in .ssp")) << bad.output;
+  // Refused before any FMU is exported.
+  const Result fmus = run("export-ssp " + source("tests/config/data/ssp/msd.json") + " --fmus --out " + (dir_ / "y.zip").string());
+  EXPECT_EQ(fmus.exit_code, 2) << fmus.output;
+  EXPECT_TRUE(contains(fmus.output, "y.zip: expected a file name ending in .ssp")) << fmus.output;
+  const Result drop = run("export-ssp " + source("tests/config/data/ssp/msd.json") + " --drop notes --out " + (dir_ / "x.ssp").string());
+  EXPECT_EQ(drop.exit_code, 2) << drop.output;
+  EXPECT_TRUE(contains(drop.output, "--drop notes: not a section that can be left out")) << drop.output;
   const Result ssd = run("export-ssp " + source("tests/config/data/ssp/msd.ssd") + " --out " + (dir_ / "x.ssp").string());
   EXPECT_EQ(ssd.exit_code, 2) << ssd.output;
   EXPECT_TRUE(contains(ssd.output, "this is a system structure already")) << ssd.output;

@@ -8,6 +8,9 @@
 
 namespace marops::config::ssp {
 
+// Throws Error(config) unless out ends in .ssp or .ssd (any case).
+void check_package_name(const std::string& out);
+
 // Writes out (.ssp or .ssd, any case); the entries' names are paths relative to the .ssd. Throws Error(config) for
 // another extension, Error(io) when a file cannot be read or written.
 void write_package(const std::string& out, const std::string& ssd_text, const std::vector<fmi_export::ArchiveEntry>& entries);

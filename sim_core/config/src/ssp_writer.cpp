@@ -3,8 +3,6 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
-#include <cinttypes>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -172,8 +170,9 @@ std::vector<std::string> ssp_unsupported_sections(const Scenario& scenario) {
   return out;
 }
 
-void check_ssp_exportable(const Scenario& scenario, const SspWriteOptions& options) {
+void check_ssp_exportable(const Scenario& scenario, const std::string& out, const SspWriteOptions& options) {
   const System& system = scenario.execution->system();
+  config::ssp::check_package_name(out);
   for (const auto& key : options.drop) {
     if (std::find(droppable_sections.begin(), droppable_sections.end(), key) != droppable_sections.end()) continue;
     std::string valid;
@@ -214,7 +213,7 @@ SspWriteSummary write_ssp(const Scenario& scenario, const std::string& out, cons
   const fs::path folder = fs::absolute(scenario.file).parent_path();
   SspWriteSummary summary;
 
-  check_ssp_exportable(scenario, options);
+  check_ssp_exportable(scenario, out, options);
 
   pugi::xml_document d;
   pugi::xml_node decl = d.append_child(pugi::node_declaration);

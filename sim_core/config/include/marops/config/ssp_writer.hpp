@@ -39,9 +39,9 @@ struct SspWriteSummary {
 // The sections of the scenario SSP cannot carry ("events", ...) that are present and not empty, in file order.
 std::vector<std::string> ssp_unsupported_sections(const Scenario& scenario);
 
-// Throws what write_ssp throws for a scenario it cannot write (a section not dropped, a component key, an instance of
-// options.fmus that is not there), before anything is written.
-void check_ssp_exportable(const Scenario& scenario, const SspWriteOptions& options);
+// Throws what write_ssp throws for a scenario it cannot write (an extension of out other than .ssp and .ssd, a section
+// not dropped, a component key, an instance of options.fmus that is not there), before anything is written.
+void check_ssp_exportable(const Scenario& scenario, const std::string& out, const SspWriteOptions& options);
 
 // Writes `out`: an .ssp (replaced if there), or an .ssd (with its files in resources/ beside it). The scenario is
 // loaded, not yet initialized. Throws Error(config) for what cannot be written (naming the scenario file, the JSON path
