@@ -1,6 +1,9 @@
 #include "ssd_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "marops/core/error.hpp"
@@ -54,6 +57,22 @@ Connector read_connector(const XmlFile& f, const pugi::xml_node& n, const Enumer
   return c;
 }
 
+// marops's annotation of a component: its step (other annotations are skipped).
+void read_component_annotations(const XmlFile& f, const pugi::xml_node& list, Element& e) {
+  for (const pugi::xml_node a : f.elements(list)) {
+    if (!f.is(a, ns_ssc, "Annotation") || f.optional(a, "type").value_or("") != component_annotation) continue;
+    pugi::xml_node holder = a;
+    if (!a.attribute("stepSize")) {
+      for (const pugi::xml_node c : f.elements(a)) {
+        if (c.attribute("stepSize")) holder = c;
+      }
+    }
+    if (!holder.attribute("stepSize")) f.fail(a, std::string("annotation ") + component_annotation + " without a stepSize attribute (the component's step in seconds)");
+    e.step_s = f.number(holder, "stepSize", "a positive number of seconds");
+    if (*e.step_s <= 0) f.fail(holder, "stepSize must be > 0");
+  }
+}
+
 Element read_component(const XmlFile& f, const pugi::xml_node& n, const Enumerations& enumerations) {
   Element e;
   e.name = f.required(n, "name", "the component's instance name");
@@ -82,8 +101,9 @@ Element read_component(const XmlFile& f, const pugi::xml_node& n, const Enumerat
         }
         e.connectors.push_back(connector);
       }
-    } else if (!f.is(c, ns_ssd, "ParameterBindings") && !f.is(c, ns_ssd, "ElementGeometry") &&
-               f.local_name(c) != "Annotations") {
+    } else if (f.local_name(c) == "Annotations") {
+      read_component_annotations(f, c, e);
+    } else if (!f.is(c, ns_ssd, "ParameterBindings") && !f.is(c, ns_ssd, "ElementGeometry")) {
       f.fail(c, "unexpected element <" + std::string(c.name()) + "> in component '" + e.name +
                     "'; expected ssd:Connectors, ssd:ParameterBindings, ssd:ElementGeometry or ssd:Annotations");
     }
@@ -154,6 +174,24 @@ Connection read_connection(const XmlFile& f, const pugi::xml_node& n, const Syst
   return c;
 }
 
+// <marops:Recording decimation="N"> with <marops:Variable name="pattern"/> children: the scenario's recording.
+void read_recording(const XmlFile& f, const pugi::xml_node& r, SystemStructure& s) {
+  if (s.recording) f.fail(r, "a second <" + std::string(r.name()) + "> (first at " + s.recording_origin + ")");
+  nlohmann::json recording = nlohmann::json::object();
+  if (const auto d = f.optional_number(r, "decimation")) {
+    if (*d < 1 || *d > 1e9 || std::floor(*d) != *d) f.fail(r, "decimation must be an integer >= 1 (every how many base steps a row is recorded)");
+    recording["decimation"] = static_cast<long long>(*d);
+  }
+  nlohmann::json variables = nlohmann::json::array();
+  for (const pugi::xml_node v : f.elements(r)) {
+    if (f.local_name(v) != "Variable") f.fail(v, "unexpected element <" + std::string(v.name()) + "> in <" + r.name() + ">; expected Variable");
+    variables.push_back(f.required(v, "name", "a variable name or pattern to record"));
+  }
+  if (!variables.empty()) recording["variables"] = variables;
+  s.recording = recording;
+  s.recording_origin = f.where(r);
+}
+
 void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure& s) {
   s.experiment_origin = f.where(n);
   s.start_time_s = f.optional_number(n, "startTime");
@@ -173,6 +211,23 @@ void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure&
       if (!holder.attribute("baseStep")) f.fail(a, std::string("annotation ") + experiment_annotation + " without a baseStep attribute (the base step in seconds)");
       s.base_step_s = f.number(holder, "baseStep", "a positive number of seconds");
       if (*s.base_step_s <= 0) f.fail(holder, "baseStep must be > 0");
+      if (const auto t = f.optional_number(holder, "tolerance")) {
+        if (*t <= 0) f.fail(holder, "tolerance must be > 0 (the relative tolerance of the integrators)");
+        s.tolerance = t;
+      }
+      if (const auto seed = f.optional(holder, "seed")) {
+        const std::string& text = *seed;
+        char* end = nullptr;
+        errno = 0;
+        const unsigned long long x = std::strtoull(text.c_str(), &end, 10);
+        if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
+          f.fail(holder, "seed '" + text + "': expected an integer from 0 to 2^64 - 1");
+        }
+        s.seed = static_cast<std::uint64_t>(x);
+      }
+      for (const pugi::xml_node r : f.elements(holder)) {
+        if (f.local_name(r) == "Recording") read_recording(f, r, s);
+      }
     }
   }
 }

@@ -57,7 +57,7 @@ struct Element {
   std::string fmu;          // an FMU: its path relative to the .ssd's folder
   std::string native_type;  // a marops component: its registry type
   std::vector<Connector> connectors;
-  std::optional<double> step_s;  // the instance's step (OSP-IS stepSize); none: the base step
+  std::optional<double> step_s;  // the instance's step (OSP-IS stepSize, marops's component annotation); none: the base step
   std::string origin;
 };
 
@@ -76,6 +76,12 @@ struct SystemStructure {
   std::vector<Connection> connections;
   std::vector<ParameterValue> parameters;  // in the order applied (later ones override earlier ones)
   std::optional<double> start_time_s, stop_time_s, base_step_s;
+  std::optional<double> tolerance;       // marops's experiment annotation
+  std::optional<std::uint64_t> seed;     // marops's experiment annotation
+  // marops's experiment annotation: <marops:Recording decimation="N"><marops:Variable name="pattern"/>...: the
+  // scenario's "recording" section, as it is written there.
+  std::optional<nlohmann::json> recording;
+  std::string recording_origin;
   std::string experiment_origin;
 };
 
