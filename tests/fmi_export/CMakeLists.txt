@@ -6,20 +6,21 @@ marops_add_test(test_fmi_export
   LABELS fmi)
 target_include_directories(test_fmi_export PRIVATE ${PROJECT_SOURCE_DIR}/sim_core/fmi/src)
 
-# Export and import back, one type at a time and the whole DP scenario: the FMU binary is the module built here (its
-# path given to the tests).
+# Export and import back, one type at a time and the whole DP scenario, in process and isolated (round_trip_support.hpp):
+# the FMU binary is the module built here, the host executable the one built here (their paths given to the tests).
 marops_add_test(test_fmi_export_round_trip
   SOURCES fmu_round_trip_test.cpp
   LIBS marops_fmi_export marops_fmi marops_config marops_models
   LABELS fmi)
-add_dependencies(test_fmi_export_round_trip marops_fmu)
-target_compile_definitions(test_fmi_export_round_trip PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
 marops_add_test(test_fmi_export_scenario
   SOURCES fmu_scenario_round_trip_test.cpp
   LIBS marops_fmi_export marops_fmi marops_config marops_models
   LABELS fmi)
-add_dependencies(test_fmi_export_scenario marops_fmu)
-target_compile_definitions(test_fmi_export_scenario PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
+foreach(t IN ITEMS test_fmi_export_round_trip test_fmi_export_scenario)
+  add_dependencies(${t} marops_fmu marops-fmu-host)
+  target_compile_definitions(${t} PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>"
+    MAROPS_FMU_HOST_PATH="$<TARGET_FILE:marops-fmu-host>")
+endforeach()
 # The binary through its C functions (dlopen), as another master calls it.
 marops_add_test(test_fmi_export_binary
   SOURCES fmu_binary_test.cpp
