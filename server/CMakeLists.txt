@@ -69,3 +69,19 @@ add_executable(marops apps/main.cpp)
 target_link_libraries(marops PRIVATE marops_app)
 # export-fmu packages the FMU binary built next to the program (sim_core/fmi_export).
 add_dependencies(marops marops_fmu)
+
+# gunnerus_fmus (not built by default): the FMU of every instance of the Gunnerus scenarios, in
+# <build>/fmus/<scenario>/<instance>.fmu, the instances read from each scenario when it runs
+# (fmus/export_scenario_fmus.cmake, docs/fmi.md "Exporting"). It exports them all every time it is built.
+set(marops_fmu_scenarios gunnerus_dp gunnerus_crane)
+set(marops_fmu_commands)
+foreach(scenario IN LISTS marops_fmu_scenarios)
+  list(APPEND marops_fmu_commands
+    COMMAND ${CMAKE_COMMAND} -DMAROPS_BIN=$<TARGET_FILE:marops>
+            -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/${scenario}.json -DOUT_DIR=${PROJECT_BINARY_DIR}/fmus/${scenario}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/fmus/export_scenario_fmus.cmake)
+endforeach()
+add_custom_target(gunnerus_fmus ${marops_fmu_commands}
+  COMMENT "Exporting every instance of ${marops_fmu_scenarios} as an FMU into ${PROJECT_BINARY_DIR}/fmus/"
+  VERBATIM)
+add_dependencies(gunnerus_fmus marops)

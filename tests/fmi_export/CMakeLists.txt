@@ -6,8 +6,9 @@ marops_add_test(test_fmi_export
   LABELS fmi)
 target_include_directories(test_fmi_export PRIVATE ${PROJECT_SOURCE_DIR}/sim_core/fmi/src)
 
-# Export and import back, one type at a time and the whole DP scenario, in process and isolated (round_trip_support.hpp):
-# the FMU binary is the module built here, the host executable the one built here (their paths given to the tests).
+# Export and import back, one type at a time and the whole DP scenario, in process and isolated
+# (round_trip_support.hpp): the FMU binary is the module built here, the host executable the one built here (their
+# paths given to the tests).
 marops_add_test(test_fmi_export_round_trip
   SOURCES fmu_round_trip_test.cpp
   LIBS marops_fmi_export marops_fmi marops_config marops_models
@@ -29,3 +30,12 @@ marops_add_test(test_fmi_export_binary
 target_include_directories(test_fmi_export_binary PRIVATE ${PROJECT_SOURCE_DIR}/sim_core/fmi/src)
 add_dependencies(test_fmi_export_binary marops_fmu)
 target_compile_definitions(test_fmi_export_binary PRIVATE MAROPS_FMU_MODULE="$<TARGET_FILE:marops_fmu>")
+# The target gunnerus_fmus's script for gunnerus_dp: every instance exports, and each FMU imports and steps
+# (scenario_fmus_test.cmake).
+if(TARGET marops)
+  add_test(NAME fmi_export.gunnerus_fmus
+           COMMAND ${CMAKE_COMMAND} -DMAROPS_BIN=$<TARGET_FILE:marops> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/gunnerus_fmus
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/scenario_fmus_test.cmake)
+  set_tests_properties(fmi_export.gunnerus_fmus PROPERTIES LABELS fmi)
+endif()
