@@ -1,0 +1,47 @@
+# Writes a copy of a scenario with some instances replaced by their exported FMUs (cmake -P; bench/fmu_scenario.sh
+# runs it):
+#   cmake -DSCENARIO=FILE -DOUT=COPY.json -DFMU_DIR=DIR -DINSTANCES="a;b" [-DALL=ON] [-DISOLATION=process]
+#         -P bench/fmu_scenario_copy.cmake
+# Each replaced component entry becomes {"name": NAME, "type": "fmu", "fmu": "DIR/NAME.fmu"} (its values are in the
+# FMU), keeping its "step_s", with "isolation": ISOLATION when given. Numbers are written back exactly (integers as
+# integers, doubles with 17 digits). A scenario that extends another is refused: an entry there merges into the
+# base's, which would keep the native parameters.
+cmake_minimum_required(VERSION 3.25)
+foreach(var IN ITEMS SCENARIO OUT FMU_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "fmu_scenario_copy.cmake needs -D${var}=...")
+  endif()
+endforeach()
+file(READ ${SCENARIO} document)
+string(JSON extends ERROR_VARIABLE no_extends GET "${document}" extends)
+if(NOT no_extends)
+  message(FATAL_ERROR "${SCENARIO} extends ${extends}: give a scenario that does not extend another")
+endif()
+string(JSON count LENGTH "${document}" components)
+math(EXPR last "${count} - 1")
+set(replaced)
+foreach(i RANGE ${last})
+  string(JSON name GET "${document}" components ${i} name)
+  if(NOT ALL AND NOT name IN_LIST INSTANCES)
+    continue()
+  endif()
+  set(entry "{}")
+  string(JSON entry SET "${entry}" name "\"${name}\"")
+  string(JSON entry SET "${entry}" type "\"fmu\"")
+  string(JSON entry SET "${entry}" fmu "\"${FMU_DIR}/${name}.fmu\"")
+  string(JSON step ERROR_VARIABLE no_step GET "${document}" components ${i} step_s)
+  if(NOT no_step)
+    string(JSON entry SET "${entry}" step_s "${step}")
+  endif()
+  if(ISOLATION)
+    string(JSON entry SET "${entry}" isolation "\"${ISOLATION}\"")
+  endif()
+  string(JSON document SET "${document}" components ${i} "${entry}")
+  list(APPEND replaced ${name})
+endforeach()
+foreach(name IN LISTS INSTANCES)
+  if(NOT name IN_LIST replaced)
+    message(FATAL_ERROR "${SCENARIO} has no instance ${name}")
+  endif()
+endforeach()
+file(WRITE ${OUT} "${document}\n")
