@@ -1,5 +1,5 @@
 # Each bench/bench_<name>.cpp is one Google Benchmark executable linked against the models (figures only; never
-# pass/fail). Run them with scripts/bench.sh or directly from the build folder. bench_fmu steps the Counter FMU that
+# pass/fail). Run them from the build folder (build/bench/bench_NAME). bench_fmu steps the Counter FMU that
 # tests/fmi builds (in process and isolated), so it is built with the tests only.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src IN LISTS bench_sources)
