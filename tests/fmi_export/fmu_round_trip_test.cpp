@@ -28,12 +28,13 @@ class FmuRoundTrip : public test_support::TempDirTest {
   // The scenario of one instance "m" of `type`, or of the FMU file when fmu is given, imported as `isolation` says.
   std::string scenario(const std::string& type, const std::string& parameters, const std::string& fmu = {},
                        fmi::Isolation isolation = fmi::Isolation::in_process) {
-    const nlohmann::json component = fmu.empty() ? nlohmann::json{{"name", "m"}, {"type", type}}
-                                                 : round_trip::fmu_entry("m", fmu, isolation);
-    const std::string entry = component.dump();
-    return R"({"name": "rt", "base_step_s": 0.01, "duration_s": 1, "seed": 7, "tolerance": 1e-7,
-               "components": [)" + entry.substr(0, entry.size() - 1) + R"(, "step_s": 0.02, "parameters": )" +
-           parameters + "}]}";
+    nlohmann::json component = fmu.empty() ? nlohmann::json{{"name", "m"}, {"type", type}}
+                                           : round_trip::fmu_entry("m", fmu, isolation);
+    component["step_s"] = 0.02;
+    component["parameters"] = nlohmann::json::parse(parameters);
+    const nlohmann::json document{{"name", "rt"},       {"base_step_s", 0.01}, {"duration_s", 1}, {"seed", 7},
+                                  {"tolerance", 1e-7}, {"components", nlohmann::json::array({component})}};
+    return document.dump();
   }
 
   // Exports m once and runs the native scenario and the FMU's, in process and isolated, side by side, comparing
