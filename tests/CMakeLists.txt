@@ -1,5 +1,8 @@
 # Each folder under tests/ holds one area's tests with its own CMakeLists.txt (one test executable per area, one test
 # file per source file). marops_add_test(NAME SOURCES... LIBS ...) registers a GoogleTest executable with CTest.
+# The target marops_tests builds what the registered tests run: their executables and what those depend on, and the
+# marops binary where a test runs it (CI's ThreadSanitizer stage builds only this, for its two areas).
+add_custom_target(marops_tests)
 function(marops_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -8,6 +11,7 @@ function(marops_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  add_dependencies(marops_tests ${name})
 endfunction()
 
 # marops_add_node_test(NAME SCRIPT script.mjs LABEL label [ENVIRONMENT VAR=value...]) registers a Node test of a real
@@ -25,6 +29,7 @@ function(marops_add_node_test name)
   else()
     add_test(NAME ${name} COMMAND sh -c "echo 'SKIP: node not found'; exit 77")
   endif()
+  add_dependencies(marops_tests marops)
   set(environment "MAROPS_BIN=$<TARGET_FILE:marops>" ${ARG_ENVIRONMENT})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "${environment}"

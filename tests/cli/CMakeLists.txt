@@ -14,6 +14,7 @@ if(TARGET marops)
            COMMAND ${CMAKE_COMMAND} -DMAROPS_BIN=$<TARGET_FILE:marops> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/pinned_results.cmake)
   set_tests_properties(cli.pinned_results PROPERTIES LABELS cli)
+  add_dependencies(marops_tests marops)
 endif()
 
 # The SVG plot module of the applications (server/apps/plot), on its own; its output is parsed with pugixml.

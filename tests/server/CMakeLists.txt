@@ -15,6 +15,7 @@ marops_add_test(test_server_allocation SOURCES host_allocation_test.cpp LIBS mar
 add_executable(protocol_transcript transcript.cpp)
 target_link_libraries(protocol_transcript PRIVATE marops_app)
 target_compile_definitions(protocol_transcript PRIVATE MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(marops_tests protocol_transcript)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME protocol_schemas
