@@ -2,8 +2,9 @@
 # The two set-up commands of the README:
 #   scripts/marops.sh run    install what is missing, build (Release), start `marops serve` (panel on http://127.0.0.1:8080/)
 #   scripts/marops.sh test   install what is missing, build with tests, run every test (C++ and browser)
-# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and builds the libraries and
-# applications as unity builds (CMAKE_UNITY_BUILD: a clean build in less time; off otherwise, where edits rebuild less).
+# Environment: BUILD_DIR (default build), JOBS (default nproc), CI=true adds -Werror and builds the libraries,
+# applications and tests as unity builds (CMAKE_UNITY_BUILD: a clean build in less time; off otherwise, where edits
+# rebuild less).
 # Extra arguments after `run` go to `marops serve` (e.g. scripts/marops.sh run --port 8081).
 set -euo pipefail
 

@@ -6,8 +6,16 @@ add_custom_target(marops_tests)
 function(marops_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  # Test files each keep their own file-local helpers and fixtures: never batched into one unity source.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  # With CMAKE_UNITY_BUILD (CI) an executable's test files are batched into unity sources like the libraries, so
+  # GoogleTest, Eigen and nlohmann-json are compiled once per batch, not once per file. So the file-local names of the
+  # files of one executable differ (a clash is a redefinition error in CI; helpers two files share belong in the
+  # area's header), and a fixture in a file's anonymous namespace has its TEST_Fs in that namespace too (GCC's
+  # -Wsubobject-linkage takes a batched file for a header and refuses a test class outside it derived from the
+  # fixture). A one-file executable has nothing to batch and is compiled as it is.
+  list(LENGTH ARG_SOURCES source_count)
+  if(source_count EQUAL 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MAROPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")

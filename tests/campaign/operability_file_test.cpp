@@ -43,7 +43,7 @@ std::string operation(const std::string& key = "", const std::string& value = ""
   return text + "}";
 }
 
-std::string error_of(const std::string& text) {
+std::string operation_error_of(const std::string& text) {
   return test_support::error_message([&] { parse_operation(text, "op/side.json"); }, ErrorCategory::config);
 }
 
@@ -74,33 +74,33 @@ TEST(OperabilityFile, AValidOperationIsRead) {
 }
 
 TEST(OperabilityFile, BadFieldsAreNamedWithPathValueAndExpectation) {
-  EXPECT_CONTAINS(error_of(operation("colour", "1")), "op/side.json: /colour");
-  EXPECT_CONTAINS(error_of(operation("scenario", "")), "op/side.json: /");
-  EXPECT_CONTAINS(error_of(operation("scenario", "")), "scenario");
-  EXPECT_CONTAINS(error_of(operation("grid", R"({"tp_s": [6, -1], "headings_deg": [0]})")),
+  EXPECT_CONTAINS(operation_error_of(operation("colour", "1")), "op/side.json: /colour");
+  EXPECT_CONTAINS(operation_error_of(operation("scenario", "")), "op/side.json: /");
+  EXPECT_CONTAINS(operation_error_of(operation("scenario", "")), "scenario");
+  EXPECT_CONTAINS(operation_error_of(operation("grid", R"({"tp_s": [6, -1], "headings_deg": [0]})")),
                   "op/side.json: /grid/tp_s/1: expected a peak period in s (> 0), got number -1");
-  EXPECT_CONTAINS(error_of(operation("grid", R"({"tp_s": [6, 6], "headings_deg": [0]})")),
+  EXPECT_CONTAINS(operation_error_of(operation("grid", R"({"tp_s": [6, 6], "headings_deg": [0]})")),
                   "/grid/tp_s/1: expected a value not given before");
-  EXPECT_CONTAINS(error_of(operation("grid", R"({"tp_s": [], "headings_deg": [0]})")), "/grid/tp_s: expected a non-empty array");
-  EXPECT_CONTAINS(error_of(operation("grid", R"({"tp_s": [6], "headings_deg": ["north"]})")),
+  EXPECT_CONTAINS(operation_error_of(operation("grid", R"({"tp_s": [], "headings_deg": [0]})")), "/grid/tp_s: expected a non-empty array");
+  EXPECT_CONTAINS(operation_error_of(operation("grid", R"({"tp_s": [6], "headings_deg": ["north"]})")),
                   "/grid/headings_deg/0: expected a heading in degrees, got string");
-  EXPECT_CONTAINS(error_of(operation("hs_search", R"({"min_m": 2, "max_m": 1, "tolerance_m": 0.1})")),
+  EXPECT_CONTAINS(operation_error_of(operation("hs_search", R"({"min_m": 2, "max_m": 1, "tolerance_m": 0.1})")),
                   "op/side.json: /hs_search/max_m: expected a significant wave height above min_m (2), got number 1");
-  EXPECT_CONTAINS(error_of(operation("hs_search", R"({"min_m": 1, "max_m": 2, "tolerance_m": 3})")),
+  EXPECT_CONTAINS(operation_error_of(operation("hs_search", R"({"min_m": 1, "max_m": 2, "tolerance_m": 3})")),
                   "/hs_search/tolerance_m: expected a positive tolerance below the range's width (1 m), got number 3");
-  EXPECT_CONTAINS(error_of(operation("hs_search", R"({"min_m": -1, "max_m": 2, "tolerance_m": 0.1})")),
+  EXPECT_CONTAINS(operation_error_of(operation("hs_search", R"({"min_m": -1, "max_m": 2, "tolerance_m": 0.1})")),
                   "/hs_search/min_m: expected a significant wave height >= 0 m, got number -1");
-  EXPECT_CONTAINS(error_of(operation("sea_state", R"({"hs": [], "tp": ["v.tp"], "heading": ["v.d"]})")),
+  EXPECT_CONTAINS(operation_error_of(operation("sea_state", R"({"hs": [], "tp": ["v.tp"], "heading": ["v.d"]})")),
                   "/sea_state/hs: expected a non-empty array of variable names");
-  EXPECT_CONTAINS(error_of(operation("seeds", "0")), "/seeds: expected a number of replications");
-  EXPECT_CONTAINS(error_of(operation("seeds", "1")), "/seeds: expected at least 2 seeds for decide_on confidence_bound");
-  EXPECT_CONTAINS(error_of(operation("decide_on", R"("median")")), "/decide_on: expected mean or confidence_bound, got string \"median\"");
-  EXPECT_CONTAINS(error_of(operation("confidence", "1.5")), "/confidence: expected a confidence level between 0 and 1");
-  EXPECT_CONTAINS(error_of(operation("criteria", "[]")), "/criteria: expected a non-empty array of criteria");
+  EXPECT_CONTAINS(operation_error_of(operation("seeds", "0")), "/seeds: expected a number of replications");
+  EXPECT_CONTAINS(operation_error_of(operation("seeds", "1")), "/seeds: expected at least 2 seeds for decide_on confidence_bound");
+  EXPECT_CONTAINS(operation_error_of(operation("decide_on", R"("median")")), "/decide_on: expected mean or confidence_bound, got string \"median\"");
+  EXPECT_CONTAINS(operation_error_of(operation("confidence", "1.5")), "/confidence: expected a confidence level between 0 and 1");
+  EXPECT_CONTAINS(operation_error_of(operation("criteria", "[]")), "/criteria: expected a non-empty array of criteria");
 }
 
 TEST(OperabilityFile, BadCriteriaAreNamedWithPathValueAndExpectation) {
-  const auto criterion = [](const std::string& body) { return error_of(operation("criteria", "[" + body + "]")); };
+  const auto criterion = [](const std::string& body) { return operation_error_of(operation("criteria", "[" + body + "]")); };
   EXPECT_CONTAINS(criterion(R"({"name": "r", "variable": "v.roll", "statistic": "largest", "at_most": 1})"),
                   "op/side.json: /criteria/0/statistic: expected mean, std, min, p25, median, p75, max, quantile, up_rate, "
                   "significant, mpm, exceed or up_rate_above, got string \"largest\"");

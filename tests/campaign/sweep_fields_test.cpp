@@ -13,7 +13,7 @@
 namespace marops::app {
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string sweep_error_of(const std::string& text) {
   return test_support::error_message([&] { parse_sweep(text, "s.json"); }, ErrorCategory::config);
 }
 
@@ -42,31 +42,31 @@ TEST(SweepFields, SeedsSamplingAndStatisticObjectsAreRead) {
 }
 
 TEST(SweepFields, RefusalsNameFilePathValueAndExpectation) {
-  EXPECT_EQ(error_of(head + R"("seeds": 0})"),
+  EXPECT_EQ(sweep_error_of(head + R"("seeds": 0})"),
             "s.json: /seeds: expected a number of replications from 1 to 1000000 (seeds 0 to N-1) or a non-empty array "
             "of distinct seeds (integers >= 0), got number 0");
-  EXPECT_EQ(error_of(head + R"("seeds": [1, 1]})"), "s.json: /seeds/1: expected a seed not given before, got number 1");
-  EXPECT_EQ(error_of(head + R"("seeds": 2, "confidence": 1.5})"),
+  EXPECT_EQ(sweep_error_of(head + R"("seeds": [1, 1]})"), "s.json: /seeds/1: expected a seed not given before, got number 1");
+  EXPECT_EQ(sweep_error_of(head + R"("seeds": 2, "confidence": 1.5})"),
             "s.json: /confidence: expected a confidence level between 0 and 1 (e.g. 0.95), got number 1.5");
-  EXPECT_EQ(error_of(head + R"("sampling": {"method": "sobol", "samples": 2, "variables": []}})"),
+  EXPECT_EQ(sweep_error_of(head + R"("sampling": {"method": "sobol", "samples": 2, "variables": []}})"),
             "s.json: /sampling/method: expected monte_carlo or latin_hypercube, got string \"sobol\"");
-  EXPECT_EQ(error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 0, "variables": []}})"),
+  EXPECT_EQ(sweep_error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 0, "variables": []}})"),
             "s.json: /sampling/samples: expected a number of samples from 1 to 1000000, got number 0");
-  EXPECT_EQ(error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
+  EXPECT_EQ(sweep_error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
       {"name": "h", "set": ["a.h"], "distribution": "uniform", "min": 2, "max": 1}]}})"),
             "s.json: /sampling/variables/0/max: expected a number above min (2), got number 1");
-  EXPECT_EQ(error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
+  EXPECT_EQ(sweep_error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
       {"name": "h", "set": ["a.h"], "distribution": "normal", "mean": 1, "std": -1}]}})"),
             "s.json: /sampling/variables/0/std: expected a positive standard deviation, got number -1");
-  EXPECT_EQ(error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
+  EXPECT_EQ(sweep_error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
       {"name": "h", "set": ["a.h"], "distribution": "discrete", "values": [1, 2], "weights": [1]}]}})"),
             "s.json: /sampling/variables/0/weights: expected an array of 2 weights (one per value), got an array");
-  EXPECT_EQ(error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
+  EXPECT_EQ(sweep_error_of(head + R"("sampling": {"method": "monte_carlo", "samples": 2, "variables": [
       {"name": "h", "set": ["a.h"], "distribution": "gamma"}]}})"),
             "s.json: /sampling/variables/0/distribution: expected uniform, normal, lognormal or discrete, got string \"gamma\"");
-  EXPECT_EQ(error_of(R"({"scenario": "x.json", "seeds": 2, "statistics": [{"variable": "a.b", "quantiles": [2]}]})"),
+  EXPECT_EQ(sweep_error_of(R"({"scenario": "x.json", "seeds": 2, "statistics": [{"variable": "a.b", "quantiles": [2]}]})"),
             "s.json: /statistics/0/quantiles/0: expected a fraction from 0 to 1, got number 2");
-  EXPECT_EQ(error_of(R"({"scenario": "x.json", "statistics": ["a.b"]})"), "s.json: /: missing required key \"factors\"");
+  EXPECT_EQ(sweep_error_of(R"({"scenario": "x.json", "statistics": ["a.b"]})"), "s.json: /: missing required key \"factors\"");
 }
 
 const std::string two_factors = R"({"scenario": "x.json", "statistics": ["a.b"],
@@ -91,14 +91,14 @@ TEST(SweepFields, PlotBlockChoosesTheAxisAndTheColours) {
 }
 
 TEST(SweepFields, PlotBlockRefusesUnknownAndRepeatedFactors) {
-  EXPECT_EQ(error_of(two_factors + R"(, "plot": {"group_by": "direction"}})"),
+  EXPECT_EQ(sweep_error_of(two_factors + R"(, "plot": {"group_by": "direction"}})"),
             "s.json: /plot/group_by: expected the name of a factor (sea, dir, wind), got string \"direction\"");
-  EXPECT_EQ(error_of(two_factors + R"(, "plot": {"group_by": "dir", "colour_by": ["sea", "dir"]}})"),
+  EXPECT_EQ(sweep_error_of(two_factors + R"(, "plot": {"group_by": "dir", "colour_by": ["sea", "dir"]}})"),
             "s.json: /plot/colour_by/1: expected a factor other than group_by's, got string \"dir\"");
-  EXPECT_EQ(error_of(two_factors + R"(, "plot": {"colour_by": ["wind", "wind"]}})"),
+  EXPECT_EQ(sweep_error_of(two_factors + R"(, "plot": {"colour_by": ["wind", "wind"]}})"),
             "s.json: /plot/colour_by/1: expected a factor not named before, got string \"wind\"");
-  EXPECT_NE(error_of(two_factors + R"(, "plot": {"group": "dir"}})").find("unknown key \"group\""), std::string::npos);
-  EXPECT_EQ(error_of(head + R"("seeds": 2, "plot": {"group_by": "x"}})"),
+  EXPECT_NE(sweep_error_of(two_factors + R"(, "plot": {"group": "dir"}})").find("unknown key \"group\""), std::string::npos);
+  EXPECT_EQ(sweep_error_of(head + R"("seeds": 2, "plot": {"group_by": "x"}})"),
             "s.json: /plot/group_by: expected no factor (this sweep has none), got string \"x\"");
 }
 

@@ -31,8 +31,6 @@ class Sections : public test_support::ScenarioFixture {
 const char* roll_alarm = R"({"name": "big_x", "variables": ["msd.x"], "measure": "abs", "condition": "above",
   "threshold": 0.5, "hysteresis": 0.05, "unit": "m", "message": "x beyond 0.5 m"})";
 
-}  // namespace
-
 TEST_F(Sections, EnvironmentMapsFieldsToInputs) {
   const Scenario s = load_scenario(
       scenario("ok.json", R"("environment": {"wind_speed_m_per_s": "msd.force", "wave_height_m": "gen.offset"})"),
@@ -154,5 +152,7 @@ TEST(GunnerusSections, ScenariosDeclareTodaysEnvironmentAndAlarms) {
   EXPECT_EQ(crane.alarms[3].variables, std::vector<std::string>{"crane.overload"});
   EXPECT_EQ(crane.alarms[3].threshold, 0.5);
 }
+
+}  // namespace
 
 }  // namespace marops

@@ -39,8 +39,6 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
-}  // namespace
-
 TEST_F(ScenarioFiles, LoadsAndAppliesParameters) {
   Scenario s = load_scenario(write("ok.json", minimal), models::builtin_registry());
   EXPECT_EQ(s.name, "t");
@@ -248,5 +246,7 @@ TEST(ScenarioText, FuzzExtendsReadsComponentDeclarationsSafely) {
   EXPECT_EQ(s.name, "x");
   EXPECT_GT(s.execution->system().size(), 0u);  // the base's components
 }
+
+}  // namespace
 
 }  // namespace marops

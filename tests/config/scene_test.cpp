@@ -59,8 +59,6 @@ class Scene : public test_support::ScenarioFixture {
   }
 };
 
-}  // namespace
-
 TEST(SceneHull, GunnerusIsTheScaledTableClosedInBodyAxes) {
   const Scenario s = load_scenario(kSource + "/scenarios/gunnerus_dp.json", models::builtin_registry());
   ASSERT_TRUE(s.hull.has_value());
@@ -212,6 +210,8 @@ TEST_F(Scene, CraneErrorsNameTheJsonPathAndTheMissingVariable) {
             std::string::npos);
   EXPECT_NE(error_of(gunnerus_with_scene(R"({"crane": {}})")).find("/scene/crane"), std::string::npos);
 }
+
+}  // namespace
 
 }  // namespace marops
 

@@ -12,12 +12,9 @@
 
 namespace mc = marops::models::crane;
 using crane_test::Harness;
+using crane_test::vec;
 
 namespace {
-
-Eigen::Vector3d vec(const Harness& h, const std::string& name) {
-  return {h.get(name + "[1]"), h.get(name + "[2]"), h.get(name + "[3]")};
-}
 
 // Tip velocity (ship axes) produced by actuator speeds, through the kinematics (independent of the solver).
 Eigen::Vector3d tip_velocity_of(const std::array<double, 4>& rates, const std::array<double, 4>& state) {

@@ -11,12 +11,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "crane_harness.hpp"
 #include "marops/config/scenario.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/models/register.hpp"
+
+using crane_test::value;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 const std::string scenario_path = std::string(MAROPS_SOURCE_DIR) + "/scenarios/gunnerus_crane.json";
 
 nlohmann::json read_scenario() {
@@ -53,8 +57,6 @@ marops::Scenario reduced(const std::set<std::string>& keep, const nlohmann::json
   doc.erase("alarms");
   return marops::load_scenario_json(doc, scenario_path, marops::models::builtin_registry());
 }
-
-double value(marops::Execution& e, const std::string& name) { return e.get_real(e.system().resolve(name)); }
 
 const nlohmann::json calm = {{"wave_spectrum", 0}, {"wave_height", 0.0}, {"global_cur_vel", 0.0},
                              {"input_global_wind_vel", 0.0}};

@@ -10,6 +10,7 @@
 
 #include "marops/core/component.hpp"
 #include "marops/core/error.hpp"
+#include "marops/core/execution.hpp"
 #include "marops/models/crane/crane.hpp"
 
 namespace crane_test {
@@ -106,6 +107,14 @@ inline Eigen::Isometry3d chain_to_outer_boom(const marops::models::crane::CraneG
   t.translate(Eigen::Vector3d(g.c_m, 0, 0));
   return t;
 }
+
+// The vector variable name[1], name[2], name[3] of the harness's component.
+inline Eigen::Vector3d vec(const Harness& h, const std::string& name) {
+  return {h.get(name + "[1]"), h.get(name + "[2]"), h.get(name + "[3]")};
+}
+
+// A real variable of a scenario's execution, by its full name.
+inline double value(marops::Execution& e, const std::string& name) { return e.get_real(e.system().resolve(name)); }
 
 inline std::unique_ptr<marops::Component> make_crane() { return std::make_unique<marops::models::crane::Crane>(); }
 

@@ -5,16 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include "crane_harness.hpp"
 #include "marops/config/scenario.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/models/register.hpp"
 
-namespace {
-
-constexpr double pi = 3.14159265358979323846;
-
-double value(marops::Execution& e, const std::string& name) { return e.get_real(e.system().resolve(name)); }
-
-}  // namespace
+using crane_test::value;
+using marops::math::pi;
 
 TEST(CraneScenario, SlewExampleTurnsThirtyDegreesAndExtends) {
   auto s = marops::load_scenario(std::string(MAROPS_SOURCE_DIR) + "/scenarios/examples/crane_slew.json",

@@ -9,20 +9,18 @@
 #include <gtest/gtest.h>
 
 #include "crane_harness.hpp"
+#include "marops/core/math/constants.hpp"
 #include "marops/core/error.hpp"
 
 namespace mc = marops::models::crane;
 using crane_test::Harness;
+using crane_test::vec;
 using crane_test::make_crane;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 constexpr double g = 9.81;
-
-Eigen::Vector3d vec(const Harness& h, const std::string& name) {
-  return {h.get(name + "[1]"), h.get(name + "[2]"), h.get(name + "[3]")};
-}
 
 // Level ship, heading north: NED force -> ship axes (x forward, y starboard, z up).
 Eigen::Vector3d ned_to_ship(const Eigen::Vector3d& f) { return {f.x(), f.y(), -f.z()}; }

@@ -34,8 +34,6 @@ double value(const marops::Scenario& s, const std::string& name) {
   return s.execution->get_real(s.execution->system().resolve(name));
 }
 
-}  // namespace
-
 TEST_F(Fmu1Scenario, RunsWithItsParametersAndStartValuesByName) {
   marops::Scenario s = load(R"({"name": "decay", "type": "fmu", "fmu": "Dahlquist1.fmu",
                                 "parameters": {"k": -0.8, "x0": 3, "label": "tank", "hold": false, "scheme": 1}})");
@@ -99,3 +97,5 @@ TEST_F(Fmu1Scenario, IsolatedAndInProcessRunsAreBitIdentical) {
   s.execution.reset();
   EXPECT_TRUE(fmu_test::no_child_left());
 }
+
+}  // namespace

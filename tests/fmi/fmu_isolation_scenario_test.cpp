@@ -35,8 +35,6 @@ class FmuIsolationScenario : public marops::test_support::TempDirTest {
   }
 };
 
-}  // namespace
-
 TEST_F(FmuIsolationScenario, RefusesBadIsolationKeys) {
   EXPECT_NE(error_of(R"({"name": "c", "type": "fmu", "fmu": "Counter.fmu", "isolation": "sideways"})")
                 .find(R"(/components/0/isolation: expected "in_process" or "process")"),
@@ -68,3 +66,5 @@ TEST_F(FmuIsolationScenario, CrashInAScenarioFailsTheRunNamingComponentAndTime) 
   s.execution.reset();
   EXPECT_TRUE(fmu_test::no_child_left());
 }
+
+}  // namespace

@@ -44,8 +44,6 @@ double value(const marops::Scenario& s, const std::string& name) {
   return s.execution->get_real(s.execution->system().resolve(name));
 }
 
-}  // namespace
-
 TEST_F(FmuScenario, FeedthroughFmusConnectEveryConnectableType) {
   // a's inputs are set by the scenario; a's outputs drive b's inputs; b's outputs are read. (Strings are not
   // connectable in marops: docs/architecture.md.)
@@ -151,3 +149,5 @@ TEST(FmuStatus, AnErrorStatusFailsTheStepNamingComponentTimeAndStatus) {
     EXPECT_FALSE(fmu.log().back().category.empty());
   }
 }
+
+}  // namespace

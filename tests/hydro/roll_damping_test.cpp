@@ -15,7 +15,7 @@ using hydro_test::kRho;
 namespace {
 
 // A semicircle of radius a centred on the waterline, n chords, keel to waterline.
-std::vector<Eigen::Vector2d> semicircle(double a, int n) {
+std::vector<Eigen::Vector2d> semicircle_chords(double a, int n) {
   std::vector<Eigen::Vector2d> c;
   for (int k = 0; k <= n; ++k) {
     const double t = 0.5 * kPi * k / n;
@@ -46,7 +46,7 @@ TEST(RollDamping, KatoFrictionOfASemicircularPrismByHand) {
   // The polygon of 400 chords has its Gauss points inside the circle by at most 1 - cos(pi / 800) = 7.7e-6
   // relative and its girth short by (pi / 800)^2 / 6 = 2.6e-6: 1e-4 covers both.
   const double a = 2.0, length = 10.0, phi = 0.1, w = 1.2, nu = 1.19e-6;
-  const hydro::RollDamping rd = hydro::ikeda_roll_damping(prism(semicircle(a, 400), length, 0.0));
+  const hydro::RollDamping rd = hydro::ikeda_roll_damping(prism(semicircle_chords(a, 400), length, 0.0));
   const double re = 3.22 / (2 * kPi) * (a * phi) * (a * phi) * w / nu;
   EXPECT_NEAR(re, 20671.0, 1.0);  // the hand value above
   const double cf = 1.328 / std::sqrt(re) + 0.014 * std::pow(re, -0.114);
@@ -78,7 +78,7 @@ TEST(RollDamping, CircleShedsNoEddies) {
   EXPECT_NEAR(c.velocity_ratio, 1.0, 1e-9);
   EXPECT_NEAR(c.pressure_coefficient, 0.5 * (0.87 * std::exp(-1.0) - 4 * std::exp(-0.187) + 3), 1e-12);
   EXPECT_LT(c.eddy_coefficient, 1e-5);
-  const hydro::RollDamping rd = hydro::ikeda_roll_damping(prism(semicircle(a, 400), 10.0, 0.0));
+  const hydro::RollDamping rd = hydro::ikeda_roll_damping(prism(semicircle_chords(a, 400), 10.0, 0.0));
   // Per the same roll, eddy damping below 0.1 % of the friction (itself tiny at full scale).
   EXPECT_LT(rd.eddy(1.2, 0.1), 1e-3 * rd.friction(1.2, 0.1));
 }

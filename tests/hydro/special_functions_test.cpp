@@ -7,12 +7,13 @@
 
 #include "marops/models/hydro/green_function.hpp"
 #include "marops/models/hydro/special_functions.hpp"
+#include "hydro_test_common.hpp"
 
 namespace hydro = marops::models::hydro;
 using cd = std::complex<double>;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using hydro_test::kPi;
 
 // Composite Gauss-Legendre (8 points per sub-interval) of a complex integrand on [a, b].
 cd integrate(const std::function<cd(double)>& f, double a, double b, int intervals) {

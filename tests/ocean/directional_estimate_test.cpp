@@ -13,12 +13,13 @@
 #include "marops/models/ocean/directional_components.hpp"
 #include "marops/models/ocean/directional_spectrum.hpp"
 #include "marops/models/ocean/environment.hpp"
+#include "ocean_test_angles.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
+using ocean_test::deg;
+using ocean_test::pi;
 
 double angle_difference(double a, double b) { return std::remainder(a - b, 2.0 * pi); }
 

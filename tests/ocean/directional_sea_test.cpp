@@ -10,12 +10,13 @@
 #include "marops/core/error.hpp"
 #include "marops/models/ocean/directional_spectrum.hpp"
 #include "marops/models/ocean/environment.hpp"
+#include "ocean_test_angles.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
+using ocean_test::deg;
+using ocean_test::pi;
 const std::string example = std::string(MAROPS_SOURCE_DIR) + "/scenarios/data/example_directional_spectrum.csv";
 
 std::shared_ptr<const DirectionalSpectrumTable> example_table() {

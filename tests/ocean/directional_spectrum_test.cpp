@@ -12,12 +12,13 @@
 #include "marops/core/error.hpp"
 #include "marops/models/ocean/directional_components.hpp"
 #include "marops/models/ocean/spectrum.hpp"
+#include "ocean_test_angles.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
+using ocean_test::deg;
+using ocean_test::pi;
 
 DirectionalSpectrumTable parse(const std::string& text) {
   std::istringstream in(text);

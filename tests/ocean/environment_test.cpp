@@ -7,11 +7,12 @@
 
 #include "marops/core/math/dft.hpp"
 #include "marops/models/ocean/measured_waves.hpp"
+#include "marops/core/math/constants.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 
 Environment make(std::uint64_t seed, const EnvironmentTarget& target, EnvironmentSettings s = {}) {
   Environment env;

@@ -8,10 +8,12 @@
 #include <complex>
 #include <random>
 
+#include "marops/core/math/constants.hpp"
+
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 
 // The decomposition as it was before the O(N log N) transform (the former fft.cpp's direct DFT for lengths that are not
 // powers of two, same operations): the reference for the before/after bound below.

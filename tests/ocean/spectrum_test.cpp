@@ -8,11 +8,12 @@
 #include <fstream>
 
 #include "marops/core/error.hpp"
+#include "marops/core/math/constants.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 
 double integrate(double (*f)(double, double, double, double), double hs, double tp, double gamma) {
   // Trapezoid on a fine grid to 50 rad/s: the w^-5 tail beyond is below 1e-8 of m0.

@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "marops/models/ocean/spectrum.hpp"
+#include "marops/core/math/constants.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 
 // Midpoint rule on [1e-3, 60] rad/s with step 5e-4 (more than 30 points per peak width sigma wp >= 0.017 rad/s:
 // relative error below 1e-5): the w^-4 tail above 60 rad/s holds (G0/48) H^2 wp^3 / 60^3 < 1e-5 of m0 for

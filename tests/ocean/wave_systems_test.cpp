@@ -12,14 +12,15 @@
 #include <vector>
 
 #include "marops/models/ocean/measured_waves.hpp"
+#include "ocean_test_angles.hpp"
 
 using namespace marops::models::ocean;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
+using ocean_test::deg;
+using ocean_test::pi;
 
-Environment make(std::uint64_t seed, const EnvironmentTarget& target, const EnvironmentSettings& s = {}) {
+Environment make_environment(std::uint64_t seed, const EnvironmentTarget& target, const EnvironmentSettings& s = {}) {
   Environment env;
   env.configure(s, seed);
   env.start(0.0, target);
@@ -111,7 +112,7 @@ TEST(WaveSystems, EveryKindHasTheVarianceOfItsSpectrum) {
         s.waves[k].custom_table = bimodal_table();
         EnvironmentTarget t;
         t.waves[k] = system(c.kind, c.hs, c.tp, 0.4);
-        const Environment env = make(17, t, s);
+        const Environment env = make_environment(17, t, s);
         const auto& comps = env.components(0);
         ASSERT_EQ(comps.size(), 100u);
         const double m0 = sum_half_a2(comps, 0, comps.size());
@@ -136,7 +137,7 @@ TEST(WaveSystems, CosNSpreadingKeepsTheVarianceWithinAHalfTurn) {
   spread.waves[1].spreading_n = 4.0;
   EnvironmentTarget t;
   t.waves[1] = system(WaveKind::jonswap, 1.0, 7.0, 1.0);
-  const Environment a = make(9, t, spread), b = make(9, t, long_crested);
+  const Environment a = make_environment(9, t, spread), b = make_environment(9, t, long_crested);
   double largest = 0.0;
   for (std::size_t i = 0; i < a.components(0).size(); ++i) {
     const double offset = a.components(0)[i].direction - 1.0;
@@ -153,7 +154,7 @@ TEST(WaveSystems, RegularAndMeasuredKindsHaveTheirVariance) {
   {
     EnvironmentTarget t;
     t.waves[1] = system(WaveKind::regular, 2.0, 8.0, 1.0);
-    const Environment env = make(3, t);
+    const Environment env = make_environment(3, t);
     ASSERT_EQ(env.components(0).size(), 1u);
     EXPECT_NEAR(record_variance(env, 0.5, 7200) / (2.0 * 2.0 / 8.0), 1.0, 0.02);
   }
@@ -174,7 +175,7 @@ TEST(WaveSystems, RegularAndMeasuredKindsHaveTheirVariance) {
     s.measured = harmonics_from_series(eta, dt, s.omega_min, s.omega_max, 1000);
     EnvironmentTarget t;
     t.waves[0] = system(WaveKind::measured, 0.0, 10.0, 0.5);
-    const Environment env = make(3, t, s);
+    const Environment env = make_environment(3, t, s);
     EXPECT_NEAR(record_variance(env, dt, n) / var, 1.0, 1e-9);
   }
 }
@@ -187,7 +188,7 @@ TEST(WaveSystems, EqualEnergyBinsCarryEqualEnergy) {
   s.waves[0].discretisation = Discretisation::equal_energy;
   EnvironmentTarget t;
   t.waves[0] = system(WaveKind::jonswap, 2.0, 9.0, 0.0);
-  const Environment env = make(5, t, s);
+  const Environment env = make_environment(5, t, s);
   const auto& comps = env.components(0);
   const double m0 = sum_half_a2(comps, 0, comps.size());
   for (const auto& c : comps) EXPECT_NEAR(0.5 * c.amplitude * c.amplitude / (m0 / comps.size()), 1.0, 0.01);
@@ -217,7 +218,7 @@ TEST(WaveSystems, TwoSystemsSuperpose) {
   EnvironmentTarget both, first, second;
   first.waves[0] = both.waves[0] = system(WaveKind::jonswap, 0.5, 6.5, 340.0 * deg);
   second.waves[1] = both.waves[1] = system(WaveKind::jonswap, 0.5, 6.0, 80.0 * deg);
-  const Environment a = make(2019, both, s), b = make(2019, first, s), c = make(2019, second, s);
+  const Environment a = make_environment(2019, both, s), b = make_environment(2019, first, s), c = make_environment(2019, second, s);
   for (double time = 0.0; time < 600.0; time += 7.3) {
     const double n = 10.0 * std::sin(0.01 * time), e = -5.0;
     const double sum = b.elevation(time, n, e) + c.elevation(time, n, e);
@@ -241,7 +242,7 @@ TEST(WaveSystems, SeedReproducesTheFieldAndSystemsDrawIndependently) {
   EnvironmentTarget t;
   t.waves[0] = system(WaveKind::jonswap, 1.0, 8.0, 0.0);
   t.waves[1] = system(WaveKind::jonswap, 1.0, 8.0, 0.0);  // the same sea state in both slots
-  const Environment a = make(7, t), b = make(7, t), c = make(8, t);
+  const Environment a = make_environment(7, t), b = make_environment(7, t), c = make_environment(8, t);
   double diff = 0.0, var = 0.0;
   for (int i = 0; i < 2000; ++i) {
     const double time = 0.3 * i;
@@ -268,7 +269,7 @@ TEST(WaveSystems, OneSystemRampsBesideAnUnchangedOne) {
   EnvironmentTarget t;
   t.waves[0] = system(WaveKind::jonswap, 0.5, 6.5, 340.0 * deg);
   t.waves[1] = system(WaveKind::jonswap, 0.5, 6.0, 80.0 * deg);
-  Environment env = make(4, t, s);
+  Environment env = make_environment(4, t, s);
   const double before = env.elevation(100.0, 3.0, 4.0);
   EnvironmentTarget turned = t;
   turned.waves[1].direction_rad = 170.0 * deg;
@@ -282,7 +283,7 @@ TEST(WaveSystems, OneSystemRampsBesideAnUnchangedOne) {
   EXPECT_NEAR(blends[1].w_target * blends[1].w_target + blends[1].w_origin * blends[1].w_origin, 1.0, 1e-12);
   EXPECT_TRUE(env.origin_phases_needed(105.0));
   env.update(111.0, turned);
-  const Environment fresh = make(4, turned, s);
+  const Environment fresh = make_environment(4, turned, s);
   EXPECT_NEAR(env.elevation(150.0, 3.0, 4.0), fresh.elevation(150.0, 3.0, 4.0), 1e-12);
   EXPECT_FALSE(env.origin_phases_needed(150.0));
 }

@@ -11,7 +11,7 @@
 using namespace marops::models::seakeeping;
 
 namespace {
-std::string error_of(const std::string& text) {
+std::string offsets_error_of(const std::string& text) {
   try {
     parse_hull_offsets_csv(text, "hull.csv");
   } catch (const marops::Error& e) {
@@ -37,16 +37,16 @@ TEST(HullOffsets, ReadsStationsWaterlinesAndMissingCells) {
 }
 
 TEST(HullOffsets, ErrorsNameFileLineAndColumn) {
-  EXPECT_EQ(error_of("z,0,1\n0,1,abc\n"),
+  EXPECT_EQ(offsets_error_of("z,0,1\n0,1,abc\n"),
             "hull offsets: hull.csv:2: column 3: expected a half-breadth in m or an "
             "empty cell, found 'abc'");
-  EXPECT_EQ(error_of("z,0,1\n0,1\n"),
+  EXPECT_EQ(offsets_error_of("z,0,1\n0,1\n"),
             "hull offsets: hull.csv:2: column 2: expected 3 cells (waterline and one per station), found 2");
-  EXPECT_EQ(error_of("z,0,0\n"), "hull offsets: hull.csv:1: column 3: stations must increase");
-  EXPECT_EQ(error_of("z,0,1\n1,1,1\n0.5,1,1\n"), "hull offsets: hull.csv:3: column 1: waterlines must increase");
-  EXPECT_EQ(error_of("z,0,1\n0,1,-1\n1,1,1\n"),
+  EXPECT_EQ(offsets_error_of("z,0,0\n"), "hull offsets: hull.csv:1: column 3: stations must increase");
+  EXPECT_EQ(offsets_error_of("z,0,1\n1,1,1\n0.5,1,1\n"), "hull offsets: hull.csv:3: column 1: waterlines must increase");
+  EXPECT_EQ(offsets_error_of("z,0,1\n0,1,-1\n1,1,1\n"),
             "hull offsets: hull.csv:2: column 3: half-breadth must be >= 0, found -1");
-  EXPECT_EQ(error_of("z,0,1\n0,1,1\n"), "hull offsets: hull.csv: needs at least two waterlines");
+  EXPECT_EQ(offsets_error_of("z,0,1\n0,1,1\n"), "hull offsets: hull.csv: needs at least two waterlines");
   try {
     read_hull_offsets_csv("/nonexistent/hull.csv");
     FAIL();

@@ -44,7 +44,7 @@ void expect_identical(const HydroDatabase& a, const HydroDatabase& b) {
   }
 }
 
-std::string error_of(const std::string& text) {
+std::string database_error_of(const std::string& text) {
   try {
     parse_hydro_database(text, "db.txt");
   } catch (const marops::Error& e) {
@@ -98,26 +98,26 @@ TEST(HydroDatabaseFormat, FileRoundTrip) {
 
 TEST(HydroDatabaseFormat, ErrorsNameSourceLineAndExpectation) {
   const std::string text = format_hydro_database(fixture::sample_database(false));
-  EXPECT_EQ(error_of("something else\n"),
+  EXPECT_EQ(database_error_of("something else\n"),
             "hydrodynamic database: db.txt:1: expected the header 'marops-hydro-database 1'");
-  EXPECT_EQ(error_of("marops-hydro-database 2\n"),
+  EXPECT_EQ(database_error_of("marops-hydro-database 2\n"),
             "hydrodynamic database: db.txt:1: unsupported format version (this build reads version 1)");
   // Truncated: cut in the middle of the excitation block.
   const std::string cut = text.substr(0, text.find("excitation") + 40);
-  EXPECT_NE(error_of(cut).find("unexpected end of file, expected an excitation Re or Im"), std::string::npos);
+  EXPECT_NE(database_error_of(cut).find("unexpected end of file, expected an excitation Re or Im"), std::string::npos);
   std::string bad = text;
   const auto g_at = bad.find("gravity_m_s2 ");
   bad.replace(g_at, bad.find('\n', g_at) - g_at, "gravity_m_s2 g");
-  EXPECT_EQ(error_of(bad), "hydrodynamic database: db.txt:5: expected gravity, found 'g'");
+  EXPECT_EQ(database_error_of(bad), "hydrodynamic database: db.txt:5: expected gravity, found 'g'");
   std::string unknown = text;
   unknown.replace(unknown.find("restoring"), 9, "restorin");
-  EXPECT_NE(error_of(unknown).find("unknown keyword 'restorin' (expected water_density_kg_m3"), std::string::npos);
+  EXPECT_NE(database_error_of(unknown).find("unknown keyword 'restorin' (expected water_density_kg_m3"), std::string::npos);
   std::string early = "marops-hydro-database 1\nadded_mass\n";
-  EXPECT_EQ(error_of(early),
+  EXPECT_EQ(database_error_of(early),
             "hydrodynamic database: db.txt:2: 'added_mass' must follow frequencies_rad_s and headings_rad");
   std::string descending = text;
   descending.replace(descending.find("0.25\n"), 5, "0.95\n");
-  EXPECT_NE(error_of(descending).find("frequencies must increase (frequency 2)"), std::string::npos);
+  EXPECT_NE(database_error_of(descending).find("frequencies must increase (frequency 2)"), std::string::npos);
 }
 
 TEST(HydroDatabaseFormat, ValidationCatchesSizes) {

@@ -271,8 +271,6 @@ TEST_F(SessionTest, EnvironmentNeedsABindingInTheScenario) {
   EXPECT_EQ(commands[0].source, "c1:environment");
 }
 
-}  // namespace
-
 
 TEST_F(SessionTest, AConnectionWithoutHelloIsClosedAfterTheHelloTimeout) {
   const ClientId quiet = open();
@@ -428,5 +426,7 @@ TEST_F(SessionTest, ActiveAlarmsAreKeptListedInWelcomeAndCleared) {
   EXPECT_TRUE(session_.active_alarms().empty());
   (void)replies;
 }
+
+}  // namespace
 
 }  // namespace marops::server

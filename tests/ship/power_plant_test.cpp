@@ -7,11 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "harness.hpp"
+#include "marops/core/math/constants.hpp"
 
 using marops::test::Harness;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 
 // Nadir of the linearised swing equation + droop governor for a load step d (pu of the online rating), from its
 // closed-form solution: 2 H T_g x'' + 2 H x' + x / R = -d, x(0) = 0, x'(0) = -d / (2 H), x = df / f0.

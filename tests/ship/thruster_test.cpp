@@ -4,12 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "harness.hpp"
+#include "marops/core/math/constants.hpp"
 
 using marops::test::Harness;
 
 namespace {
 constexpr double rho = 1025.0;
-constexpr double pi = 3.14159265358979323846;
+using marops::math::pi;
 
 TEST(PMAzimuth, ThrustAndTorqueFollowTheOpenWaterLaw) {
   Harness az("PMAzimuth");

@@ -445,3 +445,5 @@ TEST(VesselCummins, RollDecayWithQuadraticDampingLosesTheEnergyOfItsEquivalentLi
   EXPECT_GT(d_quad - d_bare, 0.3 * d_bare);  // the term matters here
   EXPECT_NEAR(d_quad / d_lin, 1.0, 0.03);
 }
+
+#undef REQUIRE_DATABASE  // file-local (the tests of an area may be batched into one unity source)

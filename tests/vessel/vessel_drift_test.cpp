@@ -20,8 +20,8 @@ namespace sk = marops::models::seakeeping;
 
 namespace {
 
-const std::string scenario_dir = MAROPS_SOURCE_DIR "/scenarios";
-const std::string database_path = scenario_dir + "/data/gunnerus_hydro.txt";
+const std::string drift_scenario_dir = MAROPS_SOURCE_DIR "/scenarios";
+const std::string database_path = drift_scenario_dir + "/data/gunnerus_hydro.txt";
 
 // The Gunnerus database with the mean-drift table D(w, beta) = drift(w, beta) written to dir/drift_db.txt.
 template <class Drift>
@@ -223,3 +223,5 @@ TEST(VesselDrift, IrregularSeaDriftIsTheSumOverComponents) {
     }
   }
 }
+
+#undef REQUIRE_DATABASE  // file-local (the tests of an area may be batched into one unity source)
