@@ -25,12 +25,7 @@ namespace {
 
 const std::string data = std::string(MAROPS_SOURCE_DIR) + "/tests/config/data/ssp/";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+using test_support::read_text;
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
@@ -39,7 +34,7 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text;
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test_support::has;
 
 // The CSV bytes of a whole run of a scenario file, every variable recorded.
 std::string run_csv(const std::string& scenario, const std::string& csv) {
@@ -111,7 +106,6 @@ class Ssp : public test_support::ScenarioFixture {
   std::string at(int line) const { return (dir_ / "x.ssd").string() + ":" + std::to_string(line) + ": "; }
 };
 
-}  // namespace
 
 TEST_F(Ssp, BaseSystemLoads) {
   EXPECT_EQ(error_with("<!--ELEMENTS-->", ""), "no error");
@@ -488,5 +482,7 @@ TEST_F(Ssp, ReferenceFmuWithALinearTransformation) {
   EXPECT_TRUE(has(m, typo + ":9: connector 'Float64_continous_input': component 'msd' (")) << m;
   EXPECT_TRUE(has(m, "did you mean: Float64_continuous_input")) << m;
 }
+
+}  // namespace
 
 }  // namespace marops

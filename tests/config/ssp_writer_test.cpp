@@ -40,14 +40,9 @@ const char* mixed = R"({
   "notes": "free text"
 })";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+using test_support::read_text;
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test_support::has;
 
 // The parameters of a component entry, array values element by element ("name[1]"), numbers as doubles.
 std::map<std::string, json> flat_parameters(const json& component) {
