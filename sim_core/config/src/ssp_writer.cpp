@@ -22,6 +22,19 @@ using nlohmann::json;
 
 namespace {
 
+// The XML declaration and the root element of an SSP 1.0 file: its namespace, version and name.
+pugi::xml_node start_document(pugi::xml_document& d, const char* element, const char* namespace_attribute, const char* ns,
+                              const std::string& name) {
+  pugi::xml_node decl = d.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node root = d.append_child(element);
+  root.append_attribute(namespace_attribute) = ns;
+  root.append_attribute("version") = "1.0";
+  root.append_attribute("name") = name.c_str();
+  return root;
+}
+
 // The top-level sections of a scenario that SSP and marops's annotations do not carry.
 const std::vector<std::string> unsupported_sections = {"events", "operator_inputs", "environment", "alarms", "scene"};
 // The sections that may be left out: those, and the recording (which marops's annotation carries).
@@ -216,14 +229,8 @@ SspWriteSummary write_ssp(const Scenario& scenario, const std::string& out, cons
   check_ssp_exportable(scenario, out, options);
 
   pugi::xml_document d;
-  pugi::xml_node decl = d.append_child(pugi::node_declaration);
-  decl.append_attribute("version") = "1.0";
-  decl.append_attribute("encoding") = "UTF-8";
-  pugi::xml_node root = d.append_child("ssd:SystemStructureDescription");
-  root.append_attribute("xmlns:ssd") = config::ssp::ns_ssd;
-  root.append_attribute("xmlns:ssc") = config::ssp::ns_ssc;
-  root.append_attribute("version") = "1.0";
-  root.append_attribute("name") = scenario.name.c_str();
+  pugi::xml_node root = start_document(d, "ssd:SystemStructureDescription", "xmlns:ssd", config::ssp::ns_ssd, scenario.name);
+  root.insert_attribute_after("xmlns:ssc", root.attribute("xmlns:ssd")) = config::ssp::ns_ssc;
   if (!scenario.description.empty()) root.append_attribute("description") = scenario.description.c_str();
   root.append_attribute("generationTool") = "marops export-ssp";
   pugi::xml_node sys = root.append_child("ssd:System");
@@ -284,13 +291,7 @@ SspWriteSummary write_ssp(const Scenario& scenario, const std::string& out, cons
 
     if (!values.empty()) {
       pugi::xml_document set;
-      pugi::xml_node s = set.append_child(pugi::node_declaration);
-      s.append_attribute("version") = "1.0";
-      s.append_attribute("encoding") = "UTF-8";
-      pugi::xml_node ps = set.append_child("ssv:ParameterSet");
-      ps.append_attribute("xmlns:ssv") = config::ssp::ns_ssv;
-      ps.append_attribute("version") = "1.0";
-      ps.append_attribute("name") = name.c_str();
+      pugi::xml_node ps = start_document(set, "ssv:ParameterSet", "xmlns:ssv", config::ssp::ns_ssv, name);
       pugi::xml_node list = ps.append_child("ssv:Parameters");
       for (const Value& v : values) {
         std::string text = value_text(v, where + "/parameters");
