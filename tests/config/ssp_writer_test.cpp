@@ -31,6 +31,7 @@ const char* mixed = R"({
   "seed": 18446744073709551615, "tolerance": 1e-7,
   "components": [
     { "name": "msd", "type": "MassSpringDamper", "step_s": 0.002,
+      "integrator": { "method": "bdf", "relative_tolerance": 1e-9, "absolute_tolerance": 3e-12, "max_steps": 700 },
       "parameters": { "m": 1.0000000000000002, "k": 4, "c": 0.1, "x0": -0.3 } },
     { "name": "push", "type": "SignalGenerator", "parameters": { "kind": 1, "amplitude": 2.0, "start_time": 0.7 } },
     { "name": "ahc", "type": "AHCController", "parameters": { "tipVelocity": [0.5, -0.25, 1e-17] } }
@@ -119,6 +120,7 @@ TEST_F(SspWriter, TheReaderGetsBackTheScenariosComponentsConnectionsAndValues) {
         EXPECT_EQ(a["step_s"].get<double>(), b["step_s"].get<double>());
       }
       EXPECT_EQ(flat_parameters(a), flat_parameters(b)) << out << " " << a.dump() << " vs " << b.dump();
+      EXPECT_EQ(a.value("integrator", json()), b.value("integrator", json())) << out << " " << a.dump();  // marops's annotation
     }
     ASSERT_EQ(d["connections"].size(), 1u);
     EXPECT_EQ(d["connections"][0]["from"], "push.y");
@@ -154,9 +156,12 @@ TEST_F(SspWriter, WhatSspCannotCarryIsRefusedByName) {
   m = refusal(with_events, drop);
   EXPECT_TRUE(has(m, "--drop notes: not a section that can be left out (events, recording, operator_inputs, environment, alarms, scene)")) << m;
 
+  // An instance written as an exported FMU cannot keep its integrator block (the FMU has its model's default).
+  SspWriteOptions as_fmu;
+  as_fmu.fmus = {{"v", (dir_ / "v.fmu").string()}};
   m = refusal(R"({ "name": "i", "base_step_s": 0.01, "components": [ { "name": "msd", "type": "MassSpringDamper" },
-    { "name": "v", "type": "MassSpringDamper", "integrator": { "method": "bdf" } } ] })");
-  EXPECT_TRUE(has(m, "r.json: /components/1/integrator: SSP 1.0 and marops's annotations cannot carry a component's \"integrator\"")) << m;
+    { "name": "v", "type": "MassSpringDamper", "integrator": { "method": "bdf" } } ] })", as_fmu);
+  EXPECT_TRUE(has(m, "r.json: /components/1/integrator: an exported FMU does not carry its instance's integrator block")) << m;
 
   const std::string file = write("m.json", mixed);
   m = test_support::error_message([&] { write_ssp(load(file), (dir_ / "m.fmu").string()); });
@@ -185,7 +190,7 @@ TEST_F(SspWriter, TheReaderChecksMaropsAnnotationsAtTheirLine) {
   EXPECT_TRUE(has(m, "a.ssd:56: decimation must be an integer >= 1")) << m;
   const std::string component = R"(source="marops:MassSpringDamper">)";
   m = with(component, component + R"(<ssd:Annotations><ssc:Annotation type="org.marops.component"/></ssd:Annotations>)");
-  EXPECT_TRUE(has(m, "a.ssd:10: annotation org.marops.component without a stepSize attribute")) << m;
+  EXPECT_TRUE(has(m, "a.ssd:10: annotation org.marops.component without stepSize (the component's step in seconds), isolation, timeout_s or an Integrator")) << m;
   m = with(component, component + R"(<ssd:Annotations><ssc:Annotation type="org.marops.component" stepSize="-1"/></ssd:Annotations>)");
   EXPECT_TRUE(has(m, "a.ssd:10: stepSize must be > 0")) << m;
   EXPECT_EQ(with(component, component + R"(<ssd:Annotations><ssc:Annotation type="other"/></ssd:Annotations>)"), "no error");

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "marops/core/error.hpp"
+#include "marops/core/exact_integer.hpp"
 #include "marops/core/suggest.hpp"
 #include "ssp_enumerations.hpp"
 #include "ssp_parameters.hpp"
@@ -57,19 +58,41 @@ Connector read_connector(const XmlFile& f, const pugi::xml_node& n, const Enumer
   return c;
 }
 
-// marops's annotation of a component: its step (other annotations are skipped).
+// marops's annotation of a component (other annotations are skipped): its step (stepSize, seconds), its FMU's
+// isolation and timeout_s, and a child Integrator whose attributes are the keys of a scenario's "integrator" block.
+// The attributes sit on the annotation's element (or on the ssc:Annotation itself).
 void read_component_annotations(const XmlFile& f, const pugi::xml_node& list, Element& e) {
   for (const pugi::xml_node a : f.elements(list)) {
     if (!f.is(a, ns_ssc, "Annotation") || f.optional(a, "type").value_or("") != component_annotation) continue;
     pugi::xml_node holder = a;
-    if (!a.attribute("stepSize")) {
-      for (const pugi::xml_node c : f.elements(a)) {
-        if (c.attribute("stepSize")) holder = c;
-      }
+    for (const pugi::xml_node c : f.elements(a)) {
+      if (f.local_name(c) == "Component") holder = c;
     }
-    if (!holder.attribute("stepSize")) f.fail(a, std::string("annotation ") + component_annotation + " without a stepSize attribute (the component's step in seconds)");
-    e.step_s = f.number(holder, "stepSize", "a positive number of seconds");
-    if (*e.step_s <= 0) f.fail(holder, "stepSize must be > 0");
+    if (holder.attribute("stepSize")) {
+      e.step_s = f.number(holder, "stepSize", "a positive number of seconds");
+      if (*e.step_s <= 0) f.fail(holder, "stepSize must be > 0");
+    }
+    if (holder.attribute("isolation")) e.settings["isolation"] = holder.attribute("isolation").value();
+    if (holder.attribute("timeout_s")) e.settings["timeout_s"] = f.number(holder, "timeout_s", "a number of seconds");
+    for (const pugi::xml_node c : f.elements(holder)) {
+      if (f.local_name(c) != "Integrator") continue;
+      nlohmann::json integrator = nlohmann::json::object();
+      for (const pugi::xml_attribute at : c.attributes()) {
+        const std::string key = at.name();
+        if (key == "method") integrator[key] = at.value();
+        else if (key == "max_steps") {
+          const double n = f.number(c, at.name(), "an integer");
+          if (is_exact_integer(n) && n >= 0) integrator[key] = static_cast<std::uint64_t>(n);
+          else integrator[key] = n;  // refused by the scenario loader, at this line
+        }
+        else if (key.rfind("xmlns", 0) != 0) integrator[key] = f.number(c, at.name(), "a number");
+      }
+      e.settings["integrator"] = integrator;
+    }
+    if (!e.step_s && e.settings.empty()) {
+      f.fail(a, std::string("annotation ") + component_annotation +
+                    " without stepSize (the component's step in seconds), isolation, timeout_s or an Integrator");
+    }
   }
 }
 

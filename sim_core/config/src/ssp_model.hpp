@@ -58,6 +58,9 @@ struct Element {
   std::string native_type;  // a marops component: its registry type
   std::vector<Connector> connectors;
   std::optional<double> step_s;  // the instance's step (OSP-IS stepSize, marops's component annotation); none: the base step
+  // Scenario keys of the component marops's component annotation carries ("integrator", "isolation", "timeout_s"),
+  // as they are in a scenario's component entry; the scenario loader checks them.
+  nlohmann::json settings = nlohmann::json::object();
   std::string origin;
 };
 

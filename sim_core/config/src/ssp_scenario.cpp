@@ -68,6 +68,10 @@ void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
       c["fmu"] = e.fmu;
     }
     if (e.step_s) c["step_s"] = *e.step_s;
+    for (const auto& [key, value] : e.settings.items()) {
+      c[key] = value;
+      d.origins[pointer + "/" + key] = e.origin;
+    }
     json parameters = json::object();
     for (const auto& p : s.parameters) {
       if (p.component != e.name) continue;

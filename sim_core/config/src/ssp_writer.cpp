@@ -39,8 +39,6 @@ pugi::xml_node start_document(pugi::xml_document& d, const char* element, const 
 const std::vector<std::string> unsupported_sections = {"events", "operator_inputs", "environment", "alarms", "scene"};
 // The sections that may be left out: those, and the recording (which marops's annotation carries).
 const std::vector<std::string> droppable_sections = {"events", "recording", "operator_inputs", "environment", "alarms", "scene"};
-// The keys of a component they do not carry either.
-const std::vector<std::string> unsupported_component_keys = {"integrator", "isolation", "timeout_s"};
 
 constexpr const char* ns_marops_experiment = "https://marops.org/ssp/experiment";
 constexpr const char* ns_marops_component = "https://marops.org/ssp/component";
@@ -208,14 +206,12 @@ void check_ssp_exportable(const Scenario& scenario, const std::string& out, cons
   for (const auto& [instance, file] : options.fmus) {
     if (!system.has_instance(instance)) throw_config("no instance '" + instance + "' to write as the FMU " + file);
   }
-
   const json& components = scenario.resolved.at("components");
   for (std::size_t i = 0; i < components.size(); ++i) {
-    for (const auto& key : unsupported_component_keys) {
-      if (!components[i].contains(key)) continue;
-      throw_config(scenario.file + ": /components/" + std::to_string(i) + "/" + key +
-                   ": SSP 1.0 and marops's annotations cannot carry a component's \"" + key +
-                   "\"; remove it from the scenario to export it");
+    if (components[i].contains("integrator") && options.fmus.count(components[i].at("name").get<std::string>())) {
+      throw_config(scenario.file + ": /components/" + std::to_string(i) +
+                   "/integrator: an exported FMU does not carry its instance's integrator block (the FMU integrates "
+                   "with its model's default method); remove the block to export the instance as an FMU");
     }
   }
 }
@@ -308,10 +304,21 @@ SspWriteSummary write_ssp(const Scenario& scenario, const std::string& out, cons
       pugi::xml_node b = e.append_child("ssd:ParameterBindings").append_child("ssd:ParameterBinding");
       b.append_attribute("source") = file.c_str();
     }
-    if (system.step_multiple(index) != 1) {
-      const time_ns step = scenario.base_step * system.step_multiple(index);
-      annotation(e, "ssd:Annotations", config::ssp::component_annotation, "marops:Component", ns_marops_component)
-          .append_attribute("stepSize") = exact(to_seconds(step)).c_str();
+    // marops's component annotation: the step, an FMU's isolation and timeout, the integrator block.
+    if (system.step_multiple(index) != 1 || rc.contains("isolation") || rc.contains("timeout_s") || rc.contains("integrator")) {
+      pugi::xml_node m =
+          annotation(e, "ssd:Annotations", config::ssp::component_annotation, "marops:Component", ns_marops_component);
+      if (system.step_multiple(index) != 1) {
+        m.append_attribute("stepSize") = exact(to_seconds(scenario.base_step * system.step_multiple(index))).c_str();
+      }
+      if (rc.contains("isolation")) m.append_attribute("isolation") = rc["isolation"].get<std::string>().c_str();
+      if (rc.contains("timeout_s")) m.append_attribute("timeout_s") = exact(rc["timeout_s"].get<double>()).c_str();
+      if (rc.contains("integrator")) {
+        pugi::xml_node in = m.append_child("marops:Integrator");
+        for (const auto& [key, value] : rc["integrator"].items()) {
+          in.append_attribute(key.c_str()) = value.is_string() ? value.get<std::string>().c_str() : exact(value.get<double>()).c_str();
+        }
+      }
     }
     ++summary.components;
   }

@@ -40,7 +40,7 @@ struct SspWriteSummary {
 std::vector<std::string> ssp_unsupported_sections(const Scenario& scenario);
 
 // Throws what write_ssp throws for a scenario it cannot write (an extension of out other than .ssp and .ssd, a section
-// not dropped, a component key, an instance of options.fmus that is not there), before anything is written.
+// not dropped, an instance of options.fmus that is not there or has an integrator block), before anything is written.
 void check_ssp_exportable(const Scenario& scenario, const std::string& out, const SspWriteOptions& options);
 
 // Writes `out`: an .ssp (replaced if there), or an .ssd (with its files in resources/ beside it). The scenario is
