@@ -108,8 +108,8 @@ void add_export_ssp_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--fmus", options->fmus,
                 "Export every native instance as an FMI 2.0 FMU (as export-fmu --scenario --instance) into resources/");
   cmd->add_option("--drop", options->drop,
-                  "SECTION,...: leave out scenario sections SSP cannot carry (events, operator_inputs, environment, "
-                  "alarms, scene) rather than refuse them, or the recording (else written in marops's annotation)");
+                  "SECTION,...: leave out the scene (which SSP cannot carry) rather than refuse it, or events, "
+                  "operator_inputs, environment, alarms or the recording (else written in marops's annotation)");
   cmd->add_option("--set", options->sets,
                   "instance.variable=VALUE: a parameter or input's value, written as the instance's value (repeatable)");
   cmd->callback([options, &exit_code] { exit_code = guarded("export-ssp", [&] { return run_export(*options); }); });

@@ -45,20 +45,18 @@ class CliExportSsp : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(CliExportSsp, GunnerusDpRoundTripsBitForBitWithoutWhatSspCannotCarry) {
-  // The scenario refuses: its events, operator inputs, environment, alarms and scene have no SSP form (its recording
-  // goes into marops's annotation).
+TEST_F(CliExportSsp, GunnerusDpRoundTripsBitForBitWithoutItsScene) {
+  // The scenario refuses: its scene (the hull the panel draws, a file) has no SSP form; its events, operator inputs,
+  // environment, alarms and recording go into marops's annotation.
   const std::string scenario = source("scenarios/gunnerus_dp.json");
   const Result refused = run("export-ssp " + scenario + " --out " + (dir_ / "refused.ssp").string());
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_TRUE(contains(refused.output, "cannot carry the scenario's events, operator_inputs, environment, alarms, scene; "
-                                       "leave them out with --drop events,operator_inputs,environment,alarms,scene"))
-      << refused.output;
+  EXPECT_TRUE(contains(refused.output, "cannot carry the scenario's scene; leave them out with --drop scene")) << refused.output;
   EXPECT_FALSE(fs::exists(dir_ / "refused.ssp"));
 
-  // The same scenario without them, beside the parameter sets and data it names.
+  // The same scenario without it, beside the parameter sets and data it names.
   nlohmann::json doc = nlohmann::json::parse(read_text(scenario));
-  for (const char* key : {"events", "operator_inputs", "environment", "alarms", "scene"}) doc.erase(key);
+  doc.erase("scene");
   const fs::path folder = dir_ / "scenarios";
   fs::create_directories(folder);
   fs::create_directory_symlink(source("scenarios/parameters"), folder / "parameters");
@@ -66,20 +64,33 @@ TEST_F(CliExportSsp, GunnerusDpRoundTripsBitForBitWithoutWhatSspCannotCarry) {
   write_text(folder / "dp.json", doc.dump(2));
 
   const std::string ssp = (dir_ / "dp.ssp").string();
-  const Result e = run("export-ssp " + scenario + " --drop events,operator_inputs --drop environment,alarms,scene --out " + ssp);
+  const Result e = run("export-ssp " + scenario + " --drop scene --out " + ssp);
   ASSERT_EQ(e.exit_code, 0) << e.output;
   EXPECT_TRUE(contains(e.output, "wrote " + ssp + ": 12 components, 79 connections")) << e.output;
-  // Its recording (decimation 10), and every variable.
-  const std::string expected = results_of((folder / "dp.json").string(), dir_ / "json", "--duration 2");
+  // Its recording (decimation 10) through the events that switch DP on at 50 s, and every variable.
+  const std::string through_events = results_of((folder / "dp.json").string(), dir_ / "json52", "--duration 52");
+  EXPECT_GT(through_events.size(), 100000u);
+  EXPECT_EQ(results_of(ssp, dir_ / "ssp52", "--duration 52"), through_events);
+  // Shorter runs of every variable (the events at 50 s left out: an event after the end is refused).
+  nlohmann::json no_events = doc;
+  no_events.erase("events");
+  write_text(folder / "dp_no_events.json", no_events.dump(2));
+  const std::string ssp_no_events = (dir_ / "dp_no_events.ssp").string();
+  ASSERT_EQ(run("export-ssp " + scenario + " --drop scene,events --out " + ssp_no_events).exit_code, 0);
+  const std::string expected = results_of((folder / "dp_no_events.json").string(), dir_ / "json", "--duration 2");
   EXPECT_GT(expected.size(), 4000u);
-  EXPECT_EQ(results_of(ssp, dir_ / "ssp", "--duration 2"), expected);
-  const std::string all = results_of((folder / "dp.json").string(), dir_ / "json_all", "--duration 2 --record '*'");
+  EXPECT_EQ(results_of(ssp_no_events, dir_ / "ssp", "--duration 2"), expected);
+  const std::string all = results_of((folder / "dp_no_events.json").string(), dir_ / "json_all", "--duration 2 --record '*'");
   EXPECT_GT(all.size(), 50000u);
-  EXPECT_EQ(results_of(ssp, dir_ / "ssp_all", "--duration 2 --record '*'"), all);
+  EXPECT_EQ(results_of(ssp_no_events, dir_ / "ssp_all", "--duration 2 --record '*'"), all);
+  // The carried sections read back as the scenario has them (what serve offers the operator, the alarms).
+  const Result inspect = run("inspect " + ssp + " --json");
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.output;
+  EXPECT_TRUE(contains(inspect.output, "roll_limit")) << inspect.output.substr(0, 500);
 
   // The .ssd form: the drives' rad/s -> rpm factor as the transformation, the units declared, the database copied.
   const std::string ssd = (dir_ / "ssd" / "dp.ssd").string();
-  ASSERT_EQ(run("export-ssp " + (folder / "dp.json").string() + " --out " + ssd).exit_code, 0);
+  ASSERT_EQ(run("export-ssp " + (folder / "dp_no_events.json").string() + " --out " + ssd).exit_code, 0);
   const std::string text = read_text(ssd);
   EXPECT_TRUE(contains(text, R"(endConnector="input_act_revs" suppressUnitConversion="true">)")) << text.substr(0, 2000);
   EXPECT_TRUE(contains(text, R"(<ssc:LinearTransformation factor="9.5492965855137211" offset="0" />)"));

@@ -135,20 +135,23 @@ TEST_F(SspWriter, TheReaderGetsBackTheScenariosComponentsConnectionsAndValues) {
   EXPECT_EQ(run_csv((dir_ / "out" / "mixed.ssd").string(), (dir_ / "ssd.csv").string()), json_csv);
 }
 
-TEST_F(SspWriter, WhatSspCannotCarryIsRefusedByName) {
+TEST_F(SspWriter, SectionsAreCarriedDroppedOrRefusedByName) {
   const std::string with_events = R"({ "name": "e", "base_step_s": 0.01, "duration_s": 1,
     "components": [ { "name": "msd", "type": "MassSpringDamper" } ],
     "events": [ { "time_s": 0.5, "set": "msd.force", "value": 1.0 } ],
     "recording": { "variables": ["msd.x"] } })";
+  // Events (like operator inputs, environment and alarms) travel as JSON in marops's annotation and read back as
+  // they are; a scene (it names files) is refused, tests/cli/cli_export_ssp_test.cpp.
   std::string m = refusal(with_events);
-  EXPECT_TRUE(has(m, "r.json: SSP 1.0 and marops's annotations cannot carry the scenario's events; leave them out with "
-                     "--drop events (the exported system then runs without them)")) << m;
-  EXPECT_FALSE(fs::exists(dir_ / "r.ssp"));
+  EXPECT_EQ(m, "no error");
+  EXPECT_EQ(read_ssp_document((dir_ / "r.ssp").string(), (dir_ / "cache0").string()).scenario["events"],
+            load((dir_ / "r.json").string()).resolved["events"]);
   SspWriteOptions drop;
   drop.drop = {"events"};
   EXPECT_EQ(refusal(with_events, drop), "no error");
-  EXPECT_EQ(read_ssp_document((dir_ / "r.ssp").string(), (dir_ / "cache").string()).scenario["recording"],
-            json::parse(R"({"variables": ["msd.x"]})"));
+  const json dropped = read_ssp_document((dir_ / "r.ssp").string(), (dir_ / "cache").string()).scenario;
+  EXPECT_EQ(dropped["recording"], json::parse(R"({"variables": ["msd.x"]})"));
+  EXPECT_FALSE(dropped.contains("events"));
   drop.drop = {"events", "recording"};  // the recording may be left out too
   EXPECT_EQ(refusal(with_events, drop), "no error");
   EXPECT_FALSE(read_ssp_document((dir_ / "r.ssp").string(), (dir_ / "cache2").string()).scenario.contains("recording"));

@@ -215,6 +215,23 @@ void read_recording(const XmlFile& f, const pugi::xml_node& r, SystemStructure& 
   s.recording_origin = f.where(r);
 }
 
+// <marops:Section name="events">[...]</marops:Section>: a scenario section as JSON text (the loader checks it).
+void read_section(const XmlFile& f, const pugi::xml_node& r, SystemStructure& s) {
+  const std::string name = f.required(r, "name", "the scenario section it holds");
+  std::string known;
+  bool carried = false;
+  for (const char* c : carried_sections) {
+    known += (known.empty() ? "" : ", ") + std::string(c);
+    carried = carried || name == c;
+  }
+  if (!carried) f.fail(r, "section '" + name + "' is not one marops's annotation carries (" + known + ")");
+  if (s.sections.count(name)) f.fail(r, "section '" + name + "' is given twice (first at " + s.section_origins[name] + ")");
+  const nlohmann::json value = nlohmann::json::parse(r.text().get(), nullptr, false);
+  if (value.is_discarded()) f.fail(r, "section '" + name + "': expected its value as JSON text, as in a scenario");
+  s.sections[name] = value;
+  s.section_origins[name] = f.where(r);
+}
+
 void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure& s) {
   s.experiment_origin = f.where(n);
   s.start_time_s = f.optional_number(n, "startTime");
@@ -250,6 +267,7 @@ void read_experiment(const XmlFile& f, const pugi::xml_node& n, SystemStructure&
       }
       for (const pugi::xml_node r : f.elements(holder)) {
         if (f.local_name(r) == "Recording") read_recording(f, r, s);
+        if (f.local_name(r) == "Section") read_section(f, r, s);
       }
     }
   }

@@ -19,6 +19,9 @@ inline constexpr const char* experiment_annotation = "org.marops.experiment";
 // The annotation of a component's own step: <ssc:Annotation type="org.marops.component"> whose child element (or the
 // annotation itself) has stepSize="<seconds>" (an integer multiple of the base step).
 inline constexpr const char* component_annotation = "org.marops.component";
+// The scenario sections the experiment annotation carries as JSON text, one <marops:Section name="..."> each (SSP
+// has no place for them; they name variables, not files). A scene names files and is not carried.
+inline constexpr const char* carried_sections[] = {"events", "operator_inputs", "environment", "alarms"};
 constexpr double default_base_step_s = 0.01;
 
 // Reads path; messages call it `name` (the path, or "<x.ssp>/SystemStructure.ssd"). Throws Error(config)

@@ -85,6 +85,10 @@ struct SystemStructure {
   // scenario's "recording" section, as it is written there.
   std::optional<nlohmann::json> recording;
   std::string recording_origin;
+  // marops's experiment annotation: <marops:Section name="events">JSON</marops:Section>: scenario sections as they
+  // are written in a scenario (carried_sections), and where each was read.
+  std::map<std::string, nlohmann::json> sections;
+  std::map<std::string, std::string> section_origins;
   std::string experiment_origin;
 };
 

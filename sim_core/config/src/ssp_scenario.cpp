@@ -52,6 +52,10 @@ void translate(const config::ssp::SystemStructure& s, SspDocument& d) {
     out["recording"] = *s.recording;
     d.origins["/recording"] = s.recording_origin;
   }
+  for (const auto& [name, value] : s.sections) {
+    out[name] = value;
+    d.origins["/" + name] = s.section_origins.at(name);
+  }
   if (s.stop_time_s) {
     out["duration_s"] = *s.stop_time_s - start;
     d.origins["/duration_s"] = experiment;

@@ -36,8 +36,9 @@ pugi::xml_node start_document(pugi::xml_document& d, const char* element, const 
 }
 
 // The top-level sections of a scenario that SSP and marops's annotations do not carry.
-const std::vector<std::string> unsupported_sections = {"events", "operator_inputs", "environment", "alarms", "scene"};
-// The sections that may be left out: those, and the recording (which marops's annotation carries).
+const std::vector<std::string> unsupported_sections = {"scene"};
+// The sections that may be left out: that, the recording and config::ssp::carried_sections (which marops's
+// annotation carries).
 const std::vector<std::string> droppable_sections = {"events", "recording", "operator_inputs", "environment", "alarms", "scene"};
 
 constexpr const char* ns_marops_experiment = "https://marops.org/ssp/experiment";
@@ -378,6 +379,13 @@ SspWriteSummary write_ssp(const Scenario& scenario, const std::string& out, cons
     if (const auto v = r->find("variables"); v != r->end()) {
       for (const auto& name : *v) recording.append_child("marops:Variable").append_attribute("name") = name.get<std::string>().c_str();
     }
+  }
+  for (const char* name : config::ssp::carried_sections) {
+    const auto section = doc.find(name);
+    if (section == doc.end() || section->is_null() || options_drop(options, name)) continue;
+    pugi::xml_node n = marops.append_child("marops:Section");
+    n.append_attribute("name") = name;
+    n.text() = section->dump().c_str();  // nlohmann writes doubles that read back exactly
   }
 
   for (const auto& e : resources.entries) summary.files.push_back(e.name);
